@@ -1,0 +1,24 @@
+# Unit tests: every folder tests/unit/<name>/ with *_test.cc files becomes one GoogleTest binary
+# cuik_<name>_tests, registered with CTest test by test.
+include(GoogleTest)
+
+file(GLOB unit_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir IN LISTS unit_dirs)
+  if(NOT IS_DIRECTORY ${dir})
+    continue()
+  endif()
+  get_filename_component(name ${dir} NAME)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${dir}/*_test.cc)
+  if(NOT test_sources)
+    continue()
+  endif()
+  add_executable(cuik_${name}_tests ${test_sources})
+  target_link_libraries(cuik_${name}_tests PRIVATE cuik_common GTest::gtest_main GTest::gmock)
+  target_compile_definitions(cuik_${name}_tests PRIVATE
+    CUIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CUIK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(cuik_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()
+
+if(CUIK_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
