@@ -1,0 +1,20 @@
+// The `cuik` subcommands. Each Register* adds a subcommand to the CLI11 app and arranges for its
+// Run* to be called; Run* return the process exit code (0 ok, 2 bad input).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace cuik {
+
+/// `cuik solve problem[.cuik]`: branch-and-prune, writes problem.sol.
+void RegisterSolveCommand(CLI::App& app, int* exit_code);
+/// `cuik simplify problem[.cuik]`: writes the prepared system as problem_simp.cuik.
+void RegisterSimplifyCommand(CLI::App& app, int* exit_code);
+/// `cuik newton problem[.cuik]`: refines the centres of problem.sol's boxes with Newton.
+void RegisterNewtonCommand(CLI::App& app, int* exit_code);
+
+/// Adds the options every problem-reading command shares (--param, --set).
+struct ProblemRequest;
+void AddProblemOptions(CLI::App& command, ProblemRequest& request);
+
+}  // namespace cuik

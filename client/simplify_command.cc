@@ -1,0 +1,49 @@
+// `cuik simplify`: prints the system the solver works on, as a valid `.cuik` file.
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "client/commands.h"
+#include "client/problem_loader.h"
+#include "expr/cuik_writer.h"
+#include "io/file_text.h"
+
+namespace cuik {
+namespace {
+
+struct SimplifyOptions {
+  ProblemRequest request;
+  std::string output;
+};
+
+int RunSimplify(const SimplifyOptions& o) {
+  LoadedProblem p = LoadProblem(o.request);
+  std::ostringstream text;
+  text << "% Simplified from " << p.cuik_path << " (SIMPLIFICATION_LEVEL " << p.params.simplification_level
+       << ", DUMMIFY " << p.params.dummify << ")\n";
+  if (p.prepared.inconsistent) text << "% INCONSISTENT: " << p.prepared.inconsistency << "\n";
+  text << p.prepared.DescribeMapping(p.original);
+  WriteCuik(p.prepared.system, text);
+  const std::string out = o.output.empty() ? p.base + "_simp.cuik" : o.output;
+  if (out == "-") {
+    std::cout << text.str();
+  } else {
+    WriteTextFileAtomically(out, text.str());
+    std::cerr << p.cuik_path << ": " << p.original.variables.size() << " variables, "
+              << p.original.equations.size() << " equations -> " << p.prepared.system.variables.size()
+              << " variables, " << p.prepared.system.equations.size() << " equations in " << out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterSimplifyCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<SimplifyOptions>();
+  CLI::App* cmd = app.add_subcommand("simplify", "Write the simplified, dummified system as NAME_simp.cuik");
+  AddProblemOptions(*cmd, options->request);
+  cmd->add_option("-o,--output", options->output, "Output path ('-' for stdout; default NAME_simp.cuik)");
+  cmd->callback([options, exit_code] { *exit_code = RunSimplify(*options); });
+}
+
+}  // namespace cuik

@@ -1,0 +1,53 @@
+#include "prune/fixpoint.h"
+
+namespace cuik {
+
+FixpointContractor::FixpointContractor(std::vector<std::unique_ptr<Contractor>> contractors,
+                                       FixpointOptions options)
+    : contractors_(std::move(contractors)), options_(std::move(options)) {}
+
+ContractResult FixpointContractor::Contract(Box& box) {
+  ++stats_.contractions;
+  bool reduced = false;
+  last_rounds_ = 0;
+  for (int round = 0; round < options_.max_rounds; ++round) {
+    ++last_rounds_;
+    round_start_ = box;
+    for (auto& contractor : contractors_) {
+      const ContractResult r = contractor->Contract(box);
+      if (r == ContractResult::kEmpty) return ContractResult::kEmpty;
+      if (r == ContractResult::kReduced) reduced = true;
+    }
+    if (!ShouldRepeat(round_start_, box)) break;
+  }
+  return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
+}
+
+bool FixpointContractor::ShouldRepeat(const Box& before, const Box& after) const {
+  const bool all = options_.watched.empty();
+  bool shrank = false;
+  bool large = false;
+  for (size_t i = 0; i < after.size(); ++i) {
+    if (!all && !options_.watched[i]) continue;
+    const double w_after = after[i].Width();
+    const double w_before = before[i].Width();
+    if (w_after > options_.small_sigma) large = true;
+    if (w_before > 0 && w_after < options_.rho * w_before) shrank = true;
+  }
+  return shrank && large;
+}
+
+const PruneStats& FixpointContractor::stats() const {
+  PruneStats sum;
+  sum.contractions = stats_.contractions;
+  for (const auto& c : contractors_) {
+    const PruneStats& s = c->stats();
+    sum.lps_solved += s.lps_solved;
+    sum.lp_failures += s.lp_failures;
+    sum.empty_proofs += s.empty_proofs;
+  }
+  stats_ = sum;
+  return stats_;
+}
+
+}  // namespace cuik

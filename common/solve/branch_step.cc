@@ -1,0 +1,92 @@
+#include "solve/branch_step.h"
+
+#include "prune/fixpoint.h"
+#include "prune/krawczyk.h"
+#include "prune/lp_relaxation.h"
+#include "prune/propagation.h"
+
+namespace cuik {
+
+std::vector<bool> SizeMask(const System& system) {
+  std::vector<bool> mask(system.variables.size());
+  for (size_t i = 0; i < mask.size(); ++i) {
+    const VariableKind k = system.variables[i].kind;
+    mask[i] = (k == VariableKind::kSystem || k == VariableKind::kSecondary);
+  }
+  return mask;
+}
+
+namespace {
+
+std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Params& params,
+                                                const std::vector<bool>& size_mask) {
+  PropagationOptions propagation;
+  propagation.epsilon = params.epsilon;
+  LpRelaxationOptions lp;
+  lp.epsilon = params.epsilon;
+  lp.lr2tm_q = params.lr2tm_q;
+  lp.lr2tm_s = params.lr2tm_s;
+  lp.optimise.resize(system.variables.size());
+  for (size_t i = 0; i < system.variables.size(); ++i)
+    lp.optimise[i] = system.variables[i].kind != VariableKind::kDummy;
+
+  std::vector<std::unique_ptr<Contractor>> members;
+  // Cheap propagation first; the LP only once propagation has stalled within a round.
+  members.push_back(std::make_unique<PropagationContractor>(system, propagation));
+  members.push_back(std::make_unique<LpRelaxationContractor>(system, lp));
+  FixpointOptions fixpoint;
+  fixpoint.rho = params.rho;
+  fixpoint.small_sigma = params.small_sigma;
+  fixpoint.watched = size_mask;
+  return std::make_unique<FixpointContractor>(std::move(members), fixpoint);
+}
+
+}  // namespace
+
+BranchAndPruneStep::BranchAndPruneStep(const System& system, const Params& params, uint64_t seed)
+    : system_(system), params_(params), seed_(seed), size_mask_(SizeMask(system)) {
+  reducer_ = MakeReducer(system, params, size_mask_);
+  certifier_ = std::make_unique<KrawczykContractor>(system);
+  bisector_ = std::make_unique<Bisector>(system, size_mask_, static_cast<SplitRule>(params.split_type),
+                                         params.epsilon);
+}
+
+BranchAndPruneStep::~BranchAndPruneStep() = default;
+
+bool BranchAndPruneStep::IsSolutionSized(const Box& box) const {
+  return MaxWidth(box, size_mask_) <= params_.sigma;
+}
+
+StepResult BranchAndPruneStep::Process(const SearchNode& node) {
+  StepResult result;
+  result.box = node.box;
+  const uint64_t failures_before = reducer_->stats().lp_failures;
+  if (reducer_->Contract(result.box) == ContractResult::kEmpty) {
+    result.outcome = StepOutcome::kEmpty;
+    return result;
+  }
+  result.reductions = reducer_->last_rounds();
+  result.lp_error = reducer_->stats().lp_failures > failures_before;
+
+  NodeRandom random(seed_, node.path);
+  const bool small = IsSolutionSized(result.box);
+  if (small || bisector_->ChooseVariable(result.box, random) < 0) {
+    // A solution box: try to certify it (the certifier may also prove it empty).
+    if (certifier_->Contract(result.box) == ContractResult::kEmpty) {
+      result.outcome = StepOutcome::kEmpty;
+      return result;
+    }
+    result.verified = certifier_->last_box_verified();
+    result.outcome = StepOutcome::kSolution;
+    return result;
+  }
+  NodeRandom split_random(seed_, node.path);
+  auto [lower, upper] = bisector_->Split(node, result.box, split_random);
+  result.children = {std::move(lower), std::move(upper)};
+  result.outcome = StepOutcome::kSplit;
+  return result;
+}
+
+const PruneStats& BranchAndPruneStep::stats() const { return reducer_->stats(); }
+
+}  // namespace cuik

@@ -1,0 +1,35 @@
+// A box of the branch-and-prune tree, named by its path from the root.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "interval/box.h"
+
+namespace cuik {
+
+/// A pending box. The path ('0' = lower half, '1' = upper half at each bisection) identifies the
+/// node uniquely in its job's tree: it seeds the node's random choices (so results do not depend
+/// on which thread or worker processes it) and orders solutions canonically.
+struct SearchNode {
+  Box box;           ///< current (unreduced) box over the prepared system's variables
+  std::string path;  ///< bisection choices from the root; depth = path.size()
+
+  /// Bisection level.
+  int depth() const { return static_cast<int>(path.size()); }
+};
+
+/// A deterministic 64-bit random stream for one node: splitmix64 over (seed, path).
+class NodeRandom {
+ public:
+  NodeRandom(uint64_t seed, const std::string& path);
+  /// Next 64 random bits.
+  uint64_t Next();
+  /// Uniform in [0, 1).
+  double Uniform();
+
+ private:
+  uint64_t state_;
+};
+
+}  // namespace cuik
