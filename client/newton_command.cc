@@ -45,31 +45,31 @@ void StartFrom(const System& original, const SolFileBox& b, std::vector<double>*
 }
 
 int RunNewton(const NewtonOptions& o) {
-  LoadedProblem p = LoadParamsAndSystem(o.request);
+  LoadedProblem p = LoadProblem(o.request, /*prepare=*/false);
   const int iterations = o.iterations > 0 ? o.iterations
-                         : p.params.max_newton_iterations > 0 ? p.params.max_newton_iterations : 100;
+                         : p.ready.params.max_newton_iterations > 0 ? p.ready.params.max_newton_iterations : 100;
   const std::string boxes_path = o.boxes.empty() ? p.base + ".sol" : o.boxes;
   const std::vector<SolFileBox> boxes = ReadSolFile(boxes_path);
-  const std::vector<int> reported = ReportedVariables(p.original);
+  const std::vector<int> reported = ReportedVariables(p.ready.original);
   std::ostringstream out;
   int converged = 0;
   for (size_t k = 0; k < boxes.size(); ++k) {
     std::vector<double> start;
     Box box;
-    StartFrom(p.original, boxes[k], &start, &box);
-    const NewtonResult r = RefineWithNewton(p.original, start, box, p.params.epsilon, iterations);
+    StartFrom(p.ready.original, boxes[k], &start, &box);
+    const NewtonResult r = RefineWithNewton(p.ready.original, start, box, p.ready.params.epsilon, iterations);
     const bool ok = r.status == NewtonStatus::kConvergedInBox || r.status == NewtonStatus::kConvergedInDomain;
     converged += ok;
     out << (k + 1) << " (err:" << r.residual << " it:" << r.iterations << " " << StatusName(r.status) << "):{ "
         << reported.size();
-    for (int v : reported) out << ' ' << p.original.variables[v].name << '[' << fmt::format("{:.15g}", r.point[v]) << ','
+    for (int v : reported) out << ' ' << p.ready.original.variables[v].name << '[' << fmt::format("{:.15g}", r.point[v]) << ','
                                << fmt::format("{:.15g}", r.point[v]) << ']';
     out << " }\n";
   }
   const std::string out_path = p.base + "_newton.sol";
   WriteTextFileAtomically(out_path, out.str());
   std::cerr << fmt::format("{}: {} of {} boxes converged (EPSILON {:g}, at most {} iterations) -> {}\n",
-                           boxes_path, converged, boxes.size(), p.params.epsilon, iterations, out_path);
+                           boxes_path, converged, boxes.size(), p.ready.params.epsilon, iterations, out_path);
   return 0;
 }
 

@@ -2,45 +2,29 @@
 
 #include <filesystem>
 
-#include "diag/diagnostic.h"
-#include "expr/cuik_parser.h"
 #include "io/file_text.h"
-#include "param/param_reader.h"
 
 namespace cuik {
-namespace {
 
-Params ReadParameters(const ProblemRequest& request, const std::string& base, std::string* used) {
-  Params params;
-  std::string path = request.param_file;
-  if (path.empty() && std::filesystem::exists(base + ".param")) path = base + ".param";
-  if (!path.empty()) {
-    params = ReadParams(path, params);
-    *used = path;
-  }
-  for (const std::string& o : request.overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos)
-      throw InputError({"--set", 0, 0}, "expected KEY=VALUE, got '" + o + "'");
-    params = ParseParams(o.substr(0, eq) + " = " + o.substr(eq + 1) + "\n", "--set " + o, params);
-  }
-  return params;
+constexpr uint64_t kMaxInputBytes = 64ULL << 20;
+
+ProblemTexts ReadProblemTexts(const ProblemRequest& request, std::string* base) {
+  *base = StripExtension(request.problem, ".cuik");
+  ProblemTexts t;
+  t.cuik_file = *base + ".cuik";
+  t.cuik_text = ReadTextFile(t.cuik_file, kMaxInputBytes);
+  t.param_file = request.param_file;
+  if (t.param_file.empty() && std::filesystem::exists(*base + ".param")) t.param_file = *base + ".param";
+  if (!t.param_file.empty()) t.param_text = ReadTextFile(t.param_file, kMaxInputBytes);
+  t.overrides = request.overrides;
+  return t;
 }
 
-}  // namespace
-
-LoadedProblem LoadParamsAndSystem(const ProblemRequest& request) {
+LoadedProblem LoadProblem(const ProblemRequest& request, bool prepare) {
   LoadedProblem p;
-  p.base = StripExtension(request.problem, ".cuik");
-  p.cuik_path = p.base + ".cuik";
-  p.params = ReadParameters(request, p.base, &p.param_path);
-  p.original = ReadCuikFile(p.cuik_path, p.params);
-  return p;
-}
-
-LoadedProblem LoadProblem(const ProblemRequest& request) {
-  LoadedProblem p = LoadParamsAndSystem(request);
-  p.prepared = Prepare(p.original, p.params);
+  p.texts = ReadProblemTexts(request, &p.base);
+  p.ready = ReadyFromTexts(p.texts, prepare);
+  p.ready.original.source_file = p.texts.cuik_file;
   return p;
 }
 

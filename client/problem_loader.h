@@ -1,14 +1,11 @@
-// Turns a problem name as users type it (`robot`, `robot.cuik`) into a parsed and prepared system
-// with its parameters: defaults, then `robot.param` beside it (or --param), then --set overrides.
+// Turns a problem name as users type it (`robot`, `robot.cuik`) into its texts and a parsed,
+// prepared system: defaults, then `robot.param` beside it (or --param), then --set overrides.
 #pragma once
 
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "param/params.h"
-#include "prepare/prepare.h"
-#include "system/system.h"
+#include "problem/problem_texts.h"
 
 namespace cuik {
 
@@ -19,19 +16,19 @@ struct ProblemRequest {
   std::vector<std::string> overrides;  ///< `KEY=VALUE` strings from --set
 };
 
-/// A loaded problem. The prepared system refers to nothing outside this struct.
+/// A loaded problem.
 struct LoadedProblem {
-  std::string base;         ///< path without extension, for output names
-  std::string cuik_path;    ///< the `.cuik` read
-  std::string param_path;   ///< the `.param` read ("" when defaults only)
-  Params params;            ///< parameters in force
-  System original;          ///< as parsed
-  PreparedSystem prepared;  ///< simplified and dummified
+  std::string base;        ///< path without extension, for output names
+  ProblemTexts texts;      ///< what was read (sent as is to a remote coordinator)
+  ReadyProblem ready;      ///< parsed (and prepared, unless asked otherwise)
+
+  /// The `.cuik` path read.
+  const std::string& cuik_path() const { return texts.cuik_file; }
 };
 
-/// Reads parameters and the `.cuik` file; throws InputError on any bad input.
-LoadedProblem LoadParamsAndSystem(const ProblemRequest& request);
-/// LoadParamsAndSystem, then Prepare().
-LoadedProblem LoadProblem(const ProblemRequest& request);
+/// Reads the files named by request into texts; throws InputError when one cannot be read.
+ProblemTexts ReadProblemTexts(const ProblemRequest& request, std::string* base);
+/// Reads, parses and (when prepare) prepares; throws InputError on any bad input.
+LoadedProblem LoadProblem(const ProblemRequest& request, bool prepare = true);
 
 }  // namespace cuik

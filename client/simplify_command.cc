@@ -19,19 +19,19 @@ struct SimplifyOptions {
 int RunSimplify(const SimplifyOptions& o) {
   LoadedProblem p = LoadProblem(o.request);
   std::ostringstream text;
-  text << "% Simplified from " << p.cuik_path << " (SIMPLIFICATION_LEVEL " << p.params.simplification_level
-       << ", DUMMIFY " << p.params.dummify << ")\n";
-  if (p.prepared.inconsistent) text << "% INCONSISTENT: " << p.prepared.inconsistency << "\n";
-  text << p.prepared.DescribeMapping(p.original);
-  WriteCuik(p.prepared.system, text);
+  text << "% Simplified from " << p.cuik_path() << " (SIMPLIFICATION_LEVEL " << p.ready.params.simplification_level
+       << ", DUMMIFY " << p.ready.params.dummify << ")\n";
+  if (p.ready.prepared.inconsistent) text << "% INCONSISTENT: " << p.ready.prepared.inconsistency << "\n";
+  text << p.ready.prepared.DescribeMapping(p.ready.original);
+  WriteCuik(p.ready.prepared.system, text);
   const std::string out = o.output.empty() ? p.base + "_simp.cuik" : o.output;
   if (out == "-") {
     std::cout << text.str();
   } else {
     WriteTextFileAtomically(out, text.str());
-    std::cerr << p.cuik_path << ": " << p.original.variables.size() << " variables, "
-              << p.original.equations.size() << " equations -> " << p.prepared.system.variables.size()
-              << " variables, " << p.prepared.system.equations.size() << " equations in " << out << "\n";
+    std::cerr << p.cuik_path() << ": " << p.ready.original.variables.size() << " variables, "
+              << p.ready.original.equations.size() << " equations -> " << p.ready.prepared.system.variables.size()
+              << " variables, " << p.ready.prepared.system.equations.size() << " equations in " << out << "\n";
   }
   return 0;
 }

@@ -28,21 +28,9 @@ struct SolveOptions {
   std::string output;
 };
 
-std::function<double(const Box&)> CriterionOf(const LoadedProblem& p) {
-  if (p.original.search != SearchOrder::kMinimize) return {};
-  const System* original = &p.original;
-  const VariableMap* map = &p.prepared.map;
-  return [original, map](const Box& box) {
-    const Box full = map->ToOriginal(box);
-    Interval v(original->objective_constant);
-    for (const Monomial& m : original->objective) v = v + Evaluate(m, full);
-    return v.Mid();
-  };
-}
-
 void RefuseMatrixEquations(const LoadedProblem& p) {
-  if (!p.original.HasMatrixEquations()) return;
-  throw InputError(p.original.matrix_equations.front().where,
+  if (!p.ready.original.HasMatrixEquations()) return;
+  throw InputError(p.ready.original.matrix_equations.front().where,
                    "solve only operates on scalar systems: this file has matrix (loop) equations; "
                    "use a LINKS/FLINKS formulation (they are kept for atlas and planning)");
 }
@@ -52,10 +40,10 @@ SolveResult Search(const LoadedProblem& p, const SolveOptions& o, int threads) {
   LocalDriverOptions driver;
   driver.threads = threads;
   driver.seed = o.seed;
-  driver.criterion = CriterionOf(p);
+  driver.criterion = CriterionOf(p.ready);
   driver.on_progress = [&](const SolveProgress& s) { progress.Update(s); };
-  if (p.prepared.inconsistent) return {};
-  SolveResult r = SolveLocally(p.prepared.system, p.params, driver);
+  if (p.ready.prepared.inconsistent) return {};
+  SolveResult r = SolveLocally(p.ready.prepared.system, p.ready.params, driver);
   progress.Finish();
   return r;
 }
@@ -67,7 +55,7 @@ int RunSolve(const SolveOptions& o) {
   SolveResult result = Search(p, o, threads);
   result.statistics.threads = threads;
 
-  SolReport report{&p.original, &p.prepared, &p.params, &result, o.seed, p.cuik_path};
+  SolReport report{&p.ready.original, &p.ready.prepared, &p.ready.params, &result, o.seed, p.cuik_path()};
   std::ostringstream sol;
   WriteSolFile(report, sol);
   const std::string out_path = o.output.empty() ? p.base + ".sol" : o.output;
@@ -77,9 +65,9 @@ int RunSolve(const SolveOptions& o) {
     std::cout << JsonReport(report).dump(2) << "\n";
   } else if (!o.quiet) {
     const SolveStatistics& st = result.statistics;
-    if (p.prepared.inconsistent) std::cerr << "no solution: " << p.prepared.inconsistency << "\n";
+    if (p.ready.prepared.inconsistent) std::cerr << "no solution: " << p.ready.prepared.inconsistency << "\n";
     std::cerr << fmt::format("{}: {} solution boxes ({} verified), {} boxes processed, {} LPs, {:.3f} s on {} threads -> {}\n",
-                             p.cuik_path, st.solutions, st.verified, st.boxes_processed, st.lps_solved,
+                             p.cuik_path(), st.solutions, st.verified, st.boxes_processed, st.lps_solved,
                              st.wall_seconds, threads, out_path);
   }
   return 0;

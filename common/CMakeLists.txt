@@ -25,7 +25,7 @@ cuik_library(cuik_prepare FOLDERS prepare              DEPS cuik_core)
 cuik_library(cuik_numeric FOLDERS numeric              DEPS cuik_core Eigen3::Eigen)
 cuik_library(cuik_prune   FOLDERS prune                DEPS cuik_numeric cuik_core glpk::glpk Eigen3::Eigen)
 cuik_library(cuik_solve   FOLDERS solve                DEPS cuik_prune cuik_prepare cuik_core spdlog::spdlog)
-cuik_library(cuik_io      FOLDERS io                   DEPS cuik_solve cuik_input nlohmann_json::nlohmann_json)
+cuik_library(cuik_io      FOLDERS io problem           DEPS cuik_solve cuik_input nlohmann_json::nlohmann_json)
 
 # Everything the core offers, for the CLI and the tests.
 add_library(cuik_common INTERFACE)

@@ -63,20 +63,25 @@ Interval FactorSecond(const Factor& f, const Interval& x) {
 }
 Interval FactorValue(const Factor& f, const Interval& x) { return Pow(BaseValue(f.kind, x), f.exponent); }
 
+// Product of the factor values of m, skipping factors skip1 and skip2 (-1: none).
+Interval ProductExcept(const Monomial& m, const Box& box, int skip1, int skip2) {
+  Interval r(m.coefficient);
+  for (int j = 0; j < static_cast<int>(m.factors.size()); ++j)
+    if (j != skip1 && j != skip2) r = r * FactorValue(m.factors[j], box[m.factors[j].var]);
+  return r;
+}
+
 }  // namespace
 
+// Product rule: a variable may appear in several factors (x^2 * sin(x)).
 Interval Derivative(const Monomial& m, int var, const Box& box) {
-  Interval r(m.coefficient);
-  bool found = false;
-  for (const Factor& f : m.factors) {
-    if (f.var == var) {
-      r = r * FactorFirst(f, box[f.var]);
-      found = true;
-    } else {
-      r = r * FactorValue(f, box[f.var]);
-    }
+  Interval r(0.0);
+  for (int k = 0; k < static_cast<int>(m.factors.size()); ++k) {
+    const Factor& f = m.factors[k];
+    if (f.var != var) continue;
+    r = r + FactorFirst(f, box[f.var]) * ProductExcept(m, box, k, -1);
   }
-  return found ? r : Interval(0.0);
+  return r;
 }
 
 double Derivative(const Monomial& m, int var, const std::vector<double>& point) {
@@ -87,21 +92,19 @@ double Derivative(const Monomial& m, int var, const std::vector<double>& point) 
 }
 
 Interval SecondDerivative(const Monomial& m, int a, int b, const Box& box) {
-  Interval r(m.coefficient);
-  int hits = 0;
-  for (const Factor& f : m.factors) {
-    if (f.var == a && a == b) {
-      r = r * FactorSecond(f, box[f.var]);
-      ++hits;
-    } else if (f.var == a || f.var == b) {
-      r = r * FactorFirst(f, box[f.var]);
-      ++hits;
-    } else {
-      r = r * FactorValue(f, box[f.var]);
+  const int n = static_cast<int>(m.factors.size());
+  Interval r(0.0);
+  for (int k = 0; k < n; ++k) {
+    const Factor& fk = m.factors[k];
+    if (a == b && fk.var == a) r = r + FactorSecond(fk, box[fk.var]) * ProductExcept(m, box, k, -1);
+    if (fk.var != a) continue;
+    for (int l = 0; l < n; ++l) {
+      const Factor& fl = m.factors[l];
+      if (l == k || fl.var != b) continue;
+      r = r + FactorFirst(fk, box[fk.var]) * FactorFirst(fl, box[fl.var]) * ProductExcept(m, box, k, l);
     }
   }
-  const int needed = (a == b) ? 1 : 2;
-  return hits == needed ? r : Interval(0.0);
+  return r;
 }
 
 Interval Derivative(const Equation& eq, int var, const Box& box) {

@@ -1,0 +1,459 @@
+#include "server/job_manager.h"
+
+#include <openssl/sha.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "diag/diagnostic.h"
+#include "proto/convert.h"
+
+namespace cuik {
+
+using Code = ServiceError::Code;
+
+struct JobManager::Job {
+  std::string id;
+  v1::JobKind kind = v1::JOB_KIND_SOLVE;
+  v1::JobState state = v1::JOB_STATE_QUEUED;
+  std::string owner;
+  int priority = 0;
+  double submitted = 0;
+  std::string message;
+  v1::Problem problem;
+  std::string hash;
+  std::unique_ptr<ReadyProblem> ready;
+  std::unique_ptr<JobSearch> search;
+  LeaseClock::time_point started = LeaseClock::now();
+  double wall_offset = 0;  // wall seconds from before a restart
+
+  bool Done() const { return state >= v1::JOB_STATE_SUCCEEDED; }
+  double Wall() const {
+    return wall_offset + std::chrono::duration<double>(LeaseClock::now() - started).count();
+  }
+};
+
+std::string ProblemHash(const v1::Problem& problem) {
+  const std::string bytes = problem.SerializeAsString();  // deterministic for one message
+  unsigned char digest[SHA256_DIGEST_LENGTH];
+  SHA256(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), digest);
+  std::string hex;
+  char buf[3];
+  for (unsigned char c : digest) {
+    std::snprintf(buf, sizeof buf, "%02x", c);
+    hex += buf;
+  }
+  return hex;
+}
+
+namespace {
+
+double UnixNow() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+JobManager::JobManager(ManagerOptions options) : options_(std::move(options)), store_(options_.data_dir) {
+  RestoreJobs();
+  expiry_thread_ = std::thread([this] { ExpiryLoop(); });
+}
+
+JobManager::~JobManager() {
+  Shutdown();
+  if (expiry_thread_.joinable()) expiry_thread_.join();
+}
+
+void JobManager::Shutdown() {
+  std::lock_guard lock(mutex_);
+  shutting_down_ = true;
+  changed_.notify_all();
+}
+
+std::string JobManager::NewJobId() {
+  static thread_local std::mt19937_64 rng(std::random_device{}());
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "j%012llx", static_cast<unsigned long long>(rng() & 0xffffffffffffULL));
+  return buf;
+}
+
+void JobManager::RestoreJobs() {
+  for (StoredJobContents& c : store_.LoadAll()) {
+    auto job = std::make_unique<Job>();
+    job->id = c.job.id;
+    job->kind = static_cast<v1::JobKind>(c.job.kind);
+    job->state = static_cast<v1::JobState>(c.job.state);
+    job->owner = c.job.owner;
+    job->priority = c.job.priority;
+    job->submitted = c.job.submitted;
+    job->message = c.job.message;
+    job->problem.ParseFromString(c.job.problem);
+    job->hash = ProblemHash(job->problem);
+    v1::JobStatistics stats;
+    stats.ParseFromString(c.job.statistics);
+    job->wall_offset = stats.wall_seconds();
+    try {
+      job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(job->problem)));
+    } catch (const std::exception& e) {
+      job->state = v1::JOB_STATE_FAILED;
+      job->message = std::string("cannot restore: ") + e.what();
+    }
+    if (job->ready) {
+      job->search = std::make_unique<JobSearch>(job->ready->prepared.system.search, CriterionOf(*job->ready),
+                                                job->ready->params.n_solutions);
+      job->search->RestoreStatistics(FromProto(stats));
+      for (SolutionBox& s : c.solutions) job->search->RestoreSolution(std::move(s));
+      if (!job->Done())
+        for (SearchNode& n : c.pending) job->search->AddPending(std::move(n));
+    }
+    spdlog::info("restored job {} ({} pending boxes, {} solutions)", job->id, c.pending.size(), c.solutions.size());
+    problem_by_hash_[job->hash] = job->id;
+    jobs_[job->id] = std::move(job);
+  }
+}
+
+v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::string& owner) {
+  const v1::Problem& problem = request.problem();
+  const uint64_t size = problem.cuik_text().size() + problem.param_text().size();
+  if (size > options_.max_problem_bytes)
+    throw ServiceError(Code::kResourceExhausted, "problem too large (" + std::to_string(size) + " bytes; limit " +
+                                                     std::to_string(options_.max_problem_bytes) + ")");
+  if (request.kind() != v1::JOB_KIND_SOLVE && request.kind() != v1::JOB_KIND_UNSPECIFIED)
+    throw ServiceError(Code::kInvalidArgument, "this coordinator runs solve jobs only");
+  auto job = std::make_unique<Job>();
+  try {
+    job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(problem)));
+  } catch (const InputError& e) {
+    throw ServiceError(Code::kInvalidArgument, e.what());
+  }
+  if (job->ready->original.HasMatrixEquations())
+    throw ServiceError(Code::kInvalidArgument, ToString(job->ready->original.matrix_equations.front().where) +
+                                                   ": solve only operates on scalar systems (matrix equations found)");
+  job->kind = v1::JOB_KIND_SOLVE;
+  job->owner = owner;
+  job->priority = request.priority();
+  job->submitted = UnixNow();
+  job->problem = problem;
+  job->hash = ProblemHash(problem);
+  const System& system = job->ready->prepared.system;
+  job->search = std::make_unique<JobSearch>(system.search, CriterionOf(*job->ready), job->ready->params.n_solutions);
+  SearchNode root{Box(system.variables.size()), ""};
+  for (size_t i = 0; i < root.box.size(); ++i) root.box[i] = system.variables[i].range;
+
+  std::lock_guard lock(mutex_);
+  if (active_jobs_locked() >= options_.max_jobs)
+    throw ServiceError(Code::kResourceExhausted, "too many unfinished jobs on this coordinator");
+  job->id = NewJobId();
+  StoredJob row{job->id, job->kind, job->state, owner, job->priority, problem.SerializeAsString(),
+                job->submitted, "", ToProto(SolveStatistics{}).SerializeAsString()};
+  store_.CreateJob(row, root);
+  if (job->ready->prepared.inconsistent) {
+    job->message = "no solution: " + job->ready->prepared.inconsistency;
+  } else {
+    job->search->AddPending(std::move(root));
+  }
+  Job& ref = *job;
+  problem_by_hash_[job->hash] = job->id;
+  jobs_[job->id] = std::move(job);
+  ++counters_.jobs_submitted;
+  FinishIfDone(ref);
+  changed_.notify_all();
+  spdlog::info("job {} submitted by '{}' ({} variables)", ref.id, owner, system.variables.size());
+  return InfoOf(ref, false);
+}
+
+int JobManager::active_jobs_locked() const {
+  int n = 0;
+  for (const auto& [id, job] : jobs_) n += !job->Done();
+  return n;
+}
+
+int JobManager::active_jobs() {
+  std::lock_guard lock(mutex_);
+  return active_jobs_locked();
+}
+
+JobManager::Job& JobManager::FindJob(const std::string& id) {
+  auto it = jobs_.find(id);
+  if (it == jobs_.end()) throw ServiceError(Code::kNotFound, "no job '" + id + "'");
+  return *it->second;
+}
+
+v1::JobInfo JobManager::InfoOf(const Job& job, bool include_problem) const {
+  v1::JobInfo info;
+  info.set_job_id(job.id);
+  info.set_kind(job.kind);
+  info.set_state(job.state);
+  info.set_owner(job.owner);
+  info.set_priority(job.priority);
+  info.set_file_name(job.problem.file_name());
+  info.set_message(job.message);
+  info.set_submitted_unix(job.submitted);
+  if (job.ready) info.set_variables(static_cast<int>(job.ready->prepared.system.variables.size()));
+  if (job.search) {
+    v1::JobStatistics* st = info.mutable_statistics();
+    *st = ToProto(job.search->statistics());
+    st->set_solutions(job.search->solutions().size());
+    st->set_pending_boxes(job.search->pending());
+    st->set_leased_boxes(job.search->leased());
+    st->set_leases_expired(job.search->leases_expired());
+    st->set_duplicate_completions(job.search->duplicate_completions());
+    st->set_remaining_fraction(job.search->remaining_fraction());
+    st->set_wall_seconds(job.Done() ? job.wall_offset : job.Wall());
+  }
+  if (include_problem) *info.mutable_problem() = job.problem;
+  return info;
+}
+
+v1::JobInfo JobManager::Get(const std::string& id, bool include_problem) {
+  std::lock_guard lock(mutex_);
+  return InfoOf(FindJob(id), include_problem);
+}
+
+std::vector<v1::JobInfo> JobManager::List(bool include_finished) {
+  std::lock_guard lock(mutex_);
+  std::vector<v1::JobInfo> out;
+  for (const auto& [id, job] : jobs_)
+    if (include_finished || !job->Done()) out.push_back(InfoOf(*job, false));
+  return out;
+}
+
+void JobManager::SetState(Job& job, v1::JobState state, const std::string& message) {
+  if (state >= v1::JOB_STATE_SUCCEEDED) job.wall_offset = job.Wall();
+  job.state = state;
+  if (!message.empty()) job.message = message;
+  v1::JobStatistics st = InfoOf(job, false).statistics();
+  store_.UpdateJobState(job.id, state, job.message, st.SerializeAsString());
+}
+
+void JobManager::FinishIfDone(Job& job) {
+  if (job.Done() || !job.search || !job.search->Finished()) return;
+  const bool early = job.search->pending() > 0 || job.search->leased() > 0;
+  for (uint64_t id : job.search->Clear()) lease_owner_job_.erase(id);
+  if (early) store_.DropPending(job.id);
+  SolveStatistics st = job.search->statistics();
+  st.stopped_early = early;
+  job.search->RestoreStatistics(st);
+  SetState(job, v1::JOB_STATE_SUCCEEDED, "");
+  spdlog::info("job {} finished: {} solutions, {} boxes", job.id, job.search->solutions().size(), st.boxes_processed);
+}
+
+v1::JobInfo JobManager::Cancel(const std::string& id, const std::string& caller, bool admin) {
+  std::lock_guard lock(mutex_);
+  Job& job = FindJob(id);
+  if (!admin && job.owner != caller) throw ServiceError(Code::kPermissionDenied, "job '" + id + "' belongs to another client");
+  if (!job.Done()) {
+    for (uint64_t lease : job.search ? job.search->Clear() : std::vector<uint64_t>{}) lease_owner_job_.erase(lease);
+    store_.DropPending(job.id);
+    SetState(job, v1::JOB_STATE_CANCELLED, "cancelled by " + (caller.empty() ? std::string("client") : caller));
+    changed_.notify_all();
+  }
+  return InfoOf(job, false);
+}
+
+void JobManager::Delete(const std::string& id, const std::string& caller, bool admin) {
+  std::lock_guard lock(mutex_);
+  Job& job = FindJob(id);
+  if (!admin && job.owner != caller) throw ServiceError(Code::kPermissionDenied, "job '" + id + "' belongs to another client");
+  if (!job.Done()) throw ServiceError(Code::kFailedPrecondition, "job '" + id + "' is still running: cancel it first");
+  store_.DeleteJob(id);
+  problem_by_hash_.erase(job.hash);
+  jobs_.erase(id);
+  changed_.notify_all();
+}
+
+JobManager::Job* JobManager::PickJobForLease() {
+  Job* best = nullptr;
+  for (auto& [id, job] : jobs_) {
+    if (job->Done() || !job->search || job->search->pending() == 0) continue;
+    if (!best || job->priority > best->priority ||
+        (job->priority == best->priority && job->search->leased() < best->search->leased()))
+      best = job.get();
+  }
+  return best;
+}
+
+std::vector<v1::Task> JobManager::Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms) {
+  std::unique_lock lock(mutex_);
+  std::vector<v1::Task> tasks;
+  const auto give_up = LeaseClock::now() + std::chrono::milliseconds(wait_ms);
+  while (tasks.empty() && !shutting_down_) {
+    while (tasks.size() < max_tasks) {
+      Job* job = PickJobForLease();
+      if (!job) break;
+      const uint64_t lease_id = next_lease_id_++;
+      const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
+                                                    std::chrono::duration<double>(options_.lease_seconds));
+      std::optional<cuik::Lease> lease = job->search->LeaseNext(lease_id, worker, deadline);
+      if (!lease) break;
+      if (job->state == v1::JOB_STATE_QUEUED) job->state = v1::JOB_STATE_RUNNING;
+      lease_owner_job_[lease_id] = job->id;
+      v1::Task& t = tasks.emplace_back();
+      t.set_lease_id(lease_id);
+      t.set_job_id(job->id);
+      t.set_problem_hash(job->hash);
+      *t.mutable_root() = ToProto(lease->node);
+      t.set_budget_boxes(options_.task_boxes);
+      t.set_budget_ms(options_.task_ms);
+      t.set_lease_seconds(options_.lease_seconds);
+      ++counters_.tasks_leased;
+    }
+    if (!tasks.empty() || LeaseClock::now() >= give_up) break;
+    changed_.wait_until(lock, give_up);
+  }
+  return tasks;
+}
+
+std::vector<bool> JobManager::Complete(const std::string& worker,
+                                       const google::protobuf::RepeatedPtrField<v1::TaskResult>& results) {
+  std::lock_guard lock(mutex_);
+  std::vector<bool> accepted;
+  std::vector<StoredCompletion> batch;
+  std::vector<TaskOutcome> outcomes(results.size());  // keep alive for the batch
+  std::vector<Job*> touched;
+  batch.reserve(results.size());
+  for (int i = 0; i < results.size(); ++i) {
+    const v1::TaskResult& r = results[i];
+    auto owner = lease_owner_job_.find(r.lease_id());
+    Job* job = owner == lease_owner_job_.end() ? nullptr : jobs_.count(owner->second) ? jobs_[owner->second].get() : nullptr;
+    const cuik::Lease* lease = job && job->search ? job->search->FindLease(r.lease_id()) : nullptr;
+    if (!lease || job->id != r.job_id()) {
+      ++counters_.duplicates;
+      if (job && job->search && !lease) job->search->Complete(r.lease_id(), {});  // counts it
+      accepted.push_back(false);
+      continue;
+    }
+    const size_t n = job->ready->prepared.system.variables.size();
+    TaskOutcome& o = outcomes[i];
+    bool valid = true;
+    for (const v1::BoxNode& b : r.unfinished()) {
+      SearchNode node;
+      valid = valid && FromProto(b, &node) && node.box.size() == n;
+      o.unfinished.push_back(std::move(node));
+    }
+    for (const v1::Solution& s : r.solutions()) {
+      SolutionBox box;
+      valid = valid && FromProto(s, &box) && box.box.size() == n;
+      box.seconds = job->Wall();
+      o.solutions.push_back(std::move(box));
+    }
+    if (!valid) {
+      spdlog::warn("worker {} sent a malformed result for lease {}; ignored (the lease will expire)", worker, r.lease_id());
+      accepted.push_back(false);
+      continue;
+    }
+    o.counters = FromProto(r.counters());
+    const std::string root_path = lease->node.path;
+    const uint64_t first_sequence = job->search->solutions().size();
+    job->search->Complete(r.lease_id(), o);
+    lease_owner_job_.erase(r.lease_id());
+    v1::JobStatistics st = ToProto(job->search->statistics());
+    st.set_wall_seconds(job->Wall());
+    batch.push_back({job->id, root_path, &o.unfinished, &o.solutions, first_sequence, st.SerializeAsString()});
+    touched.push_back(job);
+    accepted.push_back(true);
+    ++counters_.tasks_completed;
+    if (job->search->pending() > options_.max_pending_boxes)
+      SetState(*job, v1::JOB_STATE_FAILED, "more than " + std::to_string(options_.max_pending_boxes) + " pending boxes");
+  }
+  if (!batch.empty()) {
+    try {
+      store_.ApplyCompletions(batch);
+    } catch (const std::exception& e) {
+      // Memory is ahead of the store now; a restart from the store is the only consistent state.
+      spdlog::critical("job store write failed: {}; stopping so a restart resumes from the store", e.what());
+      std::abort();
+    }
+    ++counters_.store_commits;
+  }
+  for (Job* job : touched) FinishIfDone(*job);
+  changed_.notify_all();
+  return accepted;
+}
+
+std::vector<uint64_t> JobManager::Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases) {
+  std::lock_guard lock(mutex_);
+  std::vector<uint64_t> abandon;
+  const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
+                                                std::chrono::duration<double>(options_.lease_seconds));
+  for (uint64_t id : leases) {
+    auto owner = lease_owner_job_.find(id);
+    auto job = owner == lease_owner_job_.end() ? jobs_.end() : jobs_.find(owner->second);
+    if (job == jobs_.end() || !job->second->search || !job->second->search->Extend(id, deadline))
+      abandon.push_back(id);
+  }
+  (void)worker;
+  return abandon;
+}
+
+v1::Problem JobManager::ProblemByHash(const std::string& hash) {
+  std::lock_guard lock(mutex_);
+  auto it = problem_by_hash_.find(hash);
+  if (it == problem_by_hash_.end()) throw ServiceError(Code::kNotFound, "no problem with hash " + hash);
+  return FindJob(it->second).problem;
+}
+
+void JobManager::ExpiryLoop() {
+  std::unique_lock lock(mutex_);
+  while (!shutting_down_) {
+    changed_.wait_for(lock, std::chrono::milliseconds(200));
+    const auto now = LeaseClock::now();
+    bool any = false;
+    for (auto& [id, job] : jobs_) {
+      if (job->Done() || !job->search) continue;
+      for (uint64_t lease : job->search->ExpireLeases(now)) {
+        lease_owner_job_.erase(lease);
+        ++counters_.leases_expired;
+        any = true;
+      }
+      if (options_.max_job_seconds > 0 && job->Wall() > options_.max_job_seconds) {
+        for (uint64_t lease : job->search->Clear()) lease_owner_job_.erase(lease);
+        store_.DropPending(job->id);
+        SetState(*job, v1::JOB_STATE_FAILED, "wall-time limit reached");
+        any = true;
+      }
+    }
+    if (any) changed_.notify_all();
+  }
+}
+
+void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s,
+                            std::vector<v1::JobEvent>* out) {
+  constexpr size_t kMaxSolutionsPerCall = 2000;
+  std::unique_lock lock(mutex_);
+  auto collect = [&]() {
+    Job& job = FindJob(id);
+    if (!cursor.accepted_sent) {
+      *out->emplace_back().mutable_accepted() = InfoOf(job, false);
+      cursor.accepted_sent = true;
+    }
+    const auto& sols = job.search ? job.search->solutions() : std::vector<SolutionBox>{};
+    while (cursor.next_solution < sols.size() && out->size() < kMaxSolutionsPerCall) {
+      *out->emplace_back().mutable_solution() = ToProto(sols[cursor.next_solution], cursor.next_solution);
+      ++cursor.next_solution;
+    }
+    if (job.Done() && cursor.next_solution >= sols.size() && !cursor.finished_sent) {
+      *out->emplace_back().mutable_finished() = InfoOf(job, false);
+      cursor.finished_sent = true;
+    }
+  };
+  const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
+                                                std::chrono::duration<double>(timeout_s));
+  collect();
+  while (out->empty() && !shutting_down_) {
+    if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) {
+      *out->emplace_back().mutable_progress() = InfoOf(FindJob(id), false).statistics();
+      return;
+    }
+    collect();
+  }
+}
+
+ManagerCounters JobManager::counters() {
+  std::lock_guard lock(mutex_);
+  return counters_;
+}
+
+}  // namespace cuik

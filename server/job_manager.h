@@ -1,0 +1,136 @@
+// All jobs of a coordinator: submission and validation, fair leasing of tasks to workers, applying
+// completions durably, lease expiry, cancellation, and the event feed watchers read. Thread-safe;
+// the gRPC handlers are thin wrappers around these calls.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cuik/v1/jobs.pb.h"
+#include "cuik/v1/work.pb.h"
+#include "problem/problem_texts.h"
+#include "server/job_search.h"
+#include "server/job_store.h"
+
+namespace cuik {
+
+/// An error a request caused, with the gRPC status it maps to.
+class ServiceError : public std::runtime_error {
+ public:
+  /// Mirrors the grpc::StatusCode values used by the services.
+  enum class Code { kInvalidArgument = 3, kNotFound = 5, kPermissionDenied = 7, kResourceExhausted = 8,
+                    kFailedPrecondition = 9 };
+  ServiceError(Code code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  /// The status code.
+  Code code() const { return code_; }
+
+ private:
+  Code code_;
+};
+
+/// Coordinator settings.
+struct ManagerOptions {
+  std::string data_dir;               ///< job store directory ("" = in memory, embedded mode)
+  double lease_seconds = 10;          ///< a lease not completed or extended in this time expires
+  uint32_t task_boxes = 512;          ///< boxes per task
+  uint32_t task_ms = 100;             ///< milliseconds per task
+  uint64_t max_problem_bytes = 16u << 20;   ///< larger problems are refused
+  uint64_t max_pending_boxes = 20'000'000;  ///< per job; beyond it the job fails
+  double max_job_seconds = 0;         ///< per job wall time (0 = unlimited)
+  int max_jobs = 10000;               ///< unfinished jobs at once
+};
+
+/// Where a watcher is in a job's event feed.
+struct WatchCursor {
+  uint64_t next_solution = 0;        ///< first solution sequence not yet sent
+  bool accepted_sent = false;        ///< the `accepted` event went out
+  bool finished_sent = false;        ///< the `finished` event went out (stream over)
+};
+
+/// Per-coordinator counters (for metrics).
+struct ManagerCounters {
+  uint64_t tasks_leased = 0;        ///< leases granted
+  uint64_t tasks_completed = 0;     ///< completions applied
+  uint64_t duplicates = 0;          ///< completions dropped
+  uint64_t leases_expired = 0;      ///< leases returned to frontiers
+  uint64_t store_commits = 0;       ///< store transactions for completions
+  uint64_t jobs_submitted = 0;      ///< accepted submissions
+};
+
+/// Owns every job and the store.
+class JobManager {
+ public:
+  /// Opens the store and restores every unfinished job; starts the expiry thread.
+  explicit JobManager(ManagerOptions options);
+  /// Stops the expiry thread and wakes every waiter.
+  ~JobManager();
+
+  /// Validates (parses and prepares) and queues a job; throws ServiceError.
+  v1::JobInfo Submit(const v1::SubmitJobRequest& request, const std::string& owner);
+  /// A job's info; throws kNotFound.
+  v1::JobInfo Get(const std::string& id, bool include_problem);
+  /// All jobs (unfinished ones, and finished ones when asked).
+  std::vector<v1::JobInfo> List(bool include_finished);
+  /// Cancels a job; caller must own it unless admin. Throws kNotFound / kPermissionDenied.
+  v1::JobInfo Cancel(const std::string& id, const std::string& caller, bool admin);
+  /// Deletes a finished job and its results.
+  void Delete(const std::string& id, const std::string& caller, bool admin);
+
+  /// Up to max_tasks leases, fairly across jobs; waits up to wait_ms for work when there is none.
+  std::vector<v1::Task> Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms);
+  /// Applies results in one store transaction; per result, whether it was accepted.
+  std::vector<bool> Complete(const std::string& worker, const google::protobuf::RepeatedPtrField<v1::TaskResult>& results);
+  /// Extends leases; returns those the worker should abandon.
+  std::vector<uint64_t> Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases);
+  /// The problem behind a content hash; throws kNotFound.
+  v1::Problem ProblemByHash(const std::string& hash);
+
+  /// Appends the events due for cursor to out, waiting up to timeout_s for something new.
+  /// Throws kNotFound for an unknown job.
+  void NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s, std::vector<v1::JobEvent>* out);
+  /// Wakes all waiters and makes them return (server shutdown).
+  void Shutdown();
+
+  /// Coordinator-wide counters.
+  ManagerCounters counters();
+  /// Jobs not finished.
+  int active_jobs();
+
+ private:
+  struct Job;
+
+  Job& FindJob(const std::string& id);
+  int active_jobs_locked() const;
+  v1::JobInfo InfoOf(const Job& job, bool include_problem) const;
+  void RestoreJobs();
+  void ExpiryLoop();
+  void FinishIfDone(Job& job);
+  void SetState(Job& job, v1::JobState state, const std::string& message);
+  Job* PickJobForLease();
+  std::string NewJobId();
+
+  ManagerOptions options_;
+  JobStore store_;
+  std::mutex mutex_;
+  std::condition_variable changed_;     // any job changed, or work appeared
+  std::map<std::string, std::unique_ptr<Job>> jobs_;
+  std::map<std::string, std::string> problem_by_hash_;  // hash -> job id holding it
+  std::map<uint64_t, std::string> lease_owner_job_;     // lease id -> job id
+  uint64_t next_lease_id_ = 1;
+  ManagerCounters counters_;
+  bool shutting_down_ = false;
+  std::thread expiry_thread_;
+};
+
+/// Content hash of a problem's texts (hex SHA-256), the key workers cache problems by.
+std::string ProblemHash(const v1::Problem& problem);
+
+}  // namespace cuik

@@ -1,0 +1,241 @@
+#include "server/job_store.h"
+
+#include <sqlite3.h>
+
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace cuik {
+namespace {
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS jobs(
+  id TEXT PRIMARY KEY, kind INTEGER, state INTEGER, owner TEXT, priority INTEGER,
+  problem BLOB, submitted REAL, message TEXT, statistics BLOB);
+CREATE TABLE IF NOT EXISTS nodes(
+  job TEXT, path TEXT, bounds BLOB, PRIMARY KEY(job, path)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS solutions(
+  job TEXT, seq INTEGER, path TEXT, bounds BLOB, verified INTEGER, lp_error INTEGER, seconds REAL,
+  PRIMARY KEY(job, seq)) WITHOUT ROWID;
+)sql";
+
+// Finalizes a statement when it goes out of scope.
+struct Statement {
+  sqlite3_stmt* stmt = nullptr;
+  ~Statement() { sqlite3_finalize(stmt); }
+};
+
+std::string ColumnText(sqlite3_stmt* s, int i) {
+  const void* p = sqlite3_column_blob(s, i);
+  const int n = sqlite3_column_bytes(s, i);
+  return p ? std::string(static_cast<const char*>(p), n) : std::string();
+}
+
+void BindText(sqlite3_stmt* s, int i, const std::string& v) {
+  sqlite3_bind_text(s, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+}
+void BindBlob(sqlite3_stmt* s, int i, const std::string& v) {
+  sqlite3_bind_blob(s, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+}
+
+}  // namespace
+
+std::string EncodeBox(const Box& box) {
+  std::string blob(box.size() * 2 * sizeof(double), '\0');
+  for (size_t i = 0; i < box.size(); ++i) {
+    std::memcpy(&blob[(2 * i) * sizeof(double)], &box[i].lo, sizeof(double));
+    std::memcpy(&blob[(2 * i + 1) * sizeof(double)], &box[i].hi, sizeof(double));
+  }
+  return blob;
+}
+
+Box DecodeBox(const std::string& blob) {
+  Box box(blob.size() / (2 * sizeof(double)));
+  for (size_t i = 0; i < box.size(); ++i) {
+    std::memcpy(&box[i].lo, &blob[(2 * i) * sizeof(double)], sizeof(double));
+    std::memcpy(&box[i].hi, &blob[(2 * i + 1) * sizeof(double)], sizeof(double));
+  }
+  return box;
+}
+
+JobStore::JobStore(const std::string& dir) {
+  std::string path = ":memory:";
+  if (!dir.empty()) {
+    std::filesystem::create_directories(dir);
+    path = (std::filesystem::path(dir) / "jobs.sqlite").string();
+    durable_ = true;
+  }
+  if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK)
+    throw std::runtime_error("cannot open job store " + path + ": " + sqlite3_errmsg(db_));
+  sqlite3_busy_timeout(db_, 5000);
+  if (durable_) {
+    Exec("PRAGMA journal_mode=WAL");
+    // NORMAL in WAL mode: a committed transaction survives a process crash (SIGKILL); only a
+    // power loss may lose the last transactions, never corrupt the database.
+    Exec("PRAGMA synchronous=NORMAL");
+  }
+  Exec(kSchema);
+  insert_node_ = Prepare("INSERT OR REPLACE INTO nodes(job, path, bounds) VALUES(?1, ?2, ?3)");
+  delete_node_ = Prepare("DELETE FROM nodes WHERE job = ?1 AND path = ?2");
+  insert_solution_ = Prepare(
+      "INSERT OR REPLACE INTO solutions(job, seq, path, bounds, verified, lp_error, seconds) "
+      "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  update_stats_ = Prepare("UPDATE jobs SET statistics = ?2 WHERE id = ?1");
+}
+
+JobStore::~JobStore() {
+  for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_solution_, update_stats_}) sqlite3_finalize(s);
+  sqlite3_close(db_);
+}
+
+void JobStore::Exec(const char* sql) {
+  char* error = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+    std::string message = error ? error : "unknown error";
+    sqlite3_free(error);
+    throw std::runtime_error(std::string("job store: ") + message);
+  }
+}
+
+sqlite3_stmt* JobStore::Prepare(const char* sql) {
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db_, sql, -1, &s, nullptr) != SQLITE_OK)
+    throw std::runtime_error(std::string("job store: ") + sqlite3_errmsg(db_));
+  return s;
+}
+
+void JobStore::InsertNode(const std::string& job, const SearchNode& node) {
+  sqlite3_reset(insert_node_);
+  BindText(insert_node_, 1, job);
+  BindText(insert_node_, 2, node.path);
+  BindBlob(insert_node_, 3, EncodeBox(node.box));
+  if (sqlite3_step(insert_node_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+}
+
+void JobStore::InsertSolution(const std::string& job, uint64_t sequence, const SolutionBox& s) {
+  sqlite3_reset(insert_solution_);
+  BindText(insert_solution_, 1, job);
+  sqlite3_bind_int64(insert_solution_, 2, static_cast<sqlite3_int64>(sequence));
+  BindText(insert_solution_, 3, s.path);
+  BindBlob(insert_solution_, 4, EncodeBox(s.box));
+  sqlite3_bind_int(insert_solution_, 5, s.verified);
+  sqlite3_bind_int(insert_solution_, 6, s.lp_error);
+  sqlite3_bind_double(insert_solution_, 7, s.seconds);
+  if (sqlite3_step(insert_solution_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+}
+
+void JobStore::CreateJob(const StoredJob& job, const SearchNode& root) {
+  Exec("BEGIN");
+  Statement s{Prepare(
+      "INSERT INTO jobs(id, kind, state, owner, priority, problem, submitted, message, statistics) "
+      "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)")};
+  BindText(s.stmt, 1, job.id);
+  sqlite3_bind_int(s.stmt, 2, job.kind);
+  sqlite3_bind_int(s.stmt, 3, job.state);
+  BindText(s.stmt, 4, job.owner);
+  sqlite3_bind_int(s.stmt, 5, job.priority);
+  BindBlob(s.stmt, 6, job.problem);
+  sqlite3_bind_double(s.stmt, 7, job.submitted);
+  BindText(s.stmt, 8, job.message);
+  BindBlob(s.stmt, 9, job.statistics);
+  if (sqlite3_step(s.stmt) != SQLITE_DONE) {
+    Exec("ROLLBACK");
+    throw std::runtime_error(sqlite3_errmsg(db_));
+  }
+  InsertNode(job.id, root);
+  Exec("COMMIT");
+}
+
+void JobStore::ApplyCompletions(const std::vector<StoredCompletion>& completions) {
+  if (completions.empty()) return;
+  Exec("BEGIN");
+  try {
+    for (const StoredCompletion& c : completions) {
+      sqlite3_reset(delete_node_);
+      BindText(delete_node_, 1, c.job_id);
+      BindText(delete_node_, 2, c.root_path);
+      if (sqlite3_step(delete_node_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+      for (const SearchNode& n : *c.unfinished) InsertNode(c.job_id, n);
+      uint64_t seq = c.first_sequence;
+      for (const SolutionBox& s : *c.solutions) InsertSolution(c.job_id, seq++, s);
+      sqlite3_reset(update_stats_);
+      BindText(update_stats_, 1, c.job_id);
+      BindBlob(update_stats_, 2, c.statistics);
+      if (sqlite3_step(update_stats_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+    }
+  } catch (...) {
+    Exec("ROLLBACK");
+    throw;
+  }
+  Exec("COMMIT");
+}
+
+void JobStore::UpdateJobState(const std::string& id, int state, const std::string& message,
+                              const std::string& statistics) {
+  Statement s{Prepare("UPDATE jobs SET state = ?2, message = ?3, statistics = ?4 WHERE id = ?1")};
+  BindText(s.stmt, 1, id);
+  sqlite3_bind_int(s.stmt, 2, state);
+  BindText(s.stmt, 3, message);
+  BindBlob(s.stmt, 4, statistics);
+  if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+}
+
+void JobStore::DropPending(const std::string& id) {
+  Statement s{Prepare("DELETE FROM nodes WHERE job = ?1")};
+  BindText(s.stmt, 1, id);
+  if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+}
+
+void JobStore::DeleteJob(const std::string& id) {
+  Exec("BEGIN");
+  for (const char* sql : {"DELETE FROM nodes WHERE job = ?1", "DELETE FROM solutions WHERE job = ?1",
+                          "DELETE FROM jobs WHERE id = ?1"}) {
+    Statement s{Prepare(sql)};
+    BindText(s.stmt, 1, id);
+    sqlite3_step(s.stmt);
+  }
+  Exec("COMMIT");
+}
+
+std::vector<StoredJobContents> JobStore::LoadAll() {
+  std::vector<StoredJobContents> out;
+  Statement jobs{Prepare(
+      "SELECT id, kind, state, owner, priority, problem, submitted, message, statistics FROM jobs "
+      "ORDER BY submitted, id")};
+  while (sqlite3_step(jobs.stmt) == SQLITE_ROW) {
+    StoredJobContents c;
+    StoredJob& j = c.job;
+    j.id = ColumnText(jobs.stmt, 0);
+    j.kind = sqlite3_column_int(jobs.stmt, 1);
+    j.state = sqlite3_column_int(jobs.stmt, 2);
+    j.owner = ColumnText(jobs.stmt, 3);
+    j.priority = sqlite3_column_int(jobs.stmt, 4);
+    j.problem = ColumnText(jobs.stmt, 5);
+    j.submitted = sqlite3_column_double(jobs.stmt, 6);
+    j.message = ColumnText(jobs.stmt, 7);
+    j.statistics = ColumnText(jobs.stmt, 8);
+    out.push_back(std::move(c));
+  }
+  for (StoredJobContents& c : out) {
+    Statement nodes{Prepare("SELECT path, bounds FROM nodes WHERE job = ?1 ORDER BY path")};
+    BindText(nodes.stmt, 1, c.job.id);
+    while (sqlite3_step(nodes.stmt) == SQLITE_ROW)
+      c.pending.push_back({DecodeBox(ColumnText(nodes.stmt, 1)), ColumnText(nodes.stmt, 0)});
+    Statement sols{Prepare(
+        "SELECT path, bounds, verified, lp_error, seconds FROM solutions WHERE job = ?1 ORDER BY seq")};
+    BindText(sols.stmt, 1, c.job.id);
+    while (sqlite3_step(sols.stmt) == SQLITE_ROW) {
+      SolutionBox s;
+      s.path = ColumnText(sols.stmt, 0);
+      s.box = DecodeBox(ColumnText(sols.stmt, 1));
+      s.verified = sqlite3_column_int(sols.stmt, 2) != 0;
+      s.lp_error = sqlite3_column_int(sols.stmt, 3) != 0;
+      s.seconds = sqlite3_column_double(sols.stmt, 4);
+      c.solutions.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
+}  // namespace cuik

@@ -1,0 +1,93 @@
+// The coordinator's durable job store: SQLite in WAL mode under the data directory. Every change
+// of a job's search (boxes added and removed, solutions, counters) is written in a transaction
+// before the coordinator acknowledges it, so a restarted coordinator resumes every job exactly.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solve/search_node.h"
+#include "solve/solve_result.h"
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace cuik {
+
+/// A job's row: its identity, serialized problem and state.
+struct StoredJob {
+  std::string id;           ///< job id
+  int kind = 0;             ///< cuik.v1.JobKind
+  int state = 0;            ///< cuik.v1.JobState
+  std::string owner;        ///< token subject
+  int priority = 0;         ///< scheduling priority
+  std::string problem;      ///< serialized cuik.v1.Problem
+  double submitted = 0;     ///< unix time
+  std::string message;      ///< failure reason or note
+  std::string statistics;   ///< serialized cuik.v1.JobStatistics
+};
+
+/// Everything stored for one job, as loaded at start-up.
+struct StoredJobContents {
+  StoredJob job;                        ///< the row
+  std::vector<SearchNode> pending;      ///< boxes pending or leased when it stopped
+  std::vector<SolutionBox> solutions;   ///< committed solutions in sequence order
+};
+
+/// One task completion to apply: remove root, add unfinished boxes and solutions, store counters.
+struct StoredCompletion {
+  std::string job_id;                       ///< job
+  std::string root_path;                    ///< the leased box, now done
+  const std::vector<SearchNode>* unfinished = nullptr;   ///< boxes to add
+  const std::vector<SolutionBox>* solutions = nullptr;   ///< solutions to add
+  uint64_t first_sequence = 0;              ///< sequence number of solutions[0]
+  std::string statistics;                   ///< serialized counters after the completion
+};
+
+/// SQLite-backed store. Thread-compatible: callers serialise access (JobManager holds a mutex).
+class JobStore {
+ public:
+  /// Opens (creating if needed) `dir/jobs.sqlite`; dir "" keeps everything in memory (embedded
+  /// mode). Throws std::runtime_error when the database cannot be opened.
+  explicit JobStore(const std::string& dir);
+  ~JobStore();
+  JobStore(const JobStore&) = delete;
+  JobStore& operator=(const JobStore&) = delete;
+
+  /// Inserts a new job with its root box.
+  void CreateJob(const StoredJob& job, const SearchNode& root);
+  /// Applies completions in one transaction (group commit).
+  void ApplyCompletions(const std::vector<StoredCompletion>& completions);
+  /// Updates a job's state, message and counters.
+  void UpdateJobState(const std::string& id, int state, const std::string& message, const std::string& statistics);
+  /// Removes every pending box of a job (cancellation, or the search finished early).
+  void DropPending(const std::string& id);
+  /// Removes a job and all its rows.
+  void DeleteJob(const std::string& id);
+  /// Every job with its pending boxes and solutions.
+  std::vector<StoredJobContents> LoadAll();
+  /// True when the store is on disk (not in memory).
+  bool durable() const { return durable_; }
+
+ private:
+  void Exec(const char* sql);
+  sqlite3_stmt* Prepare(const char* sql);
+  void InsertNode(const std::string& job, const SearchNode& node);
+  void InsertSolution(const std::string& job, uint64_t sequence, const SolutionBox& s);
+
+  sqlite3* db_ = nullptr;
+  bool durable_ = false;
+  sqlite3_stmt* insert_node_ = nullptr;
+  sqlite3_stmt* delete_node_ = nullptr;
+  sqlite3_stmt* insert_solution_ = nullptr;
+  sqlite3_stmt* update_stats_ = nullptr;
+};
+
+/// Bounds as a flat little-endian blob of (lo, hi) doubles.
+std::string EncodeBox(const Box& box);
+/// Inverse of EncodeBox.
+Box DecodeBox(const std::string& blob);
+
+}  // namespace cuik
