@@ -23,6 +23,11 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)
+
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 add_library(glpk::glpk UNKNOWN IMPORTED)
@@ -31,6 +36,9 @@ set_target_properties(glpk::glpk PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
 
 add_subdirectory(common)
+add_subdirectory(proto)
+add_subdirectory(server)
+add_subdirectory(worker)
 add_subdirectory(client)
 
 if(CUIK_BUILD_TESTS)

@@ -13,6 +13,9 @@ void RegisterSimplifyCommand(CLI::App& app, int* exit_code);
 /// `cuik newton problem[.cuik]`: refines the centres of problem.sol's boxes with Newton.
 void RegisterNewtonCommand(CLI::App& app, int* exit_code);
 
+/// `cuik submit|watch|result|jobs|cancel`: remote job commands.
+void RegisterRemoteCommands(CLI::App& app, int* exit_code);
+
 /// Adds the options every problem-reading command shares (--param, --set).
 struct ProblemRequest;
 void AddProblemOptions(CLI::App& command, ProblemRequest& request);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "client/commands.h"
+#include "client/job_client.h"
 #include "diag/diagnostic.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   cuik::RegisterSolveCommand(app, &exit_code);
   cuik::RegisterSimplifyCommand(app, &exit_code);
   cuik::RegisterNewtonCommand(app, &exit_code);
+  cuik::RegisterRemoteCommands(app, &exit_code);
   app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn); });
   try {
     app.parse(argc, argv);
@@ -24,6 +26,9 @@ int main(int argc, char** argv) {
   } catch (const cuik::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const cuik::ClientError& e) {
+    std::cerr << "cuik: " << e.what() << "\n";
+    return e.code() == grpc::StatusCode::INVALID_ARGUMENT ? 2 : 1;
   } catch (const std::exception& e) {
     std::cerr << "cuik: internal error: " << e.what() << "\n";
     return 1;

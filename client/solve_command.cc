@@ -1,19 +1,20 @@
-// `cuik solve`: the main job. Runs branch-and-prune on all cores of this machine and writes the
-// `.sol` file (and, with --json, a JSON report on stdout).
+// `cuik solve`: the main job. By default it starts the coordinator and a worker inside this
+// process (all cores); with --server it submits to a remote coordinator and streams the result
+// back. Either way it writes the `.sol` file (and, with --json, a JSON report on stdout).
 #include <fmt/format.h>
 
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <thread>
 
 #include "client/commands.h"
-#include "client/json_report.h"
+#include "client/connection.h"
+#include "client/embedded_service.h"
+#include "client/job_client.h"
 #include "client/problem_loader.h"
 #include "client/progress_line.h"
+#include "client/solve_output.h"
 #include "diag/diagnostic.h"
-#include "io/file_text.h"
-#include "io/sol_format.h"
 #include "solve/local_driver.h"
 
 namespace cuik {
@@ -21,10 +22,13 @@ namespace {
 
 struct SolveOptions {
   ProblemRequest request;
+  ServerOptions server;
   int threads = 0;
   uint64_t seed = 1;
+  int priority = 0;
   bool json = false;
   bool quiet = false;
+  bool threads_only = false;
   std::string output;
 };
 
@@ -35,41 +39,46 @@ void RefuseMatrixEquations(const LoadedProblem& p) {
                    "use a LINKS/FLINKS formulation (they are kept for atlas and planning)");
 }
 
-SolveResult Search(const LoadedProblem& p, const SolveOptions& o, int threads) {
-  ProgressLine progress(!o.quiet && !o.json && StderrIsTerminal());
+// The plain threaded driver, without the service (for comparisons and debugging).
+SolveResult SolveWithThreads(const LoadedProblem& p, const SolveOptions& o, int threads, ProgressLine& progress) {
   LocalDriverOptions driver;
   driver.threads = threads;
   driver.seed = o.seed;
   driver.criterion = CriterionOf(p.ready);
   driver.on_progress = [&](const SolveProgress& s) { progress.Update(s); };
-  if (p.ready.prepared.inconsistent) return {};
-  SolveResult r = SolveLocally(p.ready.prepared.system, p.ready.params, driver);
-  progress.Finish();
-  return r;
+  return SolveLocally(p.ready.prepared.system, p.ready.params, driver);
+}
+
+SolveResult SolveAsJob(const LoadedProblem& p, const SolveOptions& o, int threads, ProgressLine& progress) {
+  std::unique_ptr<EmbeddedService> embedded;
+  std::shared_ptr<grpc::Channel> channel;
+  if (o.server.server.empty()) {
+    embedded = std::make_unique<EmbeddedService>(threads);
+    channel = embedded->channel();
+  } else {
+    channel = Connect(o.server);
+  }
+  JobClient client(channel, o.server.token);
+  const v1::JobInfo job = client.Submit(p.texts, o.seed, o.priority);
+  if (!o.server.server.empty() && !o.quiet) std::cerr << "job " << job.job_id() << " submitted to " << o.server.server << "\n";
+  const WatchedJob watched = client.Watch(job.job_id(), [&](const v1::JobStatistics& st) { progress.Update(ProgressOf(st)); },
+                                          nullptr);
+  return ResultOfJob(p.ready, watched);
 }
 
 int RunSolve(const SolveOptions& o) {
   LoadedProblem p = LoadProblem(o.request);
   RefuseMatrixEquations(p);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  SolveResult result = Search(p, o, threads);
-  result.statistics.threads = threads;
-
-  SolReport report{&p.ready.original, &p.ready.prepared, &p.ready.params, &result, o.seed, p.cuik_path()};
-  std::ostringstream sol;
-  WriteSolFile(report, sol);
+  ProgressLine progress(!o.quiet && !o.json && StderrIsTerminal());
+  SolveResult result;
+  if (!p.ready.prepared.inconsistent)
+    result = o.threads_only ? SolveWithThreads(p, o, threads, progress) : SolveAsJob(p, o, threads, progress);
+  progress.Finish();
+  if (o.server.server.empty()) result.statistics.threads = threads;
   const std::string out_path = o.output.empty() ? p.base + ".sol" : o.output;
-  WriteTextFileAtomically(out_path, sol.str());
-
-  if (o.json) {
-    std::cout << JsonReport(report).dump(2) << "\n";
-  } else if (!o.quiet) {
-    const SolveStatistics& st = result.statistics;
-    if (p.ready.prepared.inconsistent) std::cerr << "no solution: " << p.ready.prepared.inconsistency << "\n";
-    std::cerr << fmt::format("{}: {} solution boxes ({} verified), {} boxes processed, {} LPs, {:.3f} s on {} threads -> {}\n",
-                             p.cuik_path(), st.solutions, st.verified, st.boxes_processed, st.lps_solved,
-                             st.wall_seconds, threads, out_path);
-  }
+  WriteSolOutput(p, result, o.seed, out_path, o.json);
+  if (!o.quiet && !o.json) PrintSummary(p, result, out_path);
   return 0;
 }
 
@@ -77,13 +86,19 @@ int RunSolve(const SolveOptions& o) {
 
 void RegisterSolveCommand(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<SolveOptions>();
-  CLI::App* cmd = app.add_subcommand("solve", "Isolate every solution (or cover the solution set) by branch-and-prune; writes NAME.sol");
+  CLI::App* cmd = app.add_subcommand(
+      "solve", "Isolate every solution (or cover the solution set) by branch-and-prune; writes NAME.sol");
   AddProblemOptions(*cmd, options->request);
-  cmd->add_option("-j,--threads", options->threads, "Threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  AddServerOptions(*cmd, options->server, /*required=*/false);
+  cmd->add_option("-j,--threads", options->threads, "Threads of the embedded worker (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", options->seed, "Random seed for split choices (same seed, same result)")
       ->capture_default_str();
+  cmd->add_option("--priority", options->priority, "Job priority on a shared coordinator (higher first)");
   cmd->add_flag("--json", options->json, "Print a JSON report on stdout (the .sol is still written)");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress or summary on stderr");
+  cmd->add_flag("--threads-only", options->threads_only,
+                "Run the plain threaded search in this process, without the embedded service");
   cmd->add_option("-o,--output", options->output, "Output .sol path (default: NAME.sol)");
   cmd->callback([options, exit_code] { *exit_code = RunSolve(*options); });
 }

@@ -14,6 +14,9 @@ SubtreeResult ExploreSubtree(BranchAndPruneStep& step, SearchNode root, const Su
   stack.push_back(std::move(root));
   while (!stack.empty()) {
     if (st.boxes_processed >= budget.max_boxes || elapsed() >= budget.max_seconds) break;
+    if (std::any_of(budget.stop_flags.begin(), budget.stop_flags.end(),
+                    [](const std::atomic<bool>* f) { return f && f->load(std::memory_order_relaxed); }))
+      break;
     SearchNode node = std::move(stack.back());
     stack.pop_back();
     StepResult r = step.Process(node);

@@ -4,6 +4,8 @@
 // over the whole search, so the union of all tasks' solutions is the same as one local search.
 #pragma once
 
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <vector>
@@ -17,6 +19,8 @@ namespace cuik {
 struct SubtreeBudget {
   uint32_t max_boxes = 256;        ///< process at most this many boxes
   double max_seconds = 0.05;       ///< and stop after this much time (checked between boxes)
+  /// Optional flags; when any is set, exploration stops at the next box (drain, cancel).
+  std::array<const std::atomic<bool>*, 2> stop_flags{};
 };
 
 /// What one task produced.

@@ -1,0 +1,64 @@
+// A thin client of cuik.v1.JobService: submit a problem, watch its events (re-attaching after a
+// dropped stream without losing or repeating solutions), fetch results.
+#pragma once
+
+#include <grpcpp/grpcpp.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "cuik/v1/jobs.grpc.pb.h"
+#include "problem/problem_texts.h"
+#include "solve/solve_result.h"
+
+namespace cuik {
+
+/// A failed call, with a message for the user (unreachable server, unknown job, rejected
+/// problem with its file:line:column, version mismatch).
+class ClientError : public std::runtime_error {
+ public:
+  ClientError(grpc::StatusCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  /// The gRPC status code behind it.
+  grpc::StatusCode code() const { return code_; }
+
+ private:
+  grpc::StatusCode code_;
+};
+
+/// What a watch collected.
+struct WatchedJob {
+  v1::JobInfo final_info;              ///< the `finished` event
+  std::vector<SolutionBox> solutions;  ///< in commit order
+};
+
+/// Client of one coordinator.
+class JobClient {
+ public:
+  /// token: bearer token ("" for an open coordinator).
+  JobClient(std::shared_ptr<grpc::Channel> channel, std::string token);
+  /// Submits; throws ClientError.
+  v1::JobInfo Submit(const ProblemTexts& texts, uint64_t seed, int priority);
+  /// Watches until the job finishes; on_progress gets periodic statistics and on_solution every
+  /// solution. Re-attaches (up to reconnect_seconds of failures) when the stream breaks.
+  WatchedJob Watch(const std::string& job_id, const std::function<void(const v1::JobStatistics&)>& on_progress,
+                   const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds = 60);
+  /// The job, optionally with its problem texts.
+  v1::JobInfo Get(const std::string& job_id, bool include_problem);
+  /// All jobs.
+  std::vector<v1::JobInfo> List(bool include_finished);
+  /// Cancels.
+  v1::JobInfo Cancel(const std::string& job_id);
+
+ private:
+  void Authorize(grpc::ClientContext& ctx) const;
+
+  std::shared_ptr<grpc::Channel> channel_;
+  std::unique_ptr<v1::JobService::Stub> stub_;
+  std::string token_;
+};
+
+/// A user-facing message for a failed call to target.
+std::string DescribeStatus(const grpc::Status& status, const std::string& target);
+
+}  // namespace cuik

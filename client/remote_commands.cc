@@ -1,0 +1,143 @@
+// The commands that talk to a remote coordinator: submit, watch, jobs, cancel, result.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "client/commands.h"
+#include "client/connection.h"
+#include "client/job_client.h"
+#include "client/problem_loader.h"
+#include "client/progress_line.h"
+#include "client/solve_output.h"
+#include "io/file_text.h"
+#include "proto/convert.h"
+
+namespace cuik {
+namespace {
+
+const char* StateName(v1::JobState s) {
+  switch (s) {
+    case v1::JOB_STATE_QUEUED: return "queued";
+    case v1::JOB_STATE_RUNNING: return "running";
+    case v1::JOB_STATE_SUCCEEDED: return "succeeded";
+    case v1::JOB_STATE_CANCELLED: return "cancelled";
+    case v1::JOB_STATE_FAILED: return "failed";
+    default: return "unknown";
+  }
+}
+
+struct RemoteOptions {
+  ServerOptions server;
+  ProblemRequest request;
+  std::string job_id;
+  uint64_t seed = 1;
+  int priority = 0;
+  bool all = false;
+  bool stats = false;
+  bool quiet = false;
+  std::string output;
+};
+
+int RunSubmit(const RemoteOptions& o) {
+  LoadedProblem p = LoadProblem(o.request);  // reject bad input here, with its location
+  JobClient client(Connect(o.server), o.server.token);
+  const v1::JobInfo job = client.Submit(p.texts, o.seed, o.priority);
+  std::cout << job.job_id() << "\n";
+  return 0;
+}
+
+// Rebuilds the problem from the coordinator's copy of its texts.
+LoadedProblem ProblemOfJob(JobClient& client, const std::string& job_id, v1::JobInfo* info) {
+  *info = client.Get(job_id, /*include_problem=*/true);
+  LoadedProblem p;
+  p.texts = TextsFromProto(info->problem());
+  p.base = StripExtension(std::filesystem::path(p.texts.cuik_file).filename().string(), ".cuik");
+  p.ready = ReadyFromTexts(p.texts);
+  return p;
+}
+
+int WatchAndMaybeWrite(const RemoteOptions& o, bool write) {
+  JobClient client(Connect(o.server), o.server.token);
+  v1::JobInfo info;
+  LoadedProblem p = ProblemOfJob(client, o.job_id, &info);
+  ProgressLine progress(!o.quiet && StderrIsTerminal());
+  const WatchedJob watched =
+      client.Watch(o.job_id, [&](const v1::JobStatistics& st) { progress.Update(ProgressOf(st)); }, nullptr);
+  progress.Finish();
+  const SolveResult result = ResultOfJob(p.ready, watched);
+  const v1::JobInfo& fin = watched.final_info;
+  std::cerr << fmt::format("job {} {}: {} solution boxes, {} boxes processed{}\n", o.job_id, StateName(fin.state()),
+                           result.solutions.size(), fin.statistics().boxes_processed(),
+                           fin.message().empty() ? "" : " (" + fin.message() + ")");
+  if (write) {
+    const std::string out = o.output.empty() ? p.base + ".sol" : o.output;
+    WriteSolOutput(p, result, info.problem().seed(), out, false);
+    std::cerr << "-> " << out << "\n";
+  }
+  return fin.state() == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
+}
+
+int RunJobs(const RemoteOptions& o) {
+  JobClient client(Connect(o.server), o.server.token);
+  std::cout << fmt::format("{:<15} {:<10} {:>9} {:>12} {:>10} {:>9} {:>8}  {}\n", "JOB", "STATE", "SOLUTIONS",
+                           "BOXES", "PENDING", "BOXES/S", "WALL S", "FILE");
+  for (const v1::JobInfo& j : client.List(o.all)) {
+    const v1::JobStatistics& st = j.statistics();
+    const double rate = st.wall_seconds() > 0 ? st.boxes_processed() / st.wall_seconds() : 0;
+    std::cout << fmt::format("{:<15} {:<10} {:>9} {:>12} {:>10} {:>9.0f} {:>8.1f}  {}\n", j.job_id(), StateName(j.state()),
+                             st.solutions(), st.boxes_processed(), st.pending_boxes() + st.leased_boxes(), rate,
+                             st.wall_seconds(), j.file_name());
+    if (o.stats)
+      std::cout << fmt::format("    leased {}  expired leases {}  duplicate completions {}  LPs {}  remaining {:.3g}%\n",
+                               st.leased_boxes(), st.leases_expired(), st.duplicate_completions(), st.lps_solved(),
+                               100 * st.remaining_fraction());
+  }
+  return 0;
+}
+
+int RunCancel(const RemoteOptions& o) {
+  JobClient client(Connect(o.server), o.server.token);
+  const v1::JobInfo j = client.Cancel(o.job_id);
+  std::cerr << "job " << j.job_id() << " " << StateName(j.state()) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void RegisterRemoteCommands(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<RemoteOptions>();
+  CLI::App* submit = app.add_subcommand("submit", "Submit a solve job to a coordinator; prints the job id");
+  AddProblemOptions(*submit, o->request);
+  AddServerOptions(*submit, o->server, true);
+  submit->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  submit->add_option("--priority", o->priority, "Higher runs first");
+  submit->callback([o, exit_code] { *exit_code = RunSubmit(*o); });
+
+  CLI::App* watch = app.add_subcommand("watch", "Follow a job's progress until it ends (re-attaches after drops)");
+  watch->add_option("job", o->job_id, "Job id")->required();
+  AddServerOptions(*watch, o->server, true);
+  watch->add_flag("-q,--quiet", o->quiet, "No progress line");
+  watch->callback([o, exit_code] { *exit_code = WatchAndMaybeWrite(*o, false); });
+
+  CLI::App* result = app.add_subcommand("result", "Wait for a job and write its .sol");
+  result->add_option("job", o->job_id, "Job id")->required();
+  AddServerOptions(*result, o->server, true);
+  result->add_option("-o,--output", o->output, "Output path (default: NAME.sol in this folder)");
+  result->add_flag("-q,--quiet", o->quiet, "No progress line");
+  result->callback([o, exit_code] { *exit_code = WatchAndMaybeWrite(*o, true); });
+
+  CLI::App* jobs = app.add_subcommand("jobs", "List the coordinator's jobs");
+  AddServerOptions(*jobs, o->server, true);
+  jobs->add_flag("-a,--all", o->all, "Include finished jobs");
+  jobs->add_flag("--stats", o->stats, "Leases, expiries, duplicates, LPs per job");
+  jobs->callback([o, exit_code] { *exit_code = RunJobs(*o); });
+
+  CLI::App* cancel = app.add_subcommand("cancel", "Cancel a job");
+  cancel->add_option("job", o->job_id, "Job id")->required();
+  AddServerOptions(*cancel, o->server, true);
+  cancel->callback([o, exit_code] { *exit_code = RunCancel(*o); });
+}
+
+}  // namespace cuik

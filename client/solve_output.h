@@ -1,0 +1,23 @@
+// Turning a finished search (local or from the service) into the `.sol` file, the JSON report
+// and the one-line summary.
+#pragma once
+
+#include <string>
+
+#include "client/job_client.h"
+#include "client/problem_loader.h"
+#include "solve/solve_result.h"
+
+namespace cuik {
+
+/// Progress counters from the service's statistics message.
+SolveProgress ProgressOf(const v1::JobStatistics& st);
+/// The solutions (canonically ordered) and statistics of a watched job.
+SolveResult ResultOfJob(const ReadyProblem& problem, const WatchedJob& job);
+/// Writes the `.sol` to out_path (atomically) and, when json, the JSON report to stdout.
+void WriteSolOutput(const LoadedProblem& p, const SolveResult& result, uint64_t seed, const std::string& out_path,
+                    bool json);
+/// `name.cuik: N solution boxes (V verified), ...` on stderr.
+void PrintSummary(const LoadedProblem& p, const SolveResult& result, const std::string& out_path);
+
+}  // namespace cuik

@@ -1,0 +1,128 @@
+// `cuik-coordinator`: holds every job's search tree, leases tasks to workers, stores results.
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "diag/diagnostic.h"
+#include "io/file_text.h"
+#include "server/auth.h"
+#include "server/job_manager.h"
+#include "server/metrics_http.h"
+#include "server/services.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+std::string RenderMetrics(cuik::JobManager& manager) {
+  const cuik::ManagerCounters c = manager.counters();
+  std::string out;
+  auto metric = [&](const char* name, const char* help, const char* type, double value) {
+    out += fmt::format("# HELP {} {}\n# TYPE {} {}\n{} {}\n", name, help, name, type, name, value);
+  };
+  metric("cuik_tasks_leased_total", "Task leases granted.", "counter", c.tasks_leased);
+  metric("cuik_tasks_completed_total", "Task completions applied.", "counter", c.tasks_completed);
+  metric("cuik_duplicate_completions_total", "Late or duplicate completions dropped.", "counter", c.duplicates);
+  metric("cuik_leases_expired_total", "Leases returned to a frontier after their deadline.", "counter", c.leases_expired);
+  metric("cuik_store_commits_total", "Job-store transactions for completions.", "counter", c.store_commits);
+  metric("cuik_jobs_submitted_total", "Jobs accepted.", "counter", c.jobs_submitted);
+  metric("cuik_jobs_active", "Jobs not finished.", "gauge", manager.active_jobs());
+  out += "# HELP cuik_job_boxes_processed Boxes processed per job.\n# TYPE cuik_job_boxes_processed gauge\n";
+  std::string pending = "# HELP cuik_job_pending_boxes Queue depth per job.\n# TYPE cuik_job_pending_boxes gauge\n";
+  std::string rate = "# HELP cuik_job_boxes_per_second Throughput per job.\n# TYPE cuik_job_boxes_per_second gauge\n";
+  for (const auto& j : manager.List(false)) {
+    const auto& st = j.statistics();
+    out += fmt::format("cuik_job_boxes_processed{{job=\"{}\"}} {}\n", j.job_id(), st.boxes_processed());
+    pending += fmt::format("cuik_job_pending_boxes{{job=\"{}\"}} {}\n", j.job_id(), st.pending_boxes());
+    rate += fmt::format("cuik_job_boxes_per_second{{job=\"{}\"}} {}\n", j.job_id(),
+                        st.wall_seconds() > 0 ? st.boxes_processed() / st.wall_seconds() : 0.0);
+  }
+  return out + pending + rate;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Cuik coordinator: holds job search trees, leases tasks to cuik-worker processes"};
+  std::string listen = "127.0.0.1:7070", data_dir = "cuik-data", tokens_file, tls_cert, tls_key, tls_client_ca,
+              metrics_listen, log_level = "info";
+  cuik::ManagerOptions options;
+  app.set_config("--config", "", "Read options from a TOML/INI file");
+  app.add_option("--listen", listen, "Address to serve gRPC on")->envname("CUIK_LISTEN")->capture_default_str();
+  app.add_option("--data", data_dir, "Job store directory (SQLite, WAL)")->envname("CUIK_DATA")->capture_default_str();
+  app.add_option("--tokens", tokens_file, "Token file: lines 'client|worker|admin SUBJECT TOKEN' (default: open)")
+      ->envname("CUIK_TOKENS");
+  app.add_option("--tls-cert", tls_cert, "Server certificate (PEM); enables TLS")->envname("CUIK_TLS_CERT");
+  app.add_option("--tls-key", tls_key, "Server private key (PEM)")->envname("CUIK_TLS_KEY");
+  app.add_option("--tls-client-ca", tls_client_ca, "Require client certificates signed by this CA")
+      ->envname("CUIK_TLS_CLIENT_CA");
+  app.add_option("--metrics-listen", metrics_listen, "Serve Prometheus text at http://HOST:PORT/metrics")
+      ->envname("CUIK_METRICS_LISTEN");
+  app.add_option("--lease-seconds", options.lease_seconds, "Lease duration before a task is handed out again")
+      ->envname("CUIK_LEASE_SECONDS")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--task-boxes", options.task_boxes, "Boxes per task")->envname("CUIK_TASK_BOXES")->capture_default_str();
+  app.add_option("--task-ms", options.task_ms, "Milliseconds per task")->envname("CUIK_TASK_MS")->capture_default_str();
+  app.add_option("--max-problem-bytes", options.max_problem_bytes, "Largest accepted problem")
+      ->envname("CUIK_MAX_PROBLEM_BYTES")->capture_default_str();
+  app.add_option("--max-pending-boxes", options.max_pending_boxes, "Per-job limit on boxes in memory")
+      ->envname("CUIK_MAX_PENDING_BOXES")->capture_default_str();
+  app.add_option("--max-job-seconds", options.max_job_seconds, "Per-job wall-time limit (0: none)")
+      ->envname("CUIK_MAX_JOB_SECONDS")->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->envname("CUIK_LOG_LEVEL")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  options.data_dir = data_dir;
+
+  try {
+    cuik::Authenticator auth = tokens_file.empty() ? cuik::Authenticator() : cuik::Authenticator::FromFile(tokens_file);
+    cuik::JobManager manager(options);
+    cuik::JobServiceImpl jobs(manager, auth);
+    cuik::WorkServiceImpl work(manager, auth);
+    grpc::EnableDefaultHealthCheckService(true);
+    std::shared_ptr<grpc::ServerCredentials> creds = grpc::InsecureServerCredentials();
+    if (!tls_cert.empty()) {
+      grpc::SslServerCredentialsOptions ssl(tls_client_ca.empty() ? GRPC_SSL_DONT_REQUEST_CLIENT_CERTIFICATE
+                                                                  : GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY);
+      ssl.pem_key_cert_pairs.push_back({cuik::ReadTextFile(tls_key, 1 << 20), cuik::ReadTextFile(tls_cert, 1 << 20)});
+      if (!tls_client_ca.empty()) ssl.pem_root_certs = cuik::ReadTextFile(tls_client_ca, 1 << 20);
+      creds = grpc::SslServerCredentials(ssl);
+    }
+    grpc::ServerBuilder builder;
+    int port = 0;
+    builder.AddListeningPort(listen, creds, &port);
+    builder.RegisterService(&jobs);
+    builder.RegisterService(&work);
+    builder.SetMaxReceiveMessageSize(static_cast<int>(std::min<uint64_t>(options.max_problem_bytes * 2 + (1 << 20), 1u << 30)));
+    std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+    if (!server || port == 0) {
+      std::cerr << "cuik-coordinator: cannot listen on " << listen << "\n";
+      return 1;
+    }
+    std::unique_ptr<cuik::MetricsHttpServer> metrics;
+    if (!metrics_listen.empty())
+      metrics = std::make_unique<cuik::MetricsHttpServer>(metrics_listen, [&] { return RenderMetrics(manager); });
+    spdlog::info("cuik-coordinator listening on {} (port {}), data in {}{}{}", listen, port, data_dir,
+                 auth.open() ? ", no tokens (open)" : "", tls_cert.empty() ? "" : ", TLS");
+    std::signal(SIGTERM, OnSignal);
+    std::signal(SIGINT, OnSignal);
+    while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    spdlog::info("shutting down");
+    manager.Shutdown();
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
+  } catch (const cuik::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cuik-coordinator: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
