@@ -120,11 +120,14 @@ def sym_eigenvalues(a, sweeps=100):
 
 def singular_values(jac):
     """Singular values of a (row-major) matrix, ascending."""
-    jtj = matmul_t(jac, jac)
-    return [math.sqrt(max(v, 0.0)) for v in sym_eigenvalues(jtj)]
+    if len(jac) < len(jac[0]):  # use the smaller Gram matrix J J^T
+        gram = [[sum(a * b for a, b in zip(ri, rj)) for rj in jac] for ri in jac]
+    else:
+        gram = matmul_t(jac, jac)
+    return [math.sqrt(max(v, 0.0)) for v in sym_eigenvalues(gram)]
 
 
-def numerical_rank(jac, rel_tol=1e-8):
+def numerical_rank(jac, rel_tol=1e-6):
     sv = singular_values(jac)
     top = sv[-1] if sv else 0.0
     return sum(1 for v in sv if v > rel_tol * top), sv
