@@ -11,9 +11,12 @@ Usage: python3 examples/tools/make_expected.py   (takes about a minute)
 import json
 import math
 import os
+import random
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cuikfile  # noqa: E402
+import numeric  # noqa: E402
 import rings  # noqa: E402
 import rpr3_instance  # noqa: E402
 import sixr_instance  # noqa: E402
@@ -98,6 +101,16 @@ def welding():
                     p["x"] = x
                     pts2.append(p)
     phi_min = math.asin((2.05 - (l1 + l2)) / l3)
+    # x-extent: maximise l3*cos(phi) + sqrt(4 - (yb - l3*sin(phi))^2) (golden section; the
+    # function is unimodal on [phi_min, pi/2]); by symmetry the minimum is its opposite.
+    xr = lambda p: l3 * math.cos(p) + math.sqrt(max(0.0, (l1 + l2) ** 2  # noqa: E731
+                                                    - (2.05 - l3 * math.sin(p)) ** 2))
+    lo, hi = phi_min, math.pi / 2
+    g = (math.sqrt(5) - 1) / 2
+    for _ in range(200):
+        m1, m2 = hi - g * (hi - lo), lo + g * (hi - lo)
+        lo, hi = (m1, hi) if xr(m1) < xr(m2) else (lo, m2)
+    x_ext = xr((lo + hi) / 2)
     e2 = {
         "file": "welding2D/welding2D.cuik", "dimension": 2,
         "components": 1,
@@ -108,7 +121,7 @@ def welding():
                 "solution set is a smooth surface homeomorphic to a sphere. |W| > 0 always "
                 "(yb > l3), so there is no singular point."),
         "phi_extent": [phi_min, math.pi - phi_min],
-        "x_extent": [-2.586020108, 2.586020108],
+        "x_extent": [-x_ext, x_ext],
         "sampler": ("for (x, phi) with |W| < 2: u3 = (cos phi, sin phi), W = (x, yb) - l3*u3, "
                     "(u1, u2) = the two solutions of u1 + u2 = W"),
         "reference_points": pts2,
@@ -169,9 +182,32 @@ def two_link_circles(cx1, cy1, r1, cx2, cy2, r2):
     return [(mx - h * dy / dd, my + h * dx / dd), (mx + h * dy / dd, my - h * dx / dd)]
 
 
+def vector_multistart(path, points, starts=200, seed=1):
+    """Newton from random points of the box on the .cuik system itself: how many distinct
+    solutions it reaches and whether they are all among `points` (formulation check)."""
+    system = cuikfile.parse_file(path)
+    func, jac = numeric.system_functions(system)
+    rng = random.Random(seed)
+    found, converged = [], 0
+    for _ in range(starts):
+        x0 = [rng.uniform(*system.ranges[v]) for v in system.variables]
+        x, _ = numeric.newton(func, jac, x0, tol=1e-12, max_iter=60, max_step=0.5)
+        if x is None:
+            continue
+        converged += 1
+        if all(max(abs(a - b) for a, b in zip(x, q)) > 1e-6 for q in found):
+            found.append(x)
+    known = [[p[v] for v in system.variables] for p in points]
+    unknown = sum(1 for x in found
+                  if min(max(abs(a - b) for a, b in zip(x, q)) for q in known) > 1e-8)
+    return {"starts": starts, "converged": converged, "distinct": len(found),
+            "not_among_reference_points": unknown}
+
+
 def sixr():
     data = sixr_instance.build()
     n = len(data["points"])
+    check = vector_multistart(os.path.join(EXAMPLES, "sixr", "sixr.cuik"), data["points"])
     return [("sixr", {
         "file": "sixr/sixr.cuik", "dimension": 0, "solutions": n,
         "why": ("multi-start Newton found %d distinct real solutions (%d random starts in "
@@ -185,6 +221,7 @@ def sixr():
         "planted_theta": data["theta_planted"],
         "solutions_theta": data["solutions_theta"],
         "newton_hits": data["hits"],
+        "cuik_system_multistart": check,
         "planted_point": data["planted_point"],
         "reference_points": data["points"],
     })]
@@ -213,8 +250,8 @@ def cyclohexane():
         "file": "cyclohexane/cyclohexane.cuik", "dimension": 1,
         "components": 1, "isolated_solutions": 2,
         "isolated_points": [0, 1],
-        "why": ("the ring with tetrahedral angles is overconstrained-looking (9 equations, 9 "
-                "unknowns) but flexible: the boat/twist-boat family is one closed curve "
+        "why": ("9 equations in 9 unknowns would generically give isolated points, but the "
+                "ring with all bond angles tetrahedral is flexible: the boat/twist-boat family is one closed curve "
                 "(traced by continuation: %d steps, length %.4f in the 9-variable space, "
                 "closing on itself; all %d random Newton projections that landed on a "
                 "rank-deficient point are within %.3f of it; mirrored samples too). The two "
