@@ -19,10 +19,18 @@ struct FunctionInfo {
 };
 
 constexpr std::array<FunctionInfo, 13> kFunctions = {{
-    {"SIN", 1, true, true},    {"COS", 1, true, true},   {"TAN", 1, true, true},
-    {"COT", 1, true, false},   {"ASIN", 1, true, false}, {"ACOS", 1, true, false},
-    {"ATAN", 1, true, false},  {"ATAN2", 2, true, false}, {"EXP", 1, true, true},
-    {"SQRT", 1, true, true},   {"ABS", 1, true, false},  {"PWP", 1, true, false},
+    {"SIN", 1, true, true},
+    {"COS", 1, true, true},
+    {"TAN", 1, true, true},
+    {"COT", 1, true, false},
+    {"ASIN", 1, true, false},
+    {"ACOS", 1, true, false},
+    {"ATAN", 1, true, false},
+    {"ATAN2", 2, true, false},
+    {"EXP", 1, true, true},
+    {"SQRT", 1, true, true},
+    {"ABS", 1, true, false},
+    {"PWP", 1, true, false},
     {"LOG", 1, false, true},
 }};
 

@@ -8,15 +8,15 @@ namespace cuik {
 namespace {
 
 constexpr std::string_view kKeywords[] = {
-    "DEPTH", "FIRST", "BREADTH", "MIN",   "INF",     "PI",      "SIN",     "COS",   "TAN",
-    "COT",   "ACOS",  "ASIN",    "ATAN",  "ATAN2",   "EXP",     "PWP",     "SQRT",  "ABS",
-    "DIFF",  "PARAMETER", "PRINT", "TR",  "TX",      "TY",      "TZ",      "TV",    "PA",
-    "RX",    "RY",    "RZ",      "DRX",   "DRY",     "DRZ",     "DPA_U",   "DPA_V", "DDRX",
-    "DDRY",  "DDRZ",  "DDPA_UU", "DDPA_UV", "DDPA_VV", "ID",    "ZE"};
+    "DEPTH", "FIRST",     "BREADTH", "MIN",     "INF",     "PI",  "SIN",   "COS",   "TAN",
+    "COT",   "ACOS",      "ASIN",    "ATAN",    "ATAN2",   "EXP", "PWP",   "SQRT",  "ABS",
+    "DIFF",  "PARAMETER", "PRINT",   "TR",      "TX",      "TY",  "TZ",    "TV",    "PA",
+    "RX",    "RY",        "RZ",      "DRX",     "DRY",     "DRZ", "DPA_U", "DPA_V", "DDRX",
+    "DDRY",  "DDRZ",      "DDPA_UU", "DDPA_UV", "DDPA_VV", "ID",  "ZE"};
 
 constexpr std::array<std::string_view, 20> kMatrixFunctions = {
-    "Tx",  "Ty",  "Tz",   "Rx",   "Ry",   "Rz",    "dRx",   "dRy",     "dRz",     "ddRx",
-    "ddRy", "ddRz", "Tr", "Tv",   "Pa",   "dPa_u", "dPa_v", "ddPa_uu", "ddPa_uv", "ddPa_vv"};
+    "Tx",   "Ty",   "Tz", "Rx", "Ry", "Rz",    "dRx",   "dRy",     "dRz",     "ddRx",
+    "ddRy", "ddRz", "Tr", "Tv", "Pa", "dPa_u", "dPa_v", "ddPa_uu", "ddPa_uv", "ddPa_vv"};
 
 bool EqualIgnoringCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;

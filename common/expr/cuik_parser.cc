@@ -38,11 +38,14 @@ double CuikParseContext::Resolve(TokenStream& ts, const Token& name) {
                       "' in a constant expression)");
   RejectOldTransform(name);
   if (IsCuikKeyword(name.text))
-    ts.Fail(name, "keyword '" + std::string(name.text) + "' cannot appear in a constant expression");
+    ts.Fail(name,
+            "keyword '" + std::string(name.text) + "' cannot appear in a constant expression");
   ts.Fail(name, "unknown constant '" + std::string(name.text) + "'");
 }
 
-double CuikParseContext::ParseConstant() { return ConstantExpressionParser(tokens, dialect_).Parse(); }
+double CuikParseContext::ParseConstant() {
+  return ConstantExpressionParser(tokens, dialect_).Parse();
+}
 
 double CuikParseContext::ParseConstantPrimary() {
   return ConstantExpressionParser(tokens, dialect_).ParsePrimary();
@@ -85,15 +88,24 @@ void CuikParseContext::AddConstant(const Token& name, double value) {
 void CuikParseContext::RejectOldTransform(const Token& token) {
   if (token.kind == TokenKind::kIdentifier && (token.text == "T" || token.text == "t") &&
       tokens.Peek().Is("("))
-    tokens.Fail(token, "'T(' transforms are no longer accepted: use 'Tr(' for a constant 3x4 "
-                       "homogeneous transform");
+    tokens.Fail(token,
+                "'T(' transforms are no longer accepted: use 'Tr(' for a constant 3x4 "
+                "homogeneous transform");
 }
 
 namespace {
 
 enum class Section {
-  kNone, kConstants, kVariables, kNonDynamicVars, kSystemEqs, kCoordEqs, kDummyEqs,
-  kNonDynamicEqs, kVelocityEqs, kSearch,
+  kNone,
+  kConstants,
+  kVariables,
+  kNonDynamicVars,
+  kSystemEqs,
+  kCoordEqs,
+  kDummyEqs,
+  kNonDynamicEqs,
+  kVelocityEqs,
+  kSearch,
 };
 
 struct SectionHeader {
@@ -145,8 +157,8 @@ void ParseConstantEntry(CuikParseContext& ctx) {
     return;
   }
   if (name.kind != TokenKind::kIdentifier)
-    ctx.tokens.Fail(name, "expected a constant definition 'name := value', found " +
-                              Describe(name));
+    ctx.tokens.Fail(name,
+                    "expected a constant definition 'name := value', found " + Describe(name));
   ctx.CheckNewName(name, name.text);
   ctx.tokens.Expect(":=", "after the constant name");
   ctx.AddConstant(name, ctx.ParseConstant());
@@ -157,8 +169,8 @@ constexpr double kSpeedOfLight = 299792458.0;
 void ParseVariableEntry(CuikParseContext& ctx, VariableKind kind, bool non_dynamic) {
   const Token first = ctx.tokens.Next();
   if (first.kind != TokenKind::kIdentifier)
-    ctx.tokens.Fail(first, "expected a variable declaration 'name : [lo, hi]', found " +
-                               Describe(first));
+    ctx.tokens.Fail(first,
+                    "expected a variable declaration 'name : [lo, hi]', found " + Describe(first));
   Variable v;
   v.kind = kind;
   v.non_dynamic = non_dynamic;
@@ -209,8 +221,7 @@ void ParseSearch(CuikParseContext& ctx) {
   const Token t = ctx.tokens.Next();
   if (t.IsWord("DEPTH") || t.IsWord("BREADTH")) {
     const Token second = ctx.tokens.Next();
-    if (!second.IsWord("FIRST"))
-      ctx.tokens.Fail(second, "expected FIRST after " + ToUpper(t.text));
+    if (!second.IsWord("FIRST")) ctx.tokens.Fail(second, "expected FIRST after " + ToUpper(t.text));
     ctx.system.search = t.IsWord("DEPTH") ? SearchOrder::kDepthFirst : SearchOrder::kBreadthFirst;
   } else if (t.IsWord("MIN")) {
     Equation criterion;
@@ -223,21 +234,26 @@ void ParseSearch(CuikParseContext& ctx) {
     ctx.system.objective_constant = -criterion.rhs;
     ctx.tokens.Accept(";");
   } else {
-    ctx.tokens.Fail(t, "expected DEPTH FIRST, BREADTH FIRST or MIN <polynomial>, found " +
-                           Describe(t));
+    ctx.tokens.Fail(
+        t, "expected DEPTH FIRST, BREADTH FIRST or MIN <polynomial>, found " + Describe(t));
   }
   if (ctx.tokens.Peek().kind != TokenKind::kEnd)
-    ctx.tokens.Fail(ctx.tokens.Peek(), "unexpected " + Describe(ctx.tokens.Peek()) +
-                                           " after the [SEARCH] criterion");
+    ctx.tokens.Fail(ctx.tokens.Peek(),
+                    "unexpected " + Describe(ctx.tokens.Peek()) + " after the [SEARCH] criterion");
 }
 
 EquationRole RoleOf(Section s) {
   switch (s) {
-    case Section::kCoordEqs: return EquationRole::kCoord;
-    case Section::kDummyEqs: return EquationRole::kDummy;
-    case Section::kNonDynamicEqs: return EquationRole::kNonDynamic;
-    case Section::kVelocityEqs: return EquationRole::kVelocity;
-    default: return EquationRole::kSystem;
+    case Section::kCoordEqs:
+      return EquationRole::kCoord;
+    case Section::kDummyEqs:
+      return EquationRole::kDummy;
+    case Section::kNonDynamicEqs:
+      return EquationRole::kNonDynamic;
+    case Section::kVelocityEqs:
+      return EquationRole::kVelocity;
+    default:
+      return EquationRole::kSystem;
   }
 }
 
@@ -248,8 +264,9 @@ void ParseEquationStatement(CuikParseContext& ctx, Section section, bool* matrix
                               section == Section::kVelocityEqs;
   if (StartsMatrixEquation(ctx)) {
     if (!matrix_allowed)
-      ctx.tokens.Fail(first, "matrix equations are only allowed in [SYSTEM EQS], "
-                             "[NON DYNAMIC EQS] and [VELOCITY EQS]");
+      ctx.tokens.Fail(first,
+                      "matrix equations are only allowed in [SYSTEM EQS], "
+                      "[NON DYNAMIC EQS] and [VELOCITY EQS]");
     *matrix_seen = true;
     ctx.system.matrix_equations.push_back(ParseMatrixEquation(ctx, RoleOf(section)));
     return;
@@ -276,9 +293,10 @@ System ParseCuik(std::string_view text, const std::string& file_name, const Para
       const SectionHeader next = ParseSectionHeader(ctx);
       const bool repeatable = next.section == Section::kVariables;
       if (next.section < current || (next.section == current && !repeatable))
-        ctx.tokens.Fail(open, "section out of order or repeated (the order is [CONSTANTS], "
-                              "variable blocks, [NON DYNAMIC VARS], [SYSTEM EQS], [COORD EQS], "
-                              "[DUMMY EQS], [NON DYNAMIC EQS], [VELOCITY EQS], [SEARCH])");
+        ctx.tokens.Fail(open,
+                        "section out of order or repeated (the order is [CONSTANTS], "
+                        "variable blocks, [NON DYNAMIC VARS], [SYSTEM EQS], [COORD EQS], "
+                        "[DUMMY EQS], [NON DYNAMIC EQS], [VELOCITY EQS], [SEARCH])");
       header = next;
       current = next.section;
       matrix_seen = false;
@@ -286,13 +304,25 @@ System ParseCuik(std::string_view text, const std::string& file_name, const Para
     }
     switch (current) {
       case Section::kNone:
-        ctx.tokens.Fail(ctx.tokens.Peek(), "expected a section header such as [SYSTEM VARS], "
-                                           "found " + Describe(ctx.tokens.Peek()));
-      case Section::kConstants: ParseConstantEntry(ctx); break;
-      case Section::kVariables: ParseVariableEntry(ctx, header.kind, false); break;
-      case Section::kNonDynamicVars: ParseVariableEntry(ctx, VariableKind::kSystem, true); break;
-      case Section::kSearch: ParseSearch(ctx); break;
-      default: ParseEquationStatement(ctx, current, &matrix_seen); break;
+        ctx.tokens.Fail(ctx.tokens.Peek(),
+                        "expected a section header such as [SYSTEM VARS], "
+                        "found " +
+                            Describe(ctx.tokens.Peek()));
+      case Section::kConstants:
+        ParseConstantEntry(ctx);
+        break;
+      case Section::kVariables:
+        ParseVariableEntry(ctx, header.kind, false);
+        break;
+      case Section::kNonDynamicVars:
+        ParseVariableEntry(ctx, VariableKind::kSystem, true);
+        break;
+      case Section::kSearch:
+        ParseSearch(ctx);
+        break;
+      default:
+        ParseEquationStatement(ctx, current, &matrix_seen);
+        break;
     }
   }
   ctx.system.source_file = file_name;

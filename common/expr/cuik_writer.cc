@@ -43,11 +43,16 @@ void CheckName(const Variable& v) {
 const char* BlockHeader(const Variable& v) {
   if (v.non_dynamic) return "[NON DYNAMIC VARS]";
   switch (v.kind) {
-    case VariableKind::kSystem: return "[SYSTEM VARS]";
-    case VariableKind::kSecondary: return "[SECONDARY VARS]";
-    case VariableKind::kDummy: return "[DUMMY VARS]";
-    case VariableKind::kCartesian: return "[CARTESIAN VARS]";
-    case VariableKind::kVelocity: return "[VELOCITY VARS]";
+    case VariableKind::kSystem:
+      return "[SYSTEM VARS]";
+    case VariableKind::kSecondary:
+      return "[SECONDARY VARS]";
+    case VariableKind::kDummy:
+      return "[DUMMY VARS]";
+    case VariableKind::kCartesian:
+      return "[CARTESIAN VARS]";
+    case VariableKind::kVelocity:
+      return "[VELOCITY VARS]";
   }
   return "";
 }
@@ -77,12 +82,18 @@ void WriteVariables(const System& s, std::ostream& out) {
 
 const char* FunctionName(FactorKind kind) {
   switch (kind) {
-    case FactorKind::kPower: return "";
-    case FactorKind::kSin: return "sin";
-    case FactorKind::kCos: return "cos";
-    case FactorKind::kTan: return "tan";
-    case FactorKind::kExp: return "exp";
-    case FactorKind::kPwp: return "pwp";
+    case FactorKind::kPower:
+      return "";
+    case FactorKind::kSin:
+      return "sin";
+    case FactorKind::kCos:
+      return "cos";
+    case FactorKind::kTan:
+      return "tan";
+    case FactorKind::kExp:
+      return "exp";
+    case FactorKind::kPwp:
+      return "pwp";
   }
   return "";
 }
@@ -225,9 +236,14 @@ void WriteEquations(const System& s, std::ostream& out) {
 void WriteSearch(const System& s, std::ostream& out) {
   out << "\n[SEARCH]\n ";
   switch (s.search) {
-    case SearchOrder::kDepthFirst: out << "DEPTH FIRST\n"; return;
-    case SearchOrder::kBreadthFirst: out << "BREADTH FIRST\n"; return;
-    case SearchOrder::kMinimize: break;
+    case SearchOrder::kDepthFirst:
+      out << "DEPTH FIRST\n";
+      return;
+    case SearchOrder::kBreadthFirst:
+      out << "BREADTH FIRST\n";
+      return;
+    case SearchOrder::kMinimize:
+      break;
   }
   std::vector<Monomial> criterion = s.objective;
   if (s.objective_constant != 0.0) criterion.push_back(Monomial{s.objective_constant, {}});

@@ -52,7 +52,9 @@ class Lexer {
  private:
   void SkipBlanksAndComments();
   void Advance();
-  char At(size_t offset) const { return pos_ + offset < text_.size() ? text_[pos_ + offset] : '\0'; }
+  char At(size_t offset) const {
+    return pos_ + offset < text_.size() ? text_[pos_ + offset] : '\0';
+  }
   Token LexNumber();
   Token LexIdentifier();
   Token LexSymbol();

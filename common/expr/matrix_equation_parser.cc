@@ -97,8 +97,8 @@ std::vector<MatrixFactor> ParseMatrixProduct(CuikParseContext& ctx, double sign)
       const Token name = ts.Next();
       ts.Expect(")", "after the variable name");
       const int var = ctx.VariableIndex("diff(" + std::string(name.text) + ")");
-      if (var < 0) ts.Fail(name, "velocity variable diff(" + std::string(name.text) +
-                                     ") is not declared");
+      if (var < 0)
+        ts.Fail(name, "velocity variable diff(" + std::string(name.text) + ") is not declared");
       if (scale_var >= 0) ts.Fail(t, "a matrix product can be scaled by one diff() only");
       scale_var = var;
     } else if (t.kind == TokenKind::kIdentifier && ctx.VariableIndex(t.text) >= 0) {
@@ -126,8 +126,9 @@ bool StartsMatrixEquation(CuikParseContext& ctx) {
     if (IsMatrixFunction(t)) return true;
     if (t.kind == TokenKind::kIdentifier && (t.text == "T" || t.text == "t") &&
         ctx.tokens.Peek(i + 1).Is("(") && ctx.VariableIndex(t.text) < 0 && !ctx.IsConstant(t.text))
-      ctx.tokens.Fail(t, "'T(' transforms are no longer accepted: use 'Tr(' for a constant 3x4 "
-                         "homogeneous transform");
+      ctx.tokens.Fail(t,
+                      "'T(' transforms are no longer accepted: use 'Tr(' for a constant 3x4 "
+                      "homogeneous transform");
   }
   return false;
 }
@@ -161,8 +162,8 @@ MatrixEquation ParseMatrixEquation(CuikParseContext& ctx, EquationRole role) {
                      Describe(rhs));
   }
   ts.Expect(";", "to end the matrix equation");
-  const bool scaled = eq.products.size() > 1 || eq.products[0][0].scale != 1.0 ||
-                      eq.products[0][0].scale_var >= 0;
+  const bool scaled =
+      eq.products.size() > 1 || eq.products[0][0].scale != 1.0 || eq.products[0][0].scale_var >= 0;
   if (role != EquationRole::kVelocity && (scaled || eq.equals_zero))
     ts.Fail(first, "sums, scaled products and '= ZE' are only allowed in [VELOCITY EQS]");
   if (role == EquationRole::kVelocity && scaled && !eq.equals_zero)

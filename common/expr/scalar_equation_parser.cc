@@ -11,9 +11,11 @@ namespace {
 
 // Functions that become a Factor when applied to a single variable.
 bool FactorFunction(const Token& t, FactorKind* kind) {
-  static const std::pair<const char*, FactorKind> kTable[] = {
-      {"SIN", FactorKind::kSin}, {"COS", FactorKind::kCos}, {"TAN", FactorKind::kTan},
-      {"EXP", FactorKind::kExp}, {"PWP", FactorKind::kPwp}};
+  static const std::pair<const char*, FactorKind> kTable[] = {{"SIN", FactorKind::kSin},
+                                                              {"COS", FactorKind::kCos},
+                                                              {"TAN", FactorKind::kTan},
+                                                              {"EXP", FactorKind::kExp},
+                                                              {"PWP", FactorKind::kPwp}};
   for (const auto& [name, k] : kTable) {
     if (t.IsWord(name)) {
       *kind = k;
@@ -148,8 +150,8 @@ void CheckExponents(CuikParseContext& ctx, const std::vector<Monomial>& terms, c
   for (const Monomial& m : terms)
     for (const Factor& f : m.factors)
       if (f.exponent > kMaxExponent)
-        ctx.tokens.Fail(at, "a variable is raised to " + std::to_string(f.exponent) +
-                                " (at most " + std::to_string(kMaxExponent) + ")");
+        ctx.tokens.Fail(at, "a variable is raised to " + std::to_string(f.exponent) + " (at most " +
+                                std::to_string(kMaxExponent) + ")");
 }
 
 Equation ParseScalarEquation(CuikParseContext& ctx, EquationRole role) {
@@ -168,8 +170,8 @@ Equation ParseScalarEquation(CuikParseContext& ctx, EquationRole role) {
   } else if (cmp.Is(">=")) {
     eq.cmp = Comparison::kGreaterEqual;
   } else if (cmp.Is("<") || cmp.Is(">") || cmp.Is("==") || cmp.Is("!=")) {
-    ts.Fail(cmp, "only '=', '<=' and '>=' can relate the sides of an equation, found " +
-                     Describe(cmp));
+    ts.Fail(cmp,
+            "only '=', '<=' and '>=' can relate the sides of an equation, found " + Describe(cmp));
   } else {
     ts.Fail(cmp, "expected '*', '+', '-', '=', '<=' or '>=', found " + Describe(cmp));
   }

@@ -26,9 +26,8 @@ constexpr std::array<std::string_view, 9> kEngines = {
     "SOLID", "VCOLLIDE", "PQP", "FCL", "C_FCL", "BULLET", "C_BULLET", "RIGIDCLL", "NONE"};
 constexpr std::array<std::string_view, 3> kSamplings = {"AMBIENT_SAMPLING", "KDTREE_SAMPLING",
                                                         "TANGENT_SAMPLING"};
-constexpr std::array<std::string_view, 6> kDynamics = {"NONE",      "LOCAL_TRAPEZOID",
-                                                       "LOCAL_EULER", "LOCAL_RK4",
-                                                       "EULER",     "RK4"};
+constexpr std::array<std::string_view, 6> kDynamics = {
+    "NONE", "LOCAL_TRAPEZOID", "LOCAL_EULER", "LOCAL_RK4", "EULER", "RK4"};
 constexpr std::array<std::string_view, 7> kAxes = {"0", "X", "Y", "Z", "-X", "-Y", "-Z"};
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -128,14 +127,22 @@ int AxisFromCode(int code) { return code <= 3 ? code : 3 - code; }
 
 double Get(const Params& p, const KeySpec& k) {
   switch (k.type) {
-    case KeyType::kReal: return p.*k.real;
-    case KeyType::kInt: return p.*k.integer;
-    case KeyType::kBool: return p.*k.boolean ? 1.0 : 0.0;
-    case KeyType::kRepresentation: return static_cast<double>(p.representation);
-    case KeyType::kEngine: return static_cast<double>(p.cd_engine);
-    case KeyType::kSampling: return static_cast<double>(p.sampling);
-    case KeyType::kDynamics: return p.dynamics;
-    case KeyType::kGAxis: return AxisCode(p.g_axis);
+    case KeyType::kReal:
+      return p.*k.real;
+    case KeyType::kInt:
+      return p.*k.integer;
+    case KeyType::kBool:
+      return p.*k.boolean ? 1.0 : 0.0;
+    case KeyType::kRepresentation:
+      return static_cast<double>(p.representation);
+    case KeyType::kEngine:
+      return static_cast<double>(p.cd_engine);
+    case KeyType::kSampling:
+      return static_cast<double>(p.sampling);
+    case KeyType::kDynamics:
+      return p.dynamics;
+    case KeyType::kGAxis:
+      return AxisCode(p.g_axis);
   }
   return 0.0;
 }
@@ -143,26 +150,48 @@ double Get(const Params& p, const KeySpec& k) {
 void Set(Params& p, const KeySpec& k, double v) {
   const int code = static_cast<int>(v);
   switch (k.type) {
-    case KeyType::kReal: p.*k.real = v; break;
-    case KeyType::kInt: p.*k.integer = code; break;
-    case KeyType::kBool: p.*k.boolean = v != 0.0; break;
-    case KeyType::kRepresentation: p.representation = static_cast<Representation>(code); break;
-    case KeyType::kEngine: p.cd_engine = static_cast<CollisionEngine>(code); break;
-    case KeyType::kSampling: p.sampling = static_cast<Sampling>(code); break;
-    case KeyType::kDynamics: p.dynamics = code; break;
-    case KeyType::kGAxis: p.g_axis = AxisFromCode(code); break;
+    case KeyType::kReal:
+      p.*k.real = v;
+      break;
+    case KeyType::kInt:
+      p.*k.integer = code;
+      break;
+    case KeyType::kBool:
+      p.*k.boolean = v != 0.0;
+      break;
+    case KeyType::kRepresentation:
+      p.representation = static_cast<Representation>(code);
+      break;
+    case KeyType::kEngine:
+      p.cd_engine = static_cast<CollisionEngine>(code);
+      break;
+    case KeyType::kSampling:
+      p.sampling = static_cast<Sampling>(code);
+      break;
+    case KeyType::kDynamics:
+      p.dynamics = code;
+      break;
+    case KeyType::kGAxis:
+      p.g_axis = AxisFromCode(code);
+      break;
   }
 }
 
 // The symbol names of a symbolic key's codes, or an empty list for numeric keys.
 std::vector<std::string_view> SymbolsOf(KeyType type) {
   switch (type) {
-    case KeyType::kRepresentation: return {kRepresentations.begin(), kRepresentations.end()};
-    case KeyType::kEngine: return {kEngines.begin(), kEngines.end()};
-    case KeyType::kSampling: return {kSamplings.begin(), kSamplings.end()};
-    case KeyType::kDynamics: return {kDynamics.begin(), kDynamics.end()};
-    case KeyType::kGAxis: return {kAxes.begin(), kAxes.end()};
-    default: return {};
+    case KeyType::kRepresentation:
+      return {kRepresentations.begin(), kRepresentations.end()};
+    case KeyType::kEngine:
+      return {kEngines.begin(), kEngines.end()};
+    case KeyType::kSampling:
+      return {kSamplings.begin(), kSamplings.end()};
+    case KeyType::kDynamics:
+      return {kDynamics.begin(), kDynamics.end()};
+    case KeyType::kGAxis:
+      return {kAxes.begin(), kAxes.end()};
+    default:
+      return {};
   }
 }
 
@@ -272,8 +301,8 @@ void CrossCheck(const Params& p, const std::string& file) {
     throw InputError(where, "EPSILON (" + Shortest(p.epsilon) +
                                 ") must not be larger than SIGMA (" + Shortest(p.sigma) + ")");
   if (!(p.delta < p.r))
-    throw InputError(where, "DELTA (" + Shortest(p.delta) + ") must be smaller than R (" +
-                                Shortest(p.r) + ")");
+    throw InputError(
+        where, "DELTA (" + Shortest(p.delta) + ") must be smaller than R (" + Shortest(p.r) + ")");
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // Parse-time evaluation of constant expressions, through [CONSTANTS] of a .cuik file.
+#include "expr/constant_expression.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "expr/constant_expression.h"
 #include "expr/cuik_parser.h"
 
 namespace cuik {
@@ -13,9 +14,9 @@ namespace {
 
 // Value of `expr` as the range bound of a variable (through the real parser).
 double Eval(const std::string& expr, const std::string& constants = "") {
-  const System s = ParseCuik("[CONSTANTS] " + constants + " k__ := " + expr +
-                                 "\n[SYSTEM VARS] x : [k__, k__]",
-                             "c.cuik", Params{});
+  const System s =
+      ParseCuik("[CONSTANTS] " + constants + " k__ := " + expr + "\n[SYSTEM VARS] x : [k__, k__]",
+                "c.cuik", Params{});
   return s.variables.at(0).range.lo;
 }
 
@@ -63,9 +64,7 @@ TEST(ConstantExpression, EveryFunction) {
   EXPECT_EQ(Eval("SQRT(ABS(-16)) + Cos(0)"), 5.0);
 }
 
-TEST(ConstantExpression, EarlierConstants) {
-  EXPECT_EQ(Eval("a*b", "a := 2 b := a + 1"), 6.0);
-}
+TEST(ConstantExpression, EarlierConstants) { EXPECT_EQ(Eval("a*b", "a := 2 b := a + 1"), 6.0); }
 
 void ExpectError(const std::string& expr, int column, const std::string& fragment) {
   try {

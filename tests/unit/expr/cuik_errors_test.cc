@@ -93,8 +93,8 @@ TEST(CuikErrors, TableOfMalformedInputs) {
 }
 
 TEST(CuikErrors, DeepNestingFailsCleanly) {
-  const std::string deep = "[SYSTEM VARS] x : [0, " + std::string(300, '(') + "1" +
-                           std::string(300, ')') + "]";
+  const std::string deep =
+      "[SYSTEM VARS] x : [0, " + std::string(300, '(') + "1" + std::string(300, ')') + "]";
   ExpectError({deep, 1, 23 + 200, "nested too deeply"});  // the 201st level
   // Equally deep function nesting.
   std::string f;
@@ -124,6 +124,13 @@ TEST(CuikErrors, TooManyVariables) {
   text.reserve(100001 * 16);
   for (int i = 0; i <= 100000; ++i) text += "v" + std::to_string(i) + ":[0,1]\n";
   ExpectError({text, 100002, 1, "too many variables"});
+}
+
+TEST(CuikErrors, TooManyEquations) {
+  std::string text = "[SYSTEM VARS] x : [0,1]\n[SYSTEM EQS]\n";
+  text.reserve(text.size() + 1000001 * 5);
+  for (int i = 0; i <= 1000000; ++i) text += "x=0;\n";
+  ExpectError({text, 1000003, 1, "too many equations"});
 }
 
 TEST(CuikErrors, InputLargerThanTheLimit) {

@@ -34,8 +34,7 @@ TEST(CuikMatrix, ThreeBarLoopExample) {
   EXPECT_EQ(f[1].constants, std::vector<double>{1.0});
   EXPECT_FALSE(f[5].inverse);
   EXPECT_TRUE(f[6].inverse);
-  EXPECT_EQ(f[6].constants,
-            (std::vector<double>{0, -1, 0, 0.4, 1, 0, 0, 1.1, 0, 0, 1, 0}));
+  EXPECT_EQ(f[6].constants, (std::vector<double>{0, -1, 0, 0.4, 1, 0, 0, 1.1, 0, 0, 1, 0}));
   EXPECT_TRUE(f[6].vars.empty());
   EXPECT_EQ(f[0].scale, 1.0);
   EXPECT_EQ(f[0].scale_var, -1);

@@ -1,10 +1,10 @@
 // Sections, variable kinds, scalar equations and [SEARCH] of the .cuik reader.
+#include "expr/cuik_parser.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "expr/cuik_parser.h"
 
 namespace cuik {
 namespace {
@@ -211,7 +211,8 @@ TEST(CuikParser, ParameterReadsTheParamSet) {
   const System s = Parse(R"([CONSTANTS] s := PARAMETER(SIGMA) r := parameter(representation)
 [SYSTEM VARS] x : [0, PARAMETER(Sigma)*4]
 [SYSTEM EQS] s*x = r;
-)", p);
+)",
+                         p);
   EXPECT_EQ(s.variables[0].range.hi, 1.0);
   EXPECT_EQ(s.equations[0].terms[0].coefficient, 0.25);
   EXPECT_EQ(s.equations[0].rhs, 0.0);

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -88,7 +90,7 @@ TEST(ParamReader, EverySymbolicValue) {
                                                          {"joints", Representation::kJoints}};
   for (const auto& [name, value] : reps)
     EXPECT_EQ(Parse(std::string("REPRESENTATION = ") + name).representation, value) << name;
-  const char* engines[] = {"SOLID", "VCOLLIDE", "PQP",      "FCL", "C_FCL",
+  const char* engines[] = {"SOLID",  "VCOLLIDE", "PQP",      "FCL", "C_FCL",
                            "BULLET", "C_BULLET", "RIGIDCLL", "NONE"};
   for (int i = 0; i < 9; ++i) {
     const Params p = Parse(std::string("CD_ENGINE = ") + engines[i]);
@@ -102,9 +104,9 @@ TEST(ParamReader, EverySymbolicValue) {
     EXPECT_EQ(Parse(std::string("DYNAMICS = ") + dynamics[i]).dynamics, i);
     EXPECT_EQ(Parse("DYNAMICS = " + std::to_string(i)).dynamics, i);
   }
-  const std::pair<const char*, int> axes[] = {{"X", 1},  {"+Y", 2}, {"Z", 3}, {"-X", -1},
+  const std::pair<const char*, int> axes[] = {{"X", 1},   {"+Y", 2},  {"Z", 3}, {"-X", -1},
                                               {"-Y", -2}, {"-z", -3}, {"0", 0}, {"4", -1},
-                                              {"6", -3}, {"2", 2}};
+                                              {"6", -3},  {"2", 2}};
   for (const auto& [text, value] : axes)
     EXPECT_EQ(Parse(std::string("G_AXIS = ") + text).g_axis, value) << text;
 }
@@ -177,8 +179,8 @@ TEST(ParamReader, ErrorsAreLocated) {
 }
 
 TEST(ParamReader, CrossChecksNameTheFile) {
-  const char* bad[] = {"SIGMA = 0.01\nSMALL_SIGMA = 0.02", "SIGMA = 1e-5 SMALL_SIGMA = 1e-6 EPSILON = 1e-4", "DELTA = 0.4",
-                       "R = 0.01"};
+  const char* bad[] = {"SIGMA = 0.01\nSMALL_SIGMA = 0.02",
+                       "SIGMA = 1e-5 SMALL_SIGMA = 1e-6 EPSILON = 1e-4", "DELTA = 0.4", "R = 0.01"};
   const char* fragments[] = {"SMALL_SIGMA", "EPSILON", "DELTA", "DELTA"};
   for (int i = 0; i < 4; ++i) {
     try {
