@@ -246,6 +246,15 @@ class ParamParser {
     }
     if (spec.type == KeyType::kGAxis && at == 1)
       tokens_.Fail(word, "G_AXIS must be X, Y, Z, -X, -Y, -Z or a code 0..6");
+    // A word that is neither a symbol nor usable in an expression: list the choices.
+    if (FindKey(upper) < 0 && !IsExpressionFunction(upper, true) && upper != "PI" &&
+        upper != "INF" && upper != "TRUE" && upper != "FALSE" && upper != "ON" && upper != "OFF" &&
+        upper != "NOT") {
+      std::string choices;
+      for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] != "0") choices += (choices.empty() ? "" : "|") + std::string(names[i]);
+      tokens_.Fail(word, std::string(spec.name) + " must be " + choices + " or a numeric code");
+    }
     return false;
   }
 
