@@ -20,21 +20,47 @@ std::vector<int> NewtonEquations(const System& system) {
 Jacobian::Jacobian(const System& system, std::vector<int> rows)
     : system_(system), rows_(std::move(rows)), cols_(static_cast<int>(system.variables.size())) {
   row_start_.push_back(0);
-  term_start_.push_back(0);
+  piece_start_.push_back(0);
   for (int eq_index : rows_) {
     const Equation& eq = system_.equations[eq_index];
     for (int var : VariablesOf(eq)) {
       entry_col_.push_back(var);
-      for (size_t t = 0; t < eq.terms.size(); ++t) {
-        const auto& factors = eq.terms[t].factors;
-        if (std::any_of(factors.begin(), factors.end(), [var](const Factor& f) { return f.var == var; }))
-          term_index_.push_back(static_cast<int>(t));
-      }
-      term_start_.push_back(static_cast<int>(term_index_.size()));
+      for (const Monomial& m : eq.terms) AddPieces(m, var);
+      piece_start_.push_back(static_cast<int>(pieces_.size()));
     }
     row_start_.push_back(static_cast<int>(entry_col_.size()));
   }
   point_box_.resize(cols_);
+}
+
+void Jacobian::AddPieces(const Monomial& m, int var) {
+  std::vector<int> occurrences;
+  for (size_t i = 0; i < m.factors.size(); ++i)
+    if (m.factors[i].var == var) occurrences.push_back(static_cast<int>(i));
+  for (int j : occurrences) {
+    Piece piece;
+    piece.differentiated.coefficient = m.coefficient;
+    piece.kept.coefficient = 1.0;
+    for (size_t i = 0; i < m.factors.size(); ++i) {
+      if (m.factors[i].var == var && static_cast<int>(i) != j) {
+        piece.kept.factors.push_back(m.factors[i]);
+      } else {
+        piece.differentiated.factors.push_back(m.factors[i]);
+      }
+    }
+    pieces_.push_back(std::move(piece));
+  }
+}
+
+Interval Jacobian::EntryOver(int e, const Box& box) const {
+  Interval d(0.0);
+  for (int k = piece_start_[e]; k < piece_start_[e + 1]; ++k) {
+    const Piece& piece = pieces_[k];
+    Interval part = Derivative(piece.differentiated, entry_col_[e], box);
+    if (!piece.kept.factors.empty()) part *= Evaluate(piece.kept, box);
+    d += part;
+  }
+  return d;
 }
 
 bool Jacobian::IsStructurallyNonZero(int r, int c) const {
@@ -49,28 +75,16 @@ void Jacobian::EvaluateAt(const std::vector<double>& point, Eigen::MatrixXd& out
   for (int c = 0; c < cols_; ++c) point_box_[c] = Interval(point[c]);
   // The interval derivative over the degenerate box is a tight enclosure; its midpoint is the
   // floating-point value (and this avoids the allocating point overload).
-  for (int r = 0; r < rows(); ++r) {
-    const Equation& eq = system_.equations[rows_[r]];
-    for (int e = row_start_[r]; e < row_start_[r + 1]; ++e) {
-      Interval d(0.0);
-      for (int k = term_start_[e]; k < term_start_[e + 1]; ++k)
-        d += Derivative(eq.terms[term_index_[k]], entry_col_[e], point_box_);
-      out(r, entry_col_[e]) = d.Mid();
-    }
-  }
+  for (int r = 0; r < rows(); ++r)
+    for (int e = row_start_[r]; e < row_start_[r + 1]; ++e)
+      out(r, entry_col_[e]) = EntryOver(e, point_box_).Mid();
 }
 
 void Jacobian::EvaluateOver(const Box& box, std::vector<Interval>& out) const {
   out.assign(static_cast<size_t>(rows()) * cols_, Interval(0.0));
-  for (int r = 0; r < rows(); ++r) {
-    const Equation& eq = system_.equations[rows_[r]];
-    for (int e = row_start_[r]; e < row_start_[r + 1]; ++e) {
-      Interval d(0.0);
-      for (int k = term_start_[e]; k < term_start_[e + 1]; ++k)
-        d += Derivative(eq.terms[term_index_[k]], entry_col_[e], box);
-      out[static_cast<size_t>(r) * cols_ + entry_col_[e]] = d;
-    }
-  }
+  for (int r = 0; r < rows(); ++r)
+    for (int e = row_start_[r]; e < row_start_[r + 1]; ++e)
+      out[static_cast<size_t>(r) * cols_ + entry_col_[e]] = EntryOver(e, box);
 }
 
 void Jacobian::ResidualsAt(const std::vector<double>& point, Eigen::VectorXd& out) const {

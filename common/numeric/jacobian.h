@@ -43,16 +43,27 @@ class Jacobian {
   void ResidualsOver(const Box& box, std::vector<Interval>& out) const;
 
  private:
+  // One product-rule summand of d(monomial)/dx: Derivative(differentiated, x) * Evaluate(kept).
+  // differentiated holds exactly one factor of x (derivatives.h assumes that: it multiplies the
+  // derivatives of repeated factors such as x*sin(x) instead of applying the product rule); kept
+  // holds the other factors of x (empty when x occurs once).
+  struct Piece {
+    Monomial differentiated;
+    Monomial kept;
+  };
+  void AddPieces(const Monomial& m, int var);
+  Interval EntryOver(int e, const Box& box) const;
+
   const System& system_;
   std::vector<int> rows_;
   int cols_ = 0;
   // Non-zero entries in CSR order: row r owns entries [row_start_[r], row_start_[r + 1]); entry e
-  // is column entry_col_[e], whose derivative is the sum over the terms listed in
-  // [term_start_[e], term_start_[e + 1]) of term_index_.
+  // is column entry_col_[e], whose derivative is the sum of pieces [piece_start_[e],
+  // piece_start_[e + 1]).
   std::vector<int> row_start_;
   std::vector<int> entry_col_;
-  std::vector<int> term_start_;
-  std::vector<int> term_index_;
+  std::vector<int> piece_start_;
+  std::vector<Piece> pieces_;
   Box point_box_;  // scratch: the degenerate box of a point
 };
 
