@@ -129,6 +129,29 @@ TEST(PropagationTest, TrigonometricAndExponentialFactorsAreInverted) {
   EXPECT_LT(box[2].Width(), 1e-12);
 }
 
+TEST(PropagationTest, TrigonometricRangesAcrossBranchEndsAreStillInverted) {
+  const double pi = std::numbers::pi;
+  System s;
+  AddVar(s, "t", -pi, pi);
+  AddVar(s, "u", -pi, pi);
+  AddVar(s, "w", -pi / 2, 0.0);
+  AddEq(s, {Term(1, {Fn(FactorKind::kSin, 0)})}, Comparison::kEqual, 0.5);
+  AddEq(s, {Term(1, {Fn(FactorKind::kCos, 1)})}, Comparison::kGreaterEqual, 0.5);
+  AddEq(s, {Term(1, {Fn(FactorKind::kSin, 2)})}, Comparison::kLessEqual, -0.5);
+  PropagationContractor ctc(s);
+  Box box = Ranges(s);
+  EXPECT_EQ(ctc.Contract(box), ContractResult::kReduced);
+  EXPECT_TRUE(box[0].Contains(pi / 6) && box[0].Contains(5 * pi / 6));
+  EXPECT_NEAR(box[0].lo, pi / 6, 1e-9);
+  EXPECT_NEAR(box[0].hi, 5 * pi / 6, 1e-9);
+  EXPECT_TRUE(box[1].Contains(-pi / 3) && box[1].Contains(pi / 3));
+  EXPECT_NEAR(box[1].lo, -pi / 3, 1e-9);
+  EXPECT_NEAR(box[1].hi, pi / 3, 1e-9);
+  EXPECT_TRUE(box[2].Contains(-pi / 2) && box[2].Contains(-pi / 6));
+  EXPECT_EQ(box[2].lo, -pi / 2);
+  EXPECT_NEAR(box[2].hi, -pi / 6, 1e-9);
+}
+
 TEST(PropagationTest, ChainsPropagateThroughTheQueueWhateverTheEquationOrder) {
   // x4 = x3 = x2 = x1 = x0 = 1, written last-link-first so that one pass is not enough.
   System s;

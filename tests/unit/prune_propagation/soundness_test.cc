@@ -201,6 +201,43 @@ TEST(SoundnessTest, PropagationNeverLosesAPlantedSolution) {
   EXPECT_GT(reduced, boxes / 4) << reduced << " of " << boxes;
 }
 
+TEST(SoundnessTest, TrigonometricProjectionsAcrossBranchEndsKeepTheSolution) {
+  // c * g(x)^e between the bounds of its enclosure at p, g in {sin, cos}, on boxes up to 4*pi wide
+  // around points that often sit on a branch end k*pi/2.
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double pi = 3.14159265358979323846;
+  int reduced = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    double p = -8 + 16 * u(rng);
+    if (trial % 3 == 0) p = std::round(p / (pi / 2)) * (pi / 2);
+    System s;
+    AddVariables(s, 1);
+    Equation eq;
+    const FactorKind kind = trial % 2 == 0 ? FactorKind::kSin : FactorKind::kCos;
+    eq.terms = {{static_cast<double>(1 + trial % 3), {{0, kind, 1 + (trial / 2) % 3}}}};
+    eq.Normalize();
+    const Interval value = EvaluateLhs(eq, Box{Interval(p)});
+    eq.cmp = Comparison::kLessEqual;
+    eq.rhs = value.hi;
+    s.equations.push_back(eq);
+    eq.cmp = Comparison::kGreaterEqual;
+    eq.rhs = value.lo;
+    s.equations.push_back(eq);
+    PropagationContractor ctc(s);
+    const double a = u(rng) < 0.2 ? 0.0 : 2 * pi * u(rng);
+    const double b = u(rng) < 0.2 ? 0.0 : 2 * pi * u(rng);
+    Box box = {Interval(std::min(p, p - a), std::max(p, p + b))};
+    const Box before = box;
+    const ContractResult r = ctc.Contract(box);
+    const Planted planted{s, {p}};
+    ASSERT_NE(r, ContractResult::kEmpty) << Describe(planted, before, box);
+    ASSERT_TRUE(box[0].Contains(p)) << Describe(planted, before, box);
+    if (r == ContractResult::kReduced) ++reduced;
+  }
+  EXPECT_GT(reduced, 2000);
+}
+
 TEST(SoundnessTest, KrawczykNeverLosesAPlantedSolution) {
   std::mt19937 rng(777);
   int boxes = 0, reduced = 0, verified = 0;
