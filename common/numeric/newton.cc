@@ -87,7 +87,8 @@ NewtonResult RefineWithNewton(const System& system, const std::vector<double>& s
     // step = V * S^+ * U^T * f, dropping the singular values below the cutoff.
     Eigen::VectorXd projected = svd.matrixU().transpose() * f;
     const auto& s = svd.singularValues();
-    for (Eigen::Index k = 0; k < s.size(); ++k) projected(k) = s(k) > cutoff ? projected(k) / s(k) : 0.0;
+    for (Eigen::Index k = 0; k < s.size(); ++k)
+      projected(k) = s(k) > cutoff ? projected(k) / s(k) : 0.0;
     step = svd.matrixV() * projected;
     for (size_t i = 0; i < x.size(); ++i) x[i] -= step(static_cast<Eigen::Index>(i));
     jacobian.ResidualsAt(x, f);
@@ -106,10 +107,14 @@ NewtonResult RefineWithNewton(const System& system, const std::vector<double>& s
 
 const char* ToString(NewtonStatus status) {
   switch (status) {
-    case NewtonStatus::kConvergedInBox: return "converged in box";
-    case NewtonStatus::kConvergedInDomain: return "converged in domain";
-    case NewtonStatus::kConvergedOutside: return "converged outside";
-    case NewtonStatus::kDiverged: return "diverged";
+    case NewtonStatus::kConvergedInBox:
+      return "converged in box";
+    case NewtonStatus::kConvergedInDomain:
+      return "converged in domain";
+    case NewtonStatus::kConvergedOutside:
+      return "converged outside";
+    case NewtonStatus::kDiverged:
+      return "diverged";
   }
   return "?";
 }

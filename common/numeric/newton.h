@@ -12,10 +12,10 @@ namespace cuik {
 
 /// Where a Newton run ended.
 enum class NewtonStatus {
-  kConvergedInBox,      ///< ||f|| < epsilon at a point of the given box
-  kConvergedInDomain,   ///< converged outside the box but inside the variables' ranges
-  kConvergedOutside,    ///< converged outside the ranges, or an inequality is violated by > eps
-  kDiverged,            ///< no convergence within the iteration budget (or non-finite values)
+  kConvergedInBox,     ///< ||f|| < epsilon at a point of the given box
+  kConvergedInDomain,  ///< converged outside the box but inside the variables' ranges
+  kConvergedOutside,   ///< converged outside the ranges, or an inequality is violated by > eps
+  kDiverged,           ///< no convergence within the iteration budget (or non-finite values)
 };
 
 /// Outcome of RefineWithNewton.

@@ -14,9 +14,12 @@ bool UsedByPropagation(const Equation& eq) { return eq.role != EquationRole::kVe
 
 Interval RelationRange(const Equation& eq) {
   switch (eq.cmp) {
-    case Comparison::kEqual: return Interval(eq.rhs);
-    case Comparison::kLessEqual: return {-kInf, eq.rhs};
-    case Comparison::kGreaterEqual: return {eq.rhs, kInf};
+    case Comparison::kEqual:
+      return Interval(eq.rhs);
+    case Comparison::kLessEqual:
+      return {-kInf, eq.rhs};
+    case Comparison::kGreaterEqual:
+      return {eq.rhs, kInf};
   }
   return Interval::Entire();
 }
@@ -34,12 +37,18 @@ bool ProvenEmpty(const Interval& x) { return x.lo > x.hi; }
 
 Interval BaseImage(FactorKind kind, const Interval& x) {
   switch (kind) {
-    case FactorKind::kPower: return x;
-    case FactorKind::kSin: return Sin(x);
-    case FactorKind::kCos: return Cos(x);
-    case FactorKind::kTan: return Tan(x);
-    case FactorKind::kExp: return Exp(x);
-    case FactorKind::kPwp: return Pwp(x);
+    case FactorKind::kPower:
+      return x;
+    case FactorKind::kSin:
+      return Sin(x);
+    case FactorKind::kCos:
+      return Cos(x);
+    case FactorKind::kTan:
+      return Tan(x);
+    case FactorKind::kExp:
+      return Exp(x);
+    case FactorKind::kPwp:
+      return Pwp(x);
   }
   return Interval::Entire();
 }
@@ -87,12 +96,16 @@ Interval InverseTrigInto(FactorKind kind, const Interval& y, const Interval& x) 
 // Values of x in x_range whose g(x) lies in base_allowed; x_range when g has no inverse here.
 Interval InverseBaseInto(FactorKind kind, const Interval& base_allowed, const Interval& x_range) {
   switch (kind) {
-    case FactorKind::kPower: return Intersect(base_allowed, x_range);
+    case FactorKind::kPower:
+      return Intersect(base_allowed, x_range);
     case FactorKind::kSin:
-    case FactorKind::kCos: return InverseTrigInto(kind, base_allowed, x_range);
-    case FactorKind::kExp: return InverseExpInto(base_allowed, x_range);
+    case FactorKind::kCos:
+      return InverseTrigInto(kind, base_allowed, x_range);
+    case FactorKind::kExp:
+      return InverseExpInto(base_allowed, x_range);
     case FactorKind::kTan:  // no inverse: the forward check still applies
-    case FactorKind::kPwp: return x_range;
+    case FactorKind::kPwp:
+      return x_range;
   }
   return x_range;
 }
@@ -228,7 +241,8 @@ PropagationContractor::Revise PropagationContractor::Backward(int e, Box& box) {
     for (int j = 0; j < k; ++j) {
       const Interval divisor = Safe(prefix_[j] * suffix_[j + 1]);
       if (divisor.lo <= 0.0 && divisor.hi >= 0.0) continue;
-      if (NarrowFactor(f0 + j, Safe(allowed / divisor), box) == Revise::kEmpty) return Revise::kEmpty;
+      if (NarrowFactor(f0 + j, Safe(allowed / divisor), box) == Revise::kEmpty)
+        return Revise::kEmpty;
     }
   }
   return Revise::kDone;
@@ -265,7 +279,8 @@ ContractResult PropagationContractor::Contract(Box& box) {
     for (int v : touched_) {
       touched_mark_[v] = 0;
       changed = true;
-      if (outcome == Revise::kDone && SignificantGain(before_[v], box[v], options_.min_relative_gain))
+      if (outcome == Revise::kDone &&
+          SignificantGain(before_[v], box[v], options_.min_relative_gain))
         for (int k = var_eq_start_[v]; k < var_eq_start_[v + 1]; ++k) Enqueue(var_eqs_[k]);
     }
     if (outcome == Revise::kEmpty) break;

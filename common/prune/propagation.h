@@ -12,9 +12,10 @@ namespace cuik {
 
 /// Tuning of PropagationContractor.
 struct PropagationOptions {
-  double epsilon = 1e-6;            ///< sides narrower than this are not contracted further
-  double min_relative_gain = 0.01;  ///< re-propagate a variable's equations only if it shrank by this fraction
-  int max_sweeps = 50;              ///< bound on full passes (termination guarantee)
+  double epsilon = 1e-6;  ///< sides narrower than this are not contracted further
+  double min_relative_gain =
+      0.01;             ///< re-propagate a variable's equations only if it shrank by this fraction
+  int max_sweeps = 50;  ///< bound on full passes (termination guarantee)
 };
 
 /// Shrinks a box by projecting each equation and inequality on each of its variables; sound
@@ -64,13 +65,13 @@ class PropagationContractor : public Contractor {
   std::vector<Interval> term_image_;    // coefficient * product
   std::vector<Interval> prefix_;        // partial sums / products
   std::vector<Interval> suffix_;
-  std::vector<Interval> before_;        // box at the start of an equation's revision
-  std::vector<int> queue_;              // circular buffer of equation indices
+  std::vector<Interval> before_;  // box at the start of an equation's revision
+  std::vector<int> queue_;        // circular buffer of equation indices
   std::vector<char> queued_;
   int queue_head_ = 0;
   int queue_size_ = 0;
-  std::vector<int> touched_;            // variables narrowed during the current revision
-  std::vector<char> touched_mark_;      // membership flags of touched_
+  std::vector<int> touched_;        // variables narrowed during the current revision
+  std::vector<char> touched_mark_;  // membership flags of touched_
   PruneStats stats_;
 };
 

@@ -74,8 +74,8 @@ TEST(IntervalInverseTest, ProjectionsOfImpossibleValuesAreEmpty) {
   EXPECT_TRUE(InversePowInto({-2, -1}, 2, {-5, 5}).IsEmpty());
   EXPECT_TRUE(InverseSinInto({1.5, 2}, {-1, 1}).IsEmpty());
   EXPECT_TRUE(InverseCosInto({-3, -2}, {0, 1}).IsEmpty());
-  EXPECT_TRUE(InverseExpInto({-1, 0}, {-5, 5}).IsEmpty());  // exp(x) = 0 has no solution
-  EXPECT_TRUE(InversePowInto({4, 4}, 2, {3, 5}).IsEmpty());   // x = ±2 lies outside [3, 5]
+  EXPECT_TRUE(InverseExpInto({-1, 0}, {-5, 5}).IsEmpty());   // exp(x) = 0 has no solution
+  EXPECT_TRUE(InversePowInto({4, 4}, 2, {3, 5}).IsEmpty());  // x = ±2 lies outside [3, 5]
 }
 
 }  // namespace

@@ -60,7 +60,8 @@ TEST(JacobianTest, SparsityFollowsTheVariablesOfEachEquation) {
   EXPECT_EQ(j.rows(), 2);
   EXPECT_EQ(j.cols(), 3);
   EXPECT_EQ(j.nonzeros(), 5);
-  EXPECT_TRUE(j.IsStructurallyNonZero(0, 0) && j.IsStructurallyNonZero(0, 1) && j.IsStructurallyNonZero(0, 2));
+  EXPECT_TRUE(j.IsStructurallyNonZero(0, 0) && j.IsStructurallyNonZero(0, 1) &&
+              j.IsStructurallyNonZero(0, 2));
   EXPECT_FALSE(j.IsStructurallyNonZero(1, 0));
   Eigen::MatrixXd m;
   j.EvaluateAt({0.3, -0.7, 1.1}, m);

@@ -130,7 +130,8 @@ TEST(NewtonTest, UnderdeterminedSystemReachesTheManifold) {
   AddVar(s, -2, 2);
   AddVar(s, -2, 2);
   AddEq(s, {Term(1, {Pw(0, 2)}), Term(1, {Pw(1, 2)})}, Comparison::kEqual, 1.0);
-  const NewtonResult r = RefineWithNewton(s, {1.2, 0.9}, {Interval(-2, 2), Interval(-2, 2)}, 1e-12, 30);
+  const NewtonResult r =
+      RefineWithNewton(s, {1.2, 0.9}, {Interval(-2, 2), Interval(-2, 2)}, 1e-12, 30);
   EXPECT_EQ(r.status, NewtonStatus::kConvergedInBox);
   EXPECT_NEAR(std::hypot(r.point[0], r.point[1]), 1.0, 1e-12);
   EXPECT_NEAR(r.point[1] / r.point[0], 0.9 / 1.2, 1e-9);  // radial steps keep the direction
@@ -141,7 +142,8 @@ TEST(NewtonTest, OnlyEqualitiesOfNewtonRolesAreIterated) {
   System s = CircleLine();
   AddEq(s, {Term(1, {Pw(0)})}, Comparison::kEqual, 5.0, EquationRole::kVelocity);
   AddEq(s, {Term(1, {Pw(1)})}, Comparison::kEqual, 5.0, EquationRole::kNonDynamic);
-  const NewtonResult r = RefineWithNewton(s, {0.9, 0.6}, {Interval(0, 1), Interval(0, 1)}, 1e-12, 50);
+  const NewtonResult r =
+      RefineWithNewton(s, {0.9, 0.6}, {Interval(0, 1), Interval(0, 1)}, 1e-12, 50);
   EXPECT_EQ(r.status, NewtonStatus::kConvergedInBox);
   EXPECT_NEAR(r.point[0], kR, 1e-12);
 }

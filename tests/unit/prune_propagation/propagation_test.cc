@@ -219,7 +219,8 @@ TEST(PropagationTest, VelocityEquationsAreIgnoredOthersAreUsed) {
   Box box = Ranges(s);
   EXPECT_EQ(ctc.Contract(box), ContractResult::kUnchanged);
 
-  for (EquationRole role : {EquationRole::kCoord, EquationRole::kDummy, EquationRole::kNonDynamic}) {
+  for (EquationRole role :
+       {EquationRole::kCoord, EquationRole::kDummy, EquationRole::kNonDynamic}) {
     System t;
     AddVar(t, "x", -1, 1);
     AddEq(t, {Term(1, {Pw(0, 2)})}, Comparison::kEqual, -4.0, role);

@@ -48,7 +48,8 @@ Monomial RandomMonomial(std::mt19937& rng, int n, const std::vector<int>& trig_v
   return m;
 }
 
-Equation RandomEquation(std::mt19937& rng, int n, const std::vector<int>& trig_vars, double trig_p) {
+Equation RandomEquation(std::mt19937& rng, int n, const std::vector<int>& trig_vars,
+                        double trig_p) {
   Equation eq;
   const int terms = std::uniform_int_distribution<int>(1, 5)(rng);
   for (int t = 0; t < terms; ++t) eq.terms.push_back(RandomMonomial(rng, n, trig_vars, trig_p));
@@ -106,6 +107,80 @@ Planted RandomMixedSystem(std::mt19937& rng) {
       eq.rhs = value.lo;
       r.system.equations.push_back(eq);
     }
+  }
+  return r;
+}
+
+// Inexact arithmetic everywhere: p and the coefficients are arbitrary doubles, and every equation
+// becomes the inequality pair lo <= lhs <= hi around the (ulp-tight) enclosure of lhs(p), so a
+// single missing outward rounding step can cut p off.
+Planted RandomRoundedSystem(std::mt19937& rng) {
+  Planted r;
+  const int n = std::uniform_int_distribution<int>(1, 4)(rng);
+  AddVariables(r.system, n);
+  std::uniform_real_distribution<double> coordinate(-2, 2), coefficient(-5, 5);
+  for (int i = 0; i < n; ++i) r.p.push_back(coordinate(rng));
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  const Box at_p(r.p.begin(), r.p.end());
+  const int m = std::uniform_int_distribution<int>(1, 4)(rng);
+  for (int k = 0; k < m; ++k) {
+    Equation eq = RandomEquation(rng, n, all, 0.2);
+    for (Monomial& mono : eq.terms) mono.coefficient = coefficient(rng);
+    if (eq.terms.empty()) continue;
+    const Interval value = EvaluateLhs(eq, at_p);
+    eq.cmp = Comparison::kLessEqual;
+    eq.rhs = value.hi;
+    r.system.equations.push_back(eq);
+    eq.cmp = Comparison::kGreaterEqual;
+    eq.rhs = value.lo;
+    r.system.equations.push_back(eq);
+  }
+  return r;
+}
+
+// Tight right-hand sides under inexact arithmetic: p_i = k_i / 2^20 (so products need up to 63
+// bits), integer coefficients, and lhs(p) computed exactly in 128-bit integers (scaled by 2^60).
+// An exactly representable value gives an equality; otherwise the 1-ulp pair around it.
+__extension__ typedef __int128 Int128;  // GCC/Clang extension, enough for these exact sums
+
+Planted RandomTightPolynomialSystem(std::mt19937& rng) {
+  Planted r;
+  const int n = std::uniform_int_distribution<int>(1, 4)(rng);
+  AddVariables(r.system, n);
+  std::vector<long long> k(n);
+  for (int i = 0; i < n; ++i) {
+    k[i] = std::uniform_int_distribution<long long>(-(1 << 21), 1 << 21)(rng);
+    r.p.push_back(std::ldexp(static_cast<double>(k[i]), -20));
+  }
+  const int m = std::uniform_int_distribution<int>(1, 5)(rng);
+  for (int e = 0; e < m; ++e) {
+    Equation eq = RandomEquation(rng, n, {}, 0.0);
+    if (eq.terms.empty()) continue;
+    Int128 scaled = 0;  // lhs(p) * 2^60
+    for (const Monomial& mono : eq.terms) {
+      Int128 v = static_cast<Int128>(mono.coefficient);
+      int degree = 0;
+      for (const Factor& f : mono.factors)
+        for (int j = 0; j < f.exponent; ++j, ++degree) v *= k[f.var];
+      scaled += v << (20 * (3 - degree));
+    }
+    const double nearest = static_cast<double>(scaled);
+    const Int128 back = static_cast<Int128>(nearest);
+    const double lo = back > scaled ? RoundDown(nearest) : nearest;
+    const double hi = back < scaled ? RoundUp(nearest) : nearest;
+    if (lo == hi) {
+      eq.cmp = Comparison::kEqual;
+      eq.rhs = std::ldexp(nearest, -60);
+      r.system.equations.push_back(eq);
+      continue;
+    }
+    eq.cmp = Comparison::kLessEqual;
+    eq.rhs = std::ldexp(hi, -60);
+    r.system.equations.push_back(eq);
+    eq.cmp = Comparison::kGreaterEqual;
+    eq.rhs = std::ldexp(lo, -60);
+    r.system.equations.push_back(eq);
   }
   return r;
 }
@@ -201,6 +276,48 @@ TEST(SoundnessTest, PropagationNeverLosesAPlantedSolution) {
   EXPECT_GT(reduced, boxes / 4) << reduced << " of " << boxes;
 }
 
+TEST(SoundnessTest, PropagationKeepsTheSolutionUnderInexactArithmetic) {
+  std::mt19937 rng(2024);
+  int boxes = 0, reduced = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const Planted planted = RandomRoundedSystem(rng);
+    PropagationOptions tight;
+    tight.epsilon = 0.0;
+    PropagationContractor ctc(planted.system, tight);
+    for (int k = 0; k < 4; ++k) {
+      Box box = RandomBoxAround(rng, planted.p);
+      const Box before = box;
+      const ContractResult r = ctc.Contract(box);
+      ++boxes;
+      ASSERT_NE(r, ContractResult::kEmpty) << Describe(planted, before, box);
+      ASSERT_TRUE(BoxContains(box, planted.p)) << Describe(planted, before, box);
+      if (r == ContractResult::kReduced) ++reduced;
+    }
+  }
+  EXPECT_GT(reduced, boxes / 2) << reduced << " of " << boxes;
+}
+
+TEST(SoundnessTest, PropagationKeepsTheSolutionWithTightRightHandSides) {
+  std::mt19937 rng(31337);
+  int boxes = 0, reduced = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const Planted planted = RandomTightPolynomialSystem(rng);
+    PropagationOptions tight;
+    tight.epsilon = 0.0;
+    PropagationContractor ctc(planted.system, tight);
+    for (int k = 0; k < 4; ++k) {
+      Box box = RandomBoxAround(rng, planted.p);
+      const Box before = box;
+      const ContractResult r = ctc.Contract(box);
+      ++boxes;
+      ASSERT_NE(r, ContractResult::kEmpty) << Describe(planted, before, box);
+      ASSERT_TRUE(BoxContains(box, planted.p)) << Describe(planted, before, box);
+      if (r == ContractResult::kReduced) ++reduced;
+    }
+  }
+  EXPECT_GT(reduced, boxes / 2) << reduced << " of " << boxes;
+}
+
 TEST(SoundnessTest, TrigonometricProjectionsAcrossBranchEndsKeepTheSolution) {
   // c * g(x)^e between the bounds of its enclosure at p, g in {sin, cos}, on boxes up to 4*pi wide
   // around points that often sit on a branch end k*pi/2.
@@ -256,7 +373,8 @@ TEST(SoundnessTest, KrawczykNeverLosesAPlantedSolution) {
       if (ctc.last_box_verified()) ++verified;
     }
   }
-  std::cout << "krawczyk: " << reduced << " reduced, " << verified << " verified of " << boxes << "\n";
+  std::cout << "krawczyk: " << reduced << " reduced, " << verified << " verified of " << boxes
+            << "\n";
   EXPECT_GT(reduced, boxes / 10) << reduced << " of " << boxes;
   EXPECT_GT(verified, boxes / 20) << verified << " of " << boxes;
 }
