@@ -1,0 +1,229 @@
+#include "prune/lp_relaxation.h"
+
+#include <glpk.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+namespace cuik {
+namespace {
+
+LpRowOptions RowOptions(const LpRelaxationOptions& o) { return {o.epsilon, o.lr2tm_q, o.lr2tm_s}; }
+
+// GLPK's bound type for an interval (GLPK rejects infinities, so they become missing sides).
+void BoundsToGlpk(const Interval& b, int& type, double& lo, double& hi) {
+  const bool has_lo = std::isfinite(b.lo), has_hi = std::isfinite(b.hi);
+  lo = has_lo ? b.lo : 0.0;
+  hi = has_hi ? b.hi : 0.0;
+  if (has_lo && has_hi) {
+    type = lo == hi ? GLP_FX : GLP_DB;
+  } else if (has_lo) {
+    type = GLP_LO;
+  } else if (has_hi) {
+    type = GLP_UP;
+  } else {
+    type = GLP_FR;
+  }
+}
+
+}  // namespace
+
+LpRelaxationContractor::LpRelaxationContractor(const System& system, LpRelaxationOptions options)
+    : system_(system), options_(std::move(options)), relaxation_(system, RowOptions(options_)) {
+  const int n = relaxation_.num_vars();
+  num_structural_ = relaxation_.num_columns();
+  const int rows = relaxation_.num_rows();
+  for (int v = 0; v < n; ++v) {
+    const bool wanted =
+        options_.optimise.empty()
+            ? system_.variables[v].kind != VariableKind::kDummy && relaxation_.IsUsed(v)
+            : (v < static_cast<int>(options_.optimise.size()) && options_.optimise[v]);
+    if (wanted) targets_.push_back(v);
+  }
+
+  glp_term_out(GLP_OFF);
+  lp_ = glp_create_prob();
+  glp_set_obj_dir(lp_, GLP_MIN);
+  glp_add_cols(lp_, num_structural_ + 2 * rows);
+  if (rows > 0) glp_add_rows(lp_, rows);
+  for (int c = 1; c <= num_structural_ + 2 * rows; ++c) glp_set_col_bnds(lp_, c, GLP_FX, 0, 0);
+  for (int r = 1; r <= rows; ++r) glp_set_row_bnds(lp_, r, GLP_FR, 0, 0);
+
+  const int buffer = relaxation_.max_row_length() + 3;
+  ind_.assign(buffer, 0);
+  val_.assign(buffer, 0.0);
+  loaded_.resize(rows);
+  for (SparseLpRow& row : loaded_) {
+    row.cols.reserve(relaxation_.max_row_length());
+    row.coefs.reserve(relaxation_.max_row_length());
+    row.cols.push_back(-1);  // never equal to a built row: forces the first load
+  }
+  objective_.assign(num_structural_, 0.0);
+  duals_.assign(rows, 0.0);
+  reduced_.reserve(num_structural_);
+}
+
+LpRelaxationContractor::~LpRelaxationContractor() {
+  if (lp_ != nullptr) glp_delete_prob(lp_);
+}
+
+// Pushes the rows of the last Build() into GLPK; rows with unchanged coefficients keep their
+// matrix entries (and, when all do, the basis factorisation stays valid).
+void LpRelaxationContractor::LoadRows() {
+  const auto rows = relaxation_.rows();
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+    const SparseLpRow& row = rows[r];
+    SparseLpRow& old = loaded_[r];
+    if (row.cols != old.cols || row.coefs != old.coefs) {
+      int len = 0;
+      for (size_t k = 0; k < row.cols.size(); ++k) {
+        ++len;
+        ind_[len] = row.cols[k] + 1;
+        val_[len] = row.coefs[k];
+      }
+      // The elastic pair of this row: + s_plus - s_minus.
+      ind_[++len] = num_structural_ + 2 * r + 1;
+      val_[len] = 1.0;
+      ind_[++len] = num_structural_ + 2 * r + 2;
+      val_[len] = -1.0;
+      glp_set_mat_row(lp_, r + 1, len, ind_.data(), val_.data());
+      old.cols.assign(row.cols.begin(), row.cols.end());
+      old.coefs.assign(row.coefs.begin(), row.coefs.end());
+    }
+    int type;
+    double lo, hi;
+    BoundsToGlpk(row.bounds, type, lo, hi);
+    glp_set_row_bnds(lp_, r + 1, type, lo, hi);
+  }
+}
+
+void LpRelaxationContractor::SetColumn(int col, const Interval& bounds) {
+  int type;
+  double lo, hi;
+  BoundsToGlpk(bounds, type, lo, hi);
+  glp_set_col_bnds(lp_, col + 1, type, lo, hi);
+}
+
+void LpRelaxationContractor::SetObjective(int col, double sense) {
+  if (objective_col_ >= 0) {
+    glp_set_obj_coef(lp_, objective_col_ + 1, 0.0);
+    objective_[objective_col_] = 0.0;
+  }
+  objective_col_ = col;
+  if (col >= 0) {
+    glp_set_obj_coef(lp_, col + 1, sense);
+    objective_[col] = sense;
+  }
+}
+
+// Primal simplex from the current basis; a basis GLPK cannot factorise is replaced by the
+// (always non-singular) standard basis and the solve retried once.
+bool LpRelaxationContractor::RunSimplex() {
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.meth = GLP_PRIMAL;
+  parm.presolve = GLP_OFF;
+  const double ms = options_.time_limit_s * 1000.0;
+  parm.tm_lim = ms >= INT_MAX ? INT_MAX : std::max(1, static_cast<int>(ms));
+  ++stats_.lps_solved;
+  int ret = glp_simplex(lp_, &parm);
+  if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
+    glp_std_basis(lp_);
+    ret = glp_simplex(lp_, &parm);
+  }
+  if (ret != 0) {
+    glp_std_basis(lp_);  // do not warm-start the next LP from a basis that failed
+    return false;
+  }
+  return true;
+}
+
+LpRelaxationContractor::LpOutcome LpRelaxationContractor::Optimise(int var, double sense,
+                                                                   double& bound) {
+  SetObjective(var, sense);
+  if (!RunSimplex()) return LpOutcome::kFailed;
+  const int status = glp_get_status(lp_);
+  if (status == GLP_NOFEAS)
+    return CertifyInfeasible() ? LpOutcome::kInfeasible : LpOutcome::kFailed;
+  if (status != GLP_OPT) return LpOutcome::kFailed;
+  for (int r = 0; r < relaxation_.num_rows(); ++r) duals_[r] = glp_get_row_dual(lp_, r + 1);
+  bound =
+      SafeLowerBound(relaxation_.rows(), relaxation_.col_bounds(), objective_, duals_, reduced_);
+  return LpOutcome::kBound;
+}
+
+void LpRelaxationContractor::SetElastic(bool open) {
+  const int first = num_structural_ + 1;
+  const int last = num_structural_ + 2 * relaxation_.num_rows();
+  for (int c = first; c <= last; ++c) {
+    glp_set_col_bnds(lp_, c, open ? GLP_LO : GLP_FX, 0.0, 0.0);
+    glp_set_obj_coef(lp_, c, open ? 1.0 : 0.0);
+  }
+}
+
+// GLPK's "infeasible" is only a floating-point verdict: minimise the total violation with the
+// elastic columns open and accept the verdict only if the duals give a Farkas certificate.
+bool LpRelaxationContractor::CertifyInfeasible() {
+  SetObjective(-1, 0.0);
+  SetElastic(true);
+  bool proved = false;
+  if (RunSimplex() && glp_get_status(lp_) == GLP_OPT) {
+    for (int r = 0; r < relaxation_.num_rows(); ++r) duals_[r] = glp_get_row_dual(lp_, r + 1);
+    proved = ProvesInfeasible(relaxation_.rows(), relaxation_.col_bounds(), duals_, reduced_);
+  }
+  SetElastic(false);
+  return proved;
+}
+
+// Applies bound (a safe lower bound of sense * x_var) to the box; false when it empties it.
+bool LpRelaxationContractor::Tighten(Box& box, int var, double bound, double sense) {
+  Interval& x = box[var];
+  if (std::isnan(bound)) return true;
+  if (sense > 0) {
+    if (bound > x.hi) return false;
+    if (bound <= x.lo) return true;
+    x.lo = bound;
+  } else {
+    if (-bound < x.lo) return false;
+    if (-bound >= x.hi) return true;
+    x.hi = -bound;
+  }
+  relaxation_.TightenVariable(var, x);
+  SetColumn(var, relaxation_.col_bounds()[var]);
+  for (int col : relaxation_.AuxColumnsOf(var)) SetColumn(col, relaxation_.col_bounds()[col]);
+  return true;
+}
+
+ContractResult LpRelaxationContractor::Contract(Box& box) {
+  ++stats_.contractions;
+  if (IsEmpty(box)) return ContractResult::kEmpty;
+  if (!relaxation_.Build(box)) {
+    ++stats_.empty_proofs;
+    return ContractResult::kEmpty;
+  }
+  LoadRows();
+  for (int c = 0; c < num_structural_; ++c) SetColumn(c, relaxation_.col_bounds()[c]);
+  bool reduced = false;
+  for (int var : targets_) {
+    for (double sense : {1.0, -1.0}) {
+      const Interval before = box[var];
+      if (!(before.Width() >= options_.epsilon)) break;
+      double bound = 0.0;
+      const LpOutcome outcome = Optimise(var, sense, bound);
+      if (outcome == LpOutcome::kFailed) {
+        ++stats_.lp_failures;
+        continue;
+      }
+      if (outcome == LpOutcome::kInfeasible || !Tighten(box, var, bound, sense)) {
+        ++stats_.empty_proofs;
+        return ContractResult::kEmpty;
+      }
+      if (!(box[var] == before)) reduced = true;
+    }
+  }
+  return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
+}
+
+}  // namespace cuik

@@ -1,0 +1,72 @@
+// The linear-relaxation contractor (ALGORITHMS.md §6.2, steps 2-3): relaxes the system over the
+// box into an LP (prune/lp_rows.h), minimises and maximises each variable with GLPK's primal
+// simplex, and narrows the box only by the rigorous Neumaier-Shcherbina bounds computed from
+// GLPK's duals (prune/lp_safe_bound.h). LP failures never discard a box.
+#pragma once
+
+#include <vector>
+
+#include "prune/contractor.h"
+#include "prune/lp_rows.h"
+#include "system/system.h"
+
+struct glp_prob;
+
+namespace cuik {
+
+/// Tuning of the LP contractor.
+struct LpRelaxationOptions {
+  double epsilon = 1e-6;     ///< sides narrower than this are not LP-reduced
+  double lr2tm_q = 0.25;     ///< below this side, squares use the first-order Taylor row
+  double lr2tm_s = 0.1;      ///< below this side, products use the Taylor row instead of McCormick
+  double time_limit_s = 10;  ///< per LP
+  std::vector<bool> optimise;  ///< which variables to minimise/maximise (empty = all non-dummy)
+};
+
+/// Contracts boxes with the LP relaxation. Owns one GLPK problem whose structure is fixed at
+/// construction; each box only changes coefficients and bounds, so the previous basis warm-starts
+/// the next solve. One instance per thread (GLPK problems and the scratch are not shared).
+class LpRelaxationContractor : public Contractor {
+ public:
+  /// Keeps a reference to system (which must outlive the contractor); uses equations of roles
+  /// SYSTEM, COORD, DUMMY, NON_DYNAMIC.
+  explicit LpRelaxationContractor(const System& system, LpRelaxationOptions options = {});
+  ~LpRelaxationContractor() override;  // frees the GLPK problem
+  LpRelaxationContractor(const LpRelaxationContractor&) = delete;
+  LpRelaxationContractor& operator=(const LpRelaxationContractor&) = delete;
+
+  /// One pass of min/max over the optimised variables; kEmpty only with a rigorous proof.
+  ContractResult Contract(Box& box) override;
+  /// Counters since construction.
+  const PruneStats& stats() const override { return stats_; }
+
+ private:
+  enum class LpOutcome { kBound, kInfeasible, kFailed };
+
+  void LoadRows();
+  void SetColumn(int col, const Interval& bounds);
+  void SetObjective(int col, double sense);
+  bool RunSimplex();
+  LpOutcome Optimise(int var, double sense, double& bound);
+  bool CertifyInfeasible();
+  void SetElastic(bool open);
+  bool Tighten(Box& box, int var, double bound, double sense);
+
+  const System& system_;
+  LpRelaxationOptions options_;
+  LpRelaxationRows relaxation_;
+  glp_prob* lp_ = nullptr;    // owned
+  int num_structural_ = 0;    // variables + auxiliary columns
+  std::vector<int> targets_;  // variables to minimise/maximise
+  PruneStats stats_;
+  // Scratch reused across boxes.
+  std::vector<SparseLpRow> loaded_;  // rows as last given to GLPK (skip unchanged ones)
+  std::vector<int> ind_;             // 1-based GLPK index buffer
+  std::vector<double> val_;          // 1-based GLPK value buffer
+  std::vector<double> objective_;    // dense objective for the safe bound
+  std::vector<double> duals_;
+  std::vector<Interval> reduced_;
+  int objective_col_ = -1;  // structural column holding the current objective, or -1
+};
+
+}  // namespace cuik
