@@ -72,10 +72,12 @@ LpRelaxationContractor::~LpRelaxationContractor() {
 // matrix entries (and, when all do, the basis factorisation stays valid).
 void LpRelaxationContractor::LoadRows() {
   const auto rows = relaxation_.rows();
+  bool pattern_changed = false;
   for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
     const SparseLpRow& row = rows[r];
     SparseLpRow& old = loaded_[r];
     if (row.cols != old.cols || row.coefs != old.coefs) {
+      pattern_changed = pattern_changed || row.cols != old.cols;
       int len = 0;
       for (size_t k = 0; k < row.cols.size(); ++k) {
         ++len;
@@ -96,6 +98,10 @@ void LpRelaxationContractor::LoadRows() {
     BoundsToGlpk(row.bounds, type, lo, hi);
     glp_set_row_bnds(lp_, r + 1, type, lo, hi);
   }
+  // A basis chosen for another sparsity pattern may be structurally singular, which GLPK's
+  // factoriser does not always survive (it can abort in bflib/sgf.c): start from the standard
+  // basis, whose basis matrix is the identity. Same pattern: keep the basis (warm start).
+  if (pattern_changed) glp_std_basis(lp_);
 }
 
 void LpRelaxationContractor::SetColumn(int col, const Interval& bounds) {

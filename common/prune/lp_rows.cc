@@ -202,11 +202,9 @@ bool LpRelaxationRows::BuildEquationRow(const EquationPlan& plan, const Box& box
 
 namespace {
 
-void MakeFree(SparseLpRow& row) {
-  row.cols.clear();
-  row.coefs.clear();
-  row.bounds = Interval::Entire();
-}
+// Any coefficients are valid on a free row: keeping the previous ones keeps the LP's sparsity
+// pattern, and with it the LP solver's warm start.
+void MakeFree(SparseLpRow& row) { row.bounds = Interval::Entire(); }
 
 }  // namespace
 

@@ -56,3 +56,97 @@ inline Box InitialBox(const System& s) {
 }
 
 }  // namespace cuik::testing
+
+#include <random>
+
+namespace cuik::testing {
+
+/// A random system with a planted solution: integer coefficients, solution coordinates multiples
+/// of 1/8, polynomial equations with the exact rhs (every product and sum is exact in double),
+/// sin/cos equations as a pair of inequalities around the interval value at the solution.
+struct PlantedSystem {
+  System system;                 ///< the equations
+  std::vector<double> solution;  ///< the planted point (one entry per variable)
+};
+
+/// Draws one planted system; `trig` allows sin/cos terms, `dummies` adds x^2 - d = 0 equations.
+inline PlantedSystem RandomPlantedSystem(std::mt19937& rng, bool trig, bool dummies) {
+  PlantedSystem ps;
+  System& s = ps.system;
+  std::uniform_int_distribution<int> num_vars(2, 4), eighths(-12, 12), coef(-4, 4);
+  const int n = num_vars(rng);
+  for (int i = 0; i < n; ++i) {
+    AddVariable(s, "x" + std::to_string(i), {-3, 3});
+    ps.solution.push_back(eighths(rng) / 8.0);
+  }
+  auto var = [&] { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  auto nonzero = [&] {
+    int c = 0;
+    while (c == 0) c = coef(rng);
+    return static_cast<double>(c);
+  };
+  const int m = std::uniform_int_distribution<int>(1, n + 1)(rng);
+  for (int e = 0; e < m; ++e) {
+    std::vector<Monomial> terms;
+    const int num_terms = std::uniform_int_distribution<int>(1, 4)(rng);
+    bool has_trig = false;
+    for (int t = 0; t < num_terms; ++t) {
+      const int kind = std::uniform_int_distribution<int>(0, trig ? 7 : 5)(rng);
+      const int a = var(), b = var();
+      switch (kind) {
+        case 0: terms.push_back(Poly(nonzero(), {{a, 1}})); break;
+        case 1: terms.push_back(Poly(nonzero(), {{a, 2}})); break;
+        case 2:
+        case 3: terms.push_back(Poly(nonzero(), {{a, 1}, {b, 1}})); break;
+        case 4: terms.push_back(Poly(nonzero(), {{a, 2}, {b, 1}})); break;
+        case 5: terms.push_back(Poly(nonzero(), {{a, 1}})); break;
+        case 6: terms.push_back(Func(nonzero(), FactorKind::kSin, a)); has_trig = true; break;
+        default: terms.push_back(Func(nonzero(), FactorKind::kCos, a)); has_trig = true; break;
+      }
+    }
+    Equation probe;
+    probe.terms = terms;
+    probe.Normalize();
+    if (probe.terms.empty()) continue;
+    if (has_trig) {
+      Box at;
+      for (double x : ps.solution) at.push_back(Interval(x));
+      const Interval value = EvaluateLhs(probe, at);
+      AddEquation(s, terms, Comparison::kLessEqual, value.hi);
+      AddEquation(s, terms, Comparison::kGreaterEqual, value.lo);
+    } else {
+      const double rhs = EvaluateLhs(probe, ps.solution);  // exact, see above
+      const int cmp = std::uniform_int_distribution<int>(0, 3)(rng);
+      AddEquation(s, terms,
+                  cmp == 1   ? Comparison::kLessEqual
+                  : cmp == 2 ? Comparison::kGreaterEqual
+                             : Comparison::kEqual,
+                  rhs);
+    }
+  }
+  if (dummies && n > 0) {
+    const int x = var();
+    const int d = AddVariable(s, "dummy_x_2", {0, 9}, VariableKind::kDummy);
+    ps.solution.push_back(ps.solution[x] * ps.solution[x]);
+    AddEquation(s, {Poly(1, {{x, 2}}), Poly(-1, {{d, 1}})}, Comparison::kEqual, 0,
+                EquationRole::kDummy);
+  }
+  return ps;
+}
+
+/// A random box containing point, with sides drawn over many scales (including degenerate sides
+/// and sides with the point on their boundary).
+inline Box RandomBoxAround(std::mt19937& rng, const std::vector<double>& point) {
+  static constexpr double kScales[] = {0.0, 1e-7, 1e-4, 0.01, 0.05, 0.2, 0.5, 1.0, 3.0};
+  std::uniform_int_distribution<int> scale(0, 8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Box box;
+  for (double p : point) {
+    const double below = kScales[scale(rng)] * u(rng);
+    const double above = kScales[scale(rng)] * u(rng);
+    box.push_back({p - below, p + above});  // rounding keeps p inside: p - r <= p <= p + r
+  }
+  return box;
+}
+
+}  // namespace cuik::testing
