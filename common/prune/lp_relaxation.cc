@@ -123,8 +123,9 @@ void LpRelaxationContractor::SetObjective(int col, double sense) {
   }
 }
 
-// Primal simplex from the current basis; a basis GLPK cannot factorise is replaced by the
-// (always non-singular) standard basis and the solve retried once.
+// Primal simplex from the current basis. A basis GLPK cannot factorise, and a solve that fails
+// (GLPK can loop on "numerical instability" until a limit on nearly degenerate LPs), are retried
+// once from the standard basis, which is always non-singular.
 bool LpRelaxationContractor::RunSimplex() {
   glp_smcp parm;
   glp_init_smcp(&parm);
@@ -133,9 +134,10 @@ bool LpRelaxationContractor::RunSimplex() {
   parm.presolve = GLP_OFF;
   const double ms = options_.time_limit_s * 1000.0;
   parm.tm_lim = ms >= INT_MAX ? INT_MAX : std::max(1, static_cast<int>(ms));
+  parm.it_lim = 50 * (glp_get_num_rows(lp_) + glp_get_num_cols(lp_)) + 1000;
   ++stats_.lps_solved;
   int ret = glp_simplex(lp_, &parm);
-  if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
+  if (ret != 0) {
     glp_std_basis(lp_);
     ret = glp_simplex(lp_, &parm);
   }

@@ -266,8 +266,9 @@ bool LpRelaxationRows::BuildPlaneRow(int aux_col, int x, double p, int y, double
 }
 
 // Turns the accumulated lhs = sum acc_j z_j + remainder_ in target into a row
-// lo <= sum a_j z_j <= hi with floating-point a_j: the part (acc_j - a_j) z_j, and whole
-// coefficients below epsilon, go into the remainder over the column bounds.
+// lo <= sum a_j z_j <= hi with floating-point a_j: the part (acc_j - a_j) z_j, whole
+// coefficients below epsilon and columns narrower than epsilon go into the remainder over the
+// column bounds.
 bool LpRelaxationRows::Finish(std::span<const int> columns, const Interval& target,
                               SparseLpRow& row) {
   row.cols.clear();
@@ -277,6 +278,11 @@ bool LpRelaxationRows::Finish(std::span<const int> columns, const Interval& targ
     const Interval coef = acc_[col];
     acc_[col] = Interval(0.0);
     if (coef.lo == 0.0 && coef.hi == 0.0) continue;
+    if (col_bounds_[col].Width() < options_.epsilon) {
+      // A (nearly) fixed column only degrades the LP's conditioning: fold it into the bounds.
+      remainder_ += coef * col_bounds_[col];
+      continue;
+    }
     double a = coef.Mid();
     if (!std::isfinite(a) || std::fabs(a) < options_.epsilon) a = 0.0;
     if (coef.lo != a || coef.hi != a) remainder_ += (coef - Interval(a)) * col_bounds_[col];

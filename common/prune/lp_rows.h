@@ -15,7 +15,7 @@ namespace cuik {
 
 /// Thresholds of the relaxation (FORMATS.md §3: EPSILON, LR2TM_Q, LR2TM_S).
 struct LpRowOptions {
-  double epsilon = 1e-6;  ///< coefficients below this magnitude move into the row bounds
+  double epsilon = 1e-6;  ///< smaller coefficients and narrower columns move into the row bounds
   double lr2tm_q = 0.25;  ///< below this side, equations with squares become Taylor rows
   double lr2tm_s = 0.1;   ///< below this side, equations with products become Taylor rows
 };

@@ -139,7 +139,8 @@ TEST(LpRelaxation, WeldingContracts) {
     const double u1[2] = {sx / 2 + sign * h * nx, sy / 2 + sign * h * ny};
     const double sol[6] = {u1[0], u1[1], sx - u1[0], sy - u1[1], 0.0, 1.0};
     for (int i = 0; i < 6; ++i)
-      EXPECT_TRUE(Intersect(box[i], {sol[i] - 1e-9, sol[i] + 1e-9}) == Interval(sol[i] - 1e-9, sol[i] + 1e-9) ||
+      EXPECT_TRUE(Intersect(box[i], {sol[i] - 1e-9, sol[i] + 1e-9}) ==
+                      Interval(sol[i] - 1e-9, sol[i] + 1e-9) ||
                   box[i].Contains(sol[i]))
           << i << " " << sol[i] << " " << box[i];
   }
@@ -188,8 +189,8 @@ TEST(LpRelaxation, Throughput) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double rate = ctc.stats().lps_solved / seconds;
   std::cout << "[ LP rate ] " << ctc.stats().lps_solved << " LPs in " << seconds << " s = " << rate
-            << " LPs/s (welding, 6 vars, 6 eqs); failures " << ctc.stats().lp_failures
-            << ", empty " << ctc.stats().empty_proofs << "\n";
+            << " LPs/s (welding, 6 vars, 6 eqs); failures " << ctc.stats().lp_failures << ", empty "
+            << ctc.stats().empty_proofs << "\n";
   EXPECT_GT(rate, 100.0);
 }
 

@@ -94,14 +94,30 @@ inline PlantedSystem RandomPlantedSystem(std::mt19937& rng, bool trig, bool dumm
       const int kind = std::uniform_int_distribution<int>(0, trig ? 7 : 5)(rng);
       const int a = var(), b = var();
       switch (kind) {
-        case 0: terms.push_back(Poly(nonzero(), {{a, 1}})); break;
-        case 1: terms.push_back(Poly(nonzero(), {{a, 2}})); break;
+        case 0:
+          terms.push_back(Poly(nonzero(), {{a, 1}}));
+          break;
+        case 1:
+          terms.push_back(Poly(nonzero(), {{a, 2}}));
+          break;
         case 2:
-        case 3: terms.push_back(Poly(nonzero(), {{a, 1}, {b, 1}})); break;
-        case 4: terms.push_back(Poly(nonzero(), {{a, 2}, {b, 1}})); break;
-        case 5: terms.push_back(Poly(nonzero(), {{a, 1}})); break;
-        case 6: terms.push_back(Func(nonzero(), FactorKind::kSin, a)); has_trig = true; break;
-        default: terms.push_back(Func(nonzero(), FactorKind::kCos, a)); has_trig = true; break;
+        case 3:
+          terms.push_back(Poly(nonzero(), {{a, 1}, {b, 1}}));
+          break;
+        case 4:
+          terms.push_back(Poly(nonzero(), {{a, 2}, {b, 1}}));
+          break;
+        case 5:
+          terms.push_back(Poly(nonzero(), {{a, 1}}));
+          break;
+        case 6:
+          terms.push_back(Func(nonzero(), FactorKind::kSin, a));
+          has_trig = true;
+          break;
+        default:
+          terms.push_back(Func(nonzero(), FactorKind::kCos, a));
+          has_trig = true;
+          break;
       }
     }
     Equation probe;
