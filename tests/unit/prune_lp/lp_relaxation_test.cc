@@ -138,10 +138,8 @@ TEST(LpRelaxation, WeldingContracts) {
   for (double sign : {1.0, -1.0}) {
     const double u1[2] = {sx / 2 + sign * h * nx, sy / 2 + sign * h * ny};
     const double sol[6] = {u1[0], u1[1], sx - u1[0], sy - u1[1], 0.0, 1.0};
-    for (int i = 0; i < 6; ++i)
-      EXPECT_TRUE(Intersect(box[i], {sol[i] - 1e-9, sol[i] + 1e-9}) ==
-                      Interval(sol[i] - 1e-9, sol[i] + 1e-9) ||
-                  box[i].Contains(sol[i]))
+    for (int i = 0; i < 6; ++i)  // sol is a floating-point approximation: 1e-9 of slack
+      EXPECT_TRUE(Interval(box[i].lo - 1e-9, box[i].hi + 1e-9).Contains(sol[i]))
           << i << " " << sol[i] << " " << box[i];
   }
   EXPECT_LT(box[4].Width(), 1e-6);
