@@ -82,6 +82,7 @@ bool ReduceOnce(Workspace& ws) {
       std::optional<Equation> reduced = Reduce(a, b);
       if (!reduced) continue;
       ws.system.equations[j] = std::move(*reduced);
+      ws.tainted[j] = ws.tainted[j] || ws.tainted[i];
       ws.UpdateScale(j);
       ws.CheckConstant(j);
       return true;

@@ -86,6 +86,17 @@ Substitution LinearSubstitution(int x, double a, int y, double b, double c) {
   return s;
 }
 
+Interval Inflate(const Interval& x, double d) { return {RoundDown(x.lo - d), RoundUp(x.hi + d)}; }
+
+// A tainted source's coefficients carry rounding: widen the enclosures by the assumed bound on it
+// (errors of kTaintTolerance * scale in the pivot a and in the other coefficients).
+void WidenForTaint(Substitution& s, double scale, double pivot) {
+  const double d = kTaintTolerance * scale / std::fabs(pivot);
+  s.alpha_enclosure = Inflate(s.alpha_enclosure, RoundUp(d * (1.0 + std::fabs(s.alpha))));
+  if (!s.IsConstant())
+    s.beta_enclosure = Inflate(s.beta_enclosure, RoundUp(d * (1.0 + std::fabs(s.beta))));
+}
+
 bool IsSource(const Equation& eq) {
   return eq.IsEquality() && eq.IsPolynomial() &&
          (eq.role == EquationRole::kSystem || eq.role == EquationRole::kCoord ||
@@ -105,7 +116,9 @@ void CollectFromEquation(const Workspace& ws, int e, int level, std::vector<Cand
     const Monomial& m = eq.terms[0];
     const Factor& f = m.factors[0];
     if (f.exponent == 1) {
-      out.push_back({ConstantSubstitution(f.var, eq.rhs, m.coefficient), e, 1});
+      Substitution s = ConstantSubstitution(f.var, eq.rhs, m.coefficient);
+      if (ws.tainted[e]) WidenForTaint(s, ws.scale[e], m.coefficient);
+      out.push_back({s, e, 1});
     } else if (eq.rhs == 0.0) {  // a*x^n = 0 has the single root 0
       out.push_back({ConstantSubstitution(f.var, 0.0, 1.0), e, 1});
     }
@@ -115,11 +128,14 @@ void CollectFromEquation(const Workspace& ws, int e, int level, std::vector<Cand
   const Monomial& m0 = eq.terms[0];
   const Monomial& m1 = eq.terms[1];
   if (!IsLinearTerm(m0) || !IsLinearTerm(m1)) return;
-  const int v0 = m0.factors[0].var, v1 = m1.factors[0].var;
-  for (const Substitution& s :
-       {LinearSubstitution(v0, m0.coefficient, v1, m1.coefficient, eq.rhs),
-        LinearSubstitution(v1, m1.coefficient, v0, m0.coefficient, eq.rhs)}) {
-    if (level >= 3 || s.exact) out.push_back({s, e, 2});
+  for (int pivot = 0; pivot < 2; ++pivot) {
+    const Monomial& a = pivot == 0 ? m0 : m1;
+    const Monomial& b = pivot == 0 ? m1 : m0;
+    Substitution s =
+        LinearSubstitution(a.factors[0].var, a.coefficient, b.factors[0].var, b.coefficient, eq.rhs);
+    if (level < 3 && !s.exact) continue;
+    if (ws.tainted[e]) WidenForTaint(s, ws.scale[e], a.coefficient);
+    out.push_back({s, e, 2});
   }
 }
 

@@ -12,9 +12,16 @@ double Binomial(int n, int k) {
   return r;
 }
 
-double IntPow(double a, int n) {
+// a * b, clearing exact when the product was rounded.
+double Mul(double a, double b, bool& exact) {
+  const double p = a * b;
+  if (std::fma(a, b, -p) != 0.0) exact = false;
+  return p;
+}
+
+double IntPow(double a, int n, bool& exact) {
   double r = 1.0;
-  for (int i = 0; i < n; ++i) r *= a;
+  for (int i = 0; i < n; ++i) r = Mul(r, a, exact);
   return r;
 }
 
@@ -38,14 +45,15 @@ std::string FormatNumber(double v) {
 
 // Multiplies every partial product by (alpha + beta*y)^n.
 std::vector<Monomial> ExpandPower(const std::vector<Monomial>& partial, const Substitution& s,
-                                  int n) {
+                                  int n, bool& exact) {
   std::vector<Monomial> out;
   for (const Monomial& p : partial) {
     for (int k = 0; k <= n; ++k) {
       if (k > 0 && s.IsConstant()) break;
-      const double c = Binomial(n, k) * IntPow(s.alpha, n - k) * IntPow(s.beta, k);
+      const double c = Mul(Mul(Binomial(n, k), IntPow(s.alpha, n - k, exact), exact),
+                           IntPow(s.beta, k, exact), exact);
       if (c == 0.0) continue;
-      Monomial m{p.coefficient * c, p.factors};
+      Monomial m{Mul(p.coefficient, c, exact), p.factors};
       if (k > 0) m.factors.push_back({s.y, FactorKind::kPower, k});
       out.push_back(std::move(m));
     }
@@ -73,13 +81,15 @@ std::string Substitution::Describe(const std::vector<Variable>& variables) const
 
 bool CanRewrite(const Substitution& s, FactorKind kind) {
   if (kind == FactorKind::kPower || s.IsConstant()) return true;
-  if (s.alpha != 0.0 || s.alpha_enclosure.lo != 0.0 || s.alpha_enclosure.hi != 0.0) return false;
-  if (s.beta == 1.0 && s.exact) return true;
-  const bool symmetric = kind == FactorKind::kSin || kind == FactorKind::kCos || kind == FactorKind::kTan;
-  return symmetric && s.beta == -1.0 && s.exact;
+  // Only exact x = y or x = -y: the enclosures must be degenerate too.
+  if (!(s.alpha_enclosure == Interval(0.0)) || !(s.beta_enclosure == Interval(s.beta))) return false;
+  if (s.beta == 1.0) return true;
+  const bool symmetric =
+      kind == FactorKind::kSin || kind == FactorKind::kCos || kind == FactorKind::kTan;
+  return symmetric && s.beta == -1.0;
 }
 
-std::vector<Monomial> Rewrite(const Monomial& m, const Substitution& s) {
+std::vector<Monomial> Rewrite(const Monomial& m, const Substitution& s, bool& exact) {
   Monomial rest{m.coefficient, {}};
   std::vector<Factor> uses;
   for (const Factor& f : m.factors) (f.var == s.x ? uses : rest.factors).push_back(f);
@@ -87,12 +97,13 @@ std::vector<Monomial> Rewrite(const Monomial& m, const Substitution& s) {
   std::vector<Monomial> partial{rest};
   for (const Factor& f : uses) {
     if (f.kind == FactorKind::kPower) {
-      partial = ExpandPower(partial, s, f.exponent);
+      partial = ExpandPower(partial, s, f.exponent, exact);
       continue;
     }
     for (Monomial& p : partial) {
       if (s.IsConstant()) {
-        p.coefficient *= IntPow(ApplyFunction(f.kind, s.alpha), f.exponent);
+        exact = false;  // libm values are rounded
+        p.coefficient *= IntPow(ApplyFunction(f.kind, s.alpha), f.exponent, exact);
         continue;
       }
       // x = -y: sin and tan are odd, cos is even (CanRewrite admitted nothing else).
@@ -105,12 +116,12 @@ std::vector<Monomial> Rewrite(const Monomial& m, const Substitution& s) {
   return partial;
 }
 
-bool RewriteTerms(std::vector<Monomial>& terms, const Substitution& s) {
+bool RewriteTerms(std::vector<Monomial>& terms, const Substitution& s, bool& exact) {
   bool changed = false;
   std::vector<Monomial> out;
   out.reserve(terms.size());
   for (const Monomial& m : terms) {
-    std::vector<Monomial> r = Rewrite(m, s);
+    std::vector<Monomial> r = Rewrite(m, s, exact);
     if (r.size() != 1 || r[0].factors != m.factors || r[0].coefficient != m.coefficient)
       changed = true;
     for (Monomial& p : r) out.push_back(std::move(p));

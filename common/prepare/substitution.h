@@ -35,10 +35,11 @@ bool CanRewrite(const Substitution& s, FactorKind kind);
 
 /// The monomials replacing m (m unchanged in a one-element result when it does not use x).
 /// Constant monomials may appear in the result (Equation::Normalize folds them into rhs).
-std::vector<Monomial> Rewrite(const Monomial& m, const Substitution& s);
+/// Clears `exact` when some coefficient had to be rounded (or came from libm).
+std::vector<Monomial> Rewrite(const Monomial& m, const Substitution& s, bool& exact);
 
-/// Rewrites every term; returns true when some term used x.
-bool RewriteTerms(std::vector<Monomial>& terms, const Substitution& s);
+/// Rewrites every term; returns true when some term used x. Clears `exact` as Rewrite does.
+bool RewriteTerms(std::vector<Monomial>& terms, const Substitution& s, bool& exact);
 
 /// The part of range_y compatible with x's range: {y : alpha + beta*y in range_x}, rounded
 /// outward (beta's enclosure must not contain 0).

@@ -1,5 +1,6 @@
 #include "prepare/workspace.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -16,12 +17,43 @@ std::string EquationPrefix(const Equation& eq) {
   return where.empty() ? std::string("equation: ") : where + ": ";
 }
 
+// True when a + b is exact (TwoSum error zero).
+bool SumIsExact(double a, double b) {
+  const double r = a + b;
+  const double bv = r - a;
+  return std::isfinite(r) && (a - (r - bv)) + (b - bv) == 0.0;
+}
+
+// Whether Equation::Normalize will merge eq's terms (and fold constants) without rounding.
+bool MergeIsExact(const Equation& eq) {
+  std::vector<Monomial> merged;
+  double rhs = eq.rhs;
+  for (Monomial m : eq.terms) {
+    m.Canonicalize();
+    if (m.factors.empty()) {
+      if (!SumIsExact(rhs, -m.coefficient)) return false;
+      rhs -= m.coefficient;
+      continue;
+    }
+    auto same = std::find_if(merged.begin(), merged.end(),
+                             [&](const Monomial& o) { return o.factors == m.factors; });
+    if (same == merged.end()) {
+      merged.push_back(std::move(m));
+    } else {
+      if (!SumIsExact(same->coefficient, m.coefficient)) return false;
+      same->coefficient += m.coefficient;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 Workspace::Workspace(const System& original, double eps)
     : system(original),
       status(original.variables.size(), VariableStatus::kAlive),
       scale(original.equations.size(), 1.0),
+      tainted(original.equations.size(), false),
       epsilon(eps) {
   images.reserve(original.variables.size());
   for (size_t i = 0; i < original.variables.size(); ++i)
@@ -65,6 +97,7 @@ bool Workspace::CheckConstant(int e) {
 void Workspace::EraseEquation(int e) {
   system.equations.erase(system.equations.begin() + e);
   scale.erase(scale.begin() + e);
+  tainted.erase(tainted.begin() + e);
 }
 
 void Workspace::Apply(const Substitution& s, const std::string& origin) {
@@ -86,12 +119,15 @@ void Workspace::Apply(const Substitution& s, const std::string& origin) {
   }
   for (int e = size() - 1; e >= 0; --e) {
     Equation& eq = system.equations[e];
-    if (!RewriteTerms(eq.terms, s)) continue;
+    bool exact = s.exact;
+    if (!RewriteTerms(eq.terms, s, exact)) continue;
+    if (!exact || !MergeIsExact(eq)) tainted[e] = true;
     eq.Normalize();
     UpdateScale(e);
     CheckConstant(e);
   }
-  if (RewriteTerms(system.objective, s)) {
+  bool objective_exact = true;  // the objective only orders boxes: rounding is harmless
+  if (RewriteTerms(system.objective, s, objective_exact)) {
     Equation folded;
     folded.terms = system.objective;
     folded.Normalize();

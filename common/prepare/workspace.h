@@ -19,12 +19,17 @@ enum class VariableStatus : uint8_t {
   kRemoved,     ///< unused: free in its range
 };
 
+/// Relative bound (to an equation's scale) assumed for the rounding accumulated in the
+/// coefficients of a tainted equation; enclosures derived from it are widened by this much.
+inline constexpr double kTaintTolerance = 1e-12;
+
 /// Preparation state over the original indexing. Owns a copy of the original system.
 struct Workspace {
   System system;                        ///< rewritten equations, current (cropped) ranges
   std::vector<VariableStatus> status;   ///< per original variable
   std::vector<AffineImage> images;      ///< per original variable, over original indices
   std::vector<double> scale;            ///< per equation: magnitude used for constant checks
+  std::vector<bool> tainted;            ///< per equation: some coefficient was rounded
   double epsilon = 1e-6;                ///< tolerance of the constant-equation checks
   bool inconsistent = false;            ///< no solution exists
   std::string inconsistency;            ///< why
@@ -41,7 +46,7 @@ struct Workspace {
   /// Equation e has no term left: drops it when it holds within tolerance, else fails.
   /// Returns true when the equation was constant (and is now erased).
   bool CheckConstant(int e);
-  /// Erases equation e (and its scale).
+  /// Erases equation e (and its bookkeeping).
   void EraseEquation(int e);
   /// Applies s everywhere: equations (renormalised, constant ones checked), objective, images,
   /// and the range of y. Marks x eliminated. The source equation must already be erased; origin

@@ -64,12 +64,13 @@ TEST(Welding, LevelTwoReducesToALineAndACircleInU2) {
   EXPECT_EQ(Coefficient(c, 1, 2), 1.0);
   EXPECT_EQ(c.rhs, 1.0);
 
-  // The search box shrinks to about [-0.75, 1] x [-0.25, 1], never losing those points.
+  // The search box shrinks to about [-0.75, 1] x [-0.25, 1] (widened a little for the rounding
+  // of 1.3*cos(pi/2)), never losing those points.
   const Interval rx = p.system.variables[0].range, ry = p.system.variables[1].range;
-  EXPECT_NEAR(rx.lo, -0.75, 1e-12);
+  EXPECT_NEAR(rx.lo, -0.75, 1e-10);
   EXPECT_LE(rx.lo, -0.75 + 1e-15);
   EXPECT_EQ(rx.hi, 1.0);
-  EXPECT_NEAR(ry.lo, -0.25, 1e-12);
+  EXPECT_NEAR(ry.lo, -0.25, 1e-10);
   EXPECT_EQ(ry.hi, 1.0);
 }
 
