@@ -24,8 +24,16 @@ const AffineTerm* AffineImage::Find(int var) const {
 }
 
 Interval AffineImage::Enclose(const Box& box) const {
-  Interval r = constant_enclosure;
-  for (const AffineTerm& t : terms) r += t.enclosure * box[t.var];
+  // Exact shortcuts keep identities (and x = +-y) free of the one-ulp widening of each operation.
+  const auto term = [&](const AffineTerm& t) {
+    if (t.enclosure == Interval(1.0)) return box[t.var];
+    if (t.enclosure == Interval(-1.0)) return -box[t.var];
+    return t.enclosure * box[t.var];
+  };
+  const bool zero = constant_enclosure == Interval(0.0);
+  if (terms.empty()) return constant_enclosure;
+  Interval r = zero ? term(terms[0]) : constant_enclosure + term(terms[0]);
+  for (size_t k = 1; k < terms.size(); ++k) r += term(terms[k]);
   return r;
 }
 
