@@ -44,15 +44,16 @@ double AffineImage::Value(const std::vector<double>& point) const {
 }
 
 void AffineImage::Compose(int var, const AffineImage& replacement) {
-  auto it = std::find_if(terms.begin(), terms.end(), [&](const AffineTerm& t) { return t.var == var; });
+  auto it =
+      std::find_if(terms.begin(), terms.end(), [&](const AffineTerm& t) { return t.var == var; });
   if (it == terms.end()) return;
   const AffineTerm scaled = *it;
   terms.erase(it);
   constant += scaled.coefficient * replacement.constant;
   constant_enclosure += scaled.enclosure * replacement.constant_enclosure;
   for (const AffineTerm& r : replacement.terms) {
-    auto same =
-        std::find_if(terms.begin(), terms.end(), [&](const AffineTerm& t) { return t.var == r.var; });
+    auto same = std::find_if(terms.begin(), terms.end(),
+                             [&](const AffineTerm& t) { return t.var == r.var; });
     if (same == terms.end()) {
       terms.push_back({r.var, scaled.coefficient * r.coefficient, scaled.enclosure * r.enclosure});
     } else {

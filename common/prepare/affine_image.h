@@ -11,17 +11,18 @@ namespace cuik {
 
 /// coefficient * x_var, with an enclosure of the exact coefficient.
 struct AffineTerm {
-  int var = 0;                ///< variable index (in whichever indexing the owner uses)
-  double coefficient = 0.0;   ///< rounded-to-nearest value used in the equations
-  Interval enclosure{0.0};    ///< contains the exact coefficient
+  int var = 0;               ///< variable index (in whichever indexing the owner uses)
+  double coefficient = 0.0;  ///< rounded-to-nearest value used in the equations
+  Interval enclosure{0.0};   ///< contains the exact coefficient
 };
 
-/// constant + sum of terms; `free` marks a variable no equation constrains (any value of its range).
+/// constant + sum of terms; `free` marks a variable no equation constrains (any value of its
+/// range).
 struct AffineImage {
-  double constant = 0.0;            ///< rounded constant
+  double constant = 0.0;             ///< rounded constant
   Interval constant_enclosure{0.0};  ///< contains the exact constant
-  std::vector<AffineTerm> terms;    ///< at most one term per variable
-  bool free = false;                ///< unconstrained: the image is the variable's whole range
+  std::vector<AffineTerm> terms;     ///< at most one term per variable
+  bool free = false;                 ///< unconstrained: the image is the variable's whole range
 
   /// The identity image of variable var.
   static AffineImage Identity(int var);

@@ -75,11 +75,14 @@ bool KeptByDummify(const Equation& eq, int level) {
   switch (Classify(eq)) {
     case EquationClass::kLinear:
     case EquationClass::kParabola:
-    case EquationClass::kSaddle: return true;
+    case EquationClass::kSaddle:
+      return true;
     case EquationClass::kCircle:
     case EquationClass::kSphere:
-    case EquationClass::kBilinearMonomial: return keep_round;
-    case EquationClass::kGeneral: return false;
+    case EquationClass::kBilinearMonomial:
+      return keep_round;
+    case EquationClass::kGeneral:
+      return false;
   }
   return false;
 }

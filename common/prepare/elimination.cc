@@ -12,9 +12,7 @@ bool Takes(const Equation& eq) {
           eq.role == EquationRole::kDummy);
 }
 
-bool IsLinearTerm(const Monomial& m) {
-  return m.factors.size() == 1 && m.factors[0].exponent == 1;
-}
+bool IsLinearTerm(const Monomial& m) { return m.factors.size() == 1 && m.factors[0].exponent == 1; }
 
 const Monomial* FindTerm(const Equation& eq, const std::vector<Factor>& factors) {
   for (const Monomial& m : eq.terms)
@@ -72,7 +70,9 @@ std::optional<Equation> Reduce(const Equation& a, const Equation& b) {
   return out;
 }
 
-bool ReduceOnce(Workspace& ws) {
+// One sweep over all ordered pairs; returns true when some equation changed.
+bool ReducePass(Workspace& ws) {
+  bool changed = false;
   for (int i = 0; i < ws.size(); ++i) {
     if (!Takes(ws.system.equations[i])) continue;
     for (int j = 0; j < ws.size(); ++j) {
@@ -81,21 +81,24 @@ bool ReduceOnce(Workspace& ws) {
       if (i == j || !Takes(b) || a.terms.size() > b.terms.size()) continue;
       std::optional<Equation> reduced = Reduce(a, b);
       if (!reduced) continue;
+      changed = true;
       ws.system.equations[j] = std::move(*reduced);
       ws.tainted[j] = ws.tainted[j] || ws.tainted[i];
       ws.UpdateScale(j);
-      ws.CheckConstant(j);
-      return true;
+      if (!ws.CheckConstant(j)) continue;
+      if (ws.inconsistent) return false;
+      if (j < i) --i;  // the pivot moved down with the erasure
+      --j;
     }
   }
-  return false;
+  return changed;
 }
 
 }  // namespace
 
 void ReduceSharedNonlinearParts(Workspace& ws) {
   // Each reduction removes at least one term, so this ends.
-  while (!ws.inconsistent && ReduceOnce(ws)) {
+  while (!ws.inconsistent && ReducePass(ws)) {
   }
 }
 

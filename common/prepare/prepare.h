@@ -14,11 +14,11 @@ namespace cuik {
 
 /// A system ready for the solver, with the way back to the original variables.
 struct PreparedSystem {
-  System system;            ///< simplified + dummified system the solver works on
-  VariableMap map;          ///< maps solver boxes back to the original variables
+  System system;                       ///< simplified + dummified system the solver works on
+  VariableMap map;                     ///< maps solver boxes back to the original variables
   std::vector<EquationClass> classes;  ///< Classify() of every equation of `system`
-  bool inconsistent = false;  ///< simplification proved there is no solution
-  std::string inconsistency;  ///< why (with the equation's location)
+  bool inconsistent = false;           ///< simplification proved there is no solution
+  std::string inconsistency;           ///< why (with the equation's location)
 
   /// Human-readable `%` comment lines describing the mapping (for `cuik simplify` and `.sol`),
   /// e.g. "% x = 0.5 - 2*y" and "% z = 3 (constant)"; one line per original variable that is not

@@ -65,7 +65,8 @@ void RemoveUnused(Workspace& ws) {
       ws.images[i].free = true;
       const int var = static_cast<int>(i);
       for (int e = ws.size() - 1; e >= 0; --e)
-        if (ws.system.equations[e].role == EquationRole::kDummy && Uses(ws.system.equations[e], var))
+        if (ws.system.equations[e].role == EquationRole::kDummy &&
+            Uses(ws.system.equations[e], var))
           ws.EraseEquation(e);
       changed = true;
     }

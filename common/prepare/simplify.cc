@@ -10,8 +10,8 @@ namespace {
 
 /// What limits the elimination of each variable.
 struct Restrictions {
-  std::vector<bool> in_matrix;        ///< used by a matrix equation
-  std::vector<unsigned> functions;    ///< bit k set: some factor of kind k applies to it
+  std::vector<bool> in_matrix;      ///< used by a matrix equation
+  std::vector<unsigned> functions;  ///< bit k set: some factor of kind k applies to it
 };
 
 Restrictions ComputeRestrictions(const System& sys) {
@@ -131,8 +131,8 @@ void CollectFromEquation(const Workspace& ws, int e, int level, std::vector<Cand
   for (int pivot = 0; pivot < 2; ++pivot) {
     const Monomial& a = pivot == 0 ? m0 : m1;
     const Monomial& b = pivot == 0 ? m1 : m0;
-    Substitution s =
-        LinearSubstitution(a.factors[0].var, a.coefficient, b.factors[0].var, b.coefficient, eq.rhs);
+    Substitution s = LinearSubstitution(a.factors[0].var, a.coefficient, b.factors[0].var,
+                                        b.coefficient, eq.rhs);
     if (level < 3 && !s.exact) continue;
     if (ws.tainted[e]) WidenForTaint(s, ws.scale[e], a.coefficient);
     out.push_back({s, e, 2});

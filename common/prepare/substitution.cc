@@ -27,12 +27,18 @@ double IntPow(double a, int n, bool& exact) {
 
 double ApplyFunction(FactorKind kind, double v) {
   switch (kind) {
-    case FactorKind::kPower: return v;
-    case FactorKind::kSin: return std::sin(v);
-    case FactorKind::kCos: return std::cos(v);
-    case FactorKind::kTan: return std::tan(v);
-    case FactorKind::kExp: return std::exp(v);
-    case FactorKind::kPwp: return v < 0 ? v * v : 0.0;
+    case FactorKind::kPower:
+      return v;
+    case FactorKind::kSin:
+      return std::sin(v);
+    case FactorKind::kCos:
+      return std::cos(v);
+    case FactorKind::kTan:
+      return std::tan(v);
+    case FactorKind::kExp:
+      return std::exp(v);
+    case FactorKind::kPwp:
+      return v < 0 ? v * v : 0.0;
   }
   return v;
 }
@@ -82,7 +88,8 @@ std::string Substitution::Describe(const std::vector<Variable>& variables) const
 bool CanRewrite(const Substitution& s, FactorKind kind) {
   if (kind == FactorKind::kPower || s.IsConstant()) return true;
   // Only exact x = y or x = -y: the enclosures must be degenerate too.
-  if (!(s.alpha_enclosure == Interval(0.0)) || !(s.beta_enclosure == Interval(s.beta))) return false;
+  if (!(s.alpha_enclosure == Interval(0.0)) || !(s.beta_enclosure == Interval(s.beta)))
+    return false;
   if (s.beta == 1.0) return true;
   const bool symmetric =
       kind == FactorKind::kSin || kind == FactorKind::kCos || kind == FactorKind::kTan;

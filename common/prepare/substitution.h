@@ -13,13 +13,13 @@ namespace cuik {
 
 /// x = alpha + beta*y, or x = alpha when y < 0.
 struct Substitution {
-  int x = -1;                 ///< eliminated variable
-  int y = -1;                 ///< remaining variable, -1 for a constant
-  double alpha = 0.0;         ///< rounded constant
-  double beta = 0.0;          ///< rounded coefficient of y
-  Interval alpha_enclosure;   ///< contains the exact constant
-  Interval beta_enclosure;    ///< contains the exact coefficient
-  bool exact = false;         ///< alpha and beta are the exact values
+  int x = -1;                ///< eliminated variable
+  int y = -1;                ///< remaining variable, -1 for a constant
+  double alpha = 0.0;        ///< rounded constant
+  double beta = 0.0;         ///< rounded coefficient of y
+  Interval alpha_enclosure;  ///< contains the exact constant
+  Interval beta_enclosure;   ///< contains the exact coefficient
+  bool exact = false;        ///< alpha and beta are the exact values
 
   /// True for x = alpha.
   bool IsConstant() const { return y < 0; }

@@ -17,14 +17,14 @@ namespace cuik {
 /// value = constant + sum coef_k * simplified_var_k (an affine map; an identity is one term with
 /// coefficient 1). Coefficients are the doubles written into the simplified equations.
 struct VariableImage {
-  double constant = 0;                           ///< constant part
-  std::vector<std::pair<int, double>> terms;     ///< (simplified variable, coefficient)
+  double constant = 0;                        ///< constant part
+  std::vector<std::pair<int, double>> terms;  ///< (simplified variable, coefficient)
   bool free = false;  ///< removed as unused: any value of its range (constant/terms unused)
 };
 
 /// Where a variable of the simplified system comes from.
 struct SimplifiedSource {
-  int original = -1;            ///< index in the original system, or -1 for a new dummy
+  int original = -1;             ///< index in the original system, or -1 for a new dummy
   std::vector<Factor> monomial;  ///< for a new dummy: the power product it stands for
 };
 

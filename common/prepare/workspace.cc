@@ -81,9 +81,15 @@ bool Workspace::CheckConstant(int e) {
   const double tol = epsilon * scale[e];
   bool holds = true;
   switch (eq.cmp) {
-    case Comparison::kEqual: holds = std::fabs(eq.rhs) <= tol; break;
-    case Comparison::kLessEqual: holds = eq.rhs >= -tol; break;
-    case Comparison::kGreaterEqual: holds = eq.rhs <= tol; break;
+    case Comparison::kEqual:
+      holds = std::fabs(eq.rhs) <= tol;
+      break;
+    case Comparison::kLessEqual:
+      holds = eq.rhs >= -tol;
+      break;
+    case Comparison::kGreaterEqual:
+      holds = eq.rhs <= tol;
+      break;
   }
   if (!holds) {
     char buf[64];

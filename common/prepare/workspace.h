@@ -25,14 +25,14 @@ inline constexpr double kTaintTolerance = 1e-12;
 
 /// Preparation state over the original indexing. Owns a copy of the original system.
 struct Workspace {
-  System system;                        ///< rewritten equations, current (cropped) ranges
-  std::vector<VariableStatus> status;   ///< per original variable
-  std::vector<AffineImage> images;      ///< per original variable, over original indices
-  std::vector<double> scale;            ///< per equation: magnitude used for constant checks
-  std::vector<bool> tainted;            ///< per equation: some coefficient was rounded
-  double epsilon = 1e-6;                ///< tolerance of the constant-equation checks
-  bool inconsistent = false;            ///< no solution exists
-  std::string inconsistency;            ///< why
+  System system;                       ///< rewritten equations, current (cropped) ranges
+  std::vector<VariableStatus> status;  ///< per original variable
+  std::vector<AffineImage> images;     ///< per original variable, over original indices
+  std::vector<double> scale;           ///< per equation: magnitude used for constant checks
+  std::vector<bool> tainted;           ///< per equation: some coefficient was rounded
+  double epsilon = 1e-6;               ///< tolerance of the constant-equation checks
+  bool inconsistent = false;           ///< no solution exists
+  std::string inconsistency;           ///< why
 
   /// Copies the system; every variable alive with its identity image.
   Workspace(const System& original, double eps);

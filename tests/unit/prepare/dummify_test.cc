@@ -1,9 +1,10 @@
 // Dummification: which equations are rewritten at each DUMMIFY level, sharing of the dummies,
 // their ranges, and their defining equations.
+#include "prepare/dummify.h"
+
 #include <gtest/gtest.h>
 
 #include "builder.h"
-#include "prepare/dummify.h"
 #include "prepare/prepare.h"
 
 namespace cuik {
@@ -18,12 +19,12 @@ using testing::Mono;
 System Quadratics() {
   System s;
   const int x = AddVar(s, "x", {-1, 2}), y = AddVar(s, "y", {1, 3}), z = AddVar(s, "z", {-2, -1});
-  AddEq(s, {Mono(1, {{x, 2}}), Mono(1, {{y, 2}})}, 4);                                // circle
-  AddEq(s, {Mono(2, {{x, 2}}), Mono(1, {{x, 1}, {y, 1}}), Mono(1, {{z, 1}})}, 1);     // general
+  AddEq(s, {Mono(1, {{x, 2}}), Mono(1, {{y, 2}})}, 4);                             // circle
+  AddEq(s, {Mono(2, {{x, 2}}), Mono(1, {{x, 1}, {y, 1}}), Mono(1, {{z, 1}})}, 1);  // general
   AddEq(s, {Mono(1, {{x, 2}}), Mono(-3, {{y, 1}, {x, 1}}), Mono(1, {{y, 1}, {z, 1}})}, 2);
   AddEq(s, {Mono(1, {{z, 2}}), Mono(1, {{x, 1}, {z, 1}})}, 9, Comparison::kLessEqual);
-  AddEq(s, {Mono(1, {{x, 3}}), Mono(1, {{y, 2}})}, 5);                                // cubic
-  AddEq(s, {Mono(1, {{x, 1}, {z, 1}})}, -1);                                          // single
+  AddEq(s, {Mono(1, {{x, 3}}), Mono(1, {{y, 2}})}, 5);  // cubic
+  AddEq(s, {Mono(1, {{x, 1}, {z, 1}})}, -1);            // single
   return s;
 }
 
@@ -48,7 +49,9 @@ TEST(Dummify, LevelOneSharesDummiesAndKeepsCircles) {
   const std::vector<std::string> expected{"dummy_x_2", "dummy_x_y", "dummy_y_z", "dummy_z_2",
                                           "dummy_x_z"};
   EXPECT_EQ(NamesFrom(p.system, 3), expected);
-  const auto range = [&](const char* name) { return p.system.variables[p.system.FindVariable(name)].range; };
+  const auto range = [&](const char* name) {
+    return p.system.variables[p.system.FindVariable(name)].range;
+  };
   EXPECT_TRUE(range("dummy_x_2").Contains(Interval(0, 4)));
   EXPECT_LE(range("dummy_x_2").lo, 0.0);
   EXPECT_LT(range("dummy_x_2").hi, 4 + 1e-12);
@@ -107,8 +110,8 @@ TEST(Dummify, LevelsTwoToFourAndZero) {
 TEST(Dummify, KeptShapes) {
   System s;
   const int x = AddVar(s, "x", {-1, 1}), y = AddVar(s, "y", {-1, 1}), z = AddVar(s, "z", {-1, 1});
-  AddEq(s, {Mono(1, {{x, 2}}), Mono(-2, {{y, 1}})}, 1);                // parabola
-  AddEq(s, {Mono(1, {{x, 1}, {y, 1}}), Mono(3, {{z, 1}})}, 1);         // saddle
+  AddEq(s, {Mono(1, {{x, 2}}), Mono(-2, {{y, 1}})}, 1);                    // parabola
+  AddEq(s, {Mono(1, {{x, 1}, {y, 1}}), Mono(3, {{z, 1}})}, 1);             // saddle
   AddEq(s, {Mono(1, {{x, 2}}), Mono(1, {{y, 2}}), Mono(1, {{z, 2}})}, 1);  // sphere
   AddEq(s, {Mono(1, {{x, 2}}), Mono(-1, {{z, 1}})}, 0, Comparison::kEqual, EquationRole::kDummy);
   for (int level = 1; level <= 4; ++level) {

@@ -32,7 +32,8 @@ class Generator {
       const double p = Int(-8, 8) / 4.0;
       out.point.push_back(p);
       const bool fixed = Int(0, 9) == 0;
-      const Interval range = fixed ? Interval(p) : Interval(p - Int(0, 6) / 4.0, p + Int(1, 6) / 4.0);
+      const Interval range =
+          fixed ? Interval(p) : Interval(p - Int(0, 6) / 4.0, p + Int(1, 6) / 4.0);
       const VariableKind kinds[] = {VariableKind::kSystem, VariableKind::kSystem,
                                     VariableKind::kSecondary, VariableKind::kCartesian,
                                     VariableKind::kDummy};
@@ -122,8 +123,8 @@ void CheckPrepared(const Planted& planted, const PreparedSystem& prep, int level
     if (!map.images()[i].free) {
       EXPECT_NEAR(back[i], p[i], 1e-9) << "variable " << i;
     }
-    EXPECT_TRUE(box[i].Contains(p[i])) << "variable " << i << " level " << level << " box "
-                                       << box[i] << " p " << p[i];
+    EXPECT_TRUE(box[i].Contains(p[i]))
+        << "variable " << i << " level " << level << " box " << box[i] << " p " << p[i];
   }
   // Restarting from the planted box gives a box holding the planted simplified point.
   Box original_box(p.begin(), p.end());

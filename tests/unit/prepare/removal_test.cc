@@ -22,13 +22,13 @@ Params NoSimplification() {
 TEST(Removal, UnusedNonSystemVariablesGoSystemOnesStay) {
   System s;
   const int a = AddVar(s, "a", {-1, 1});
-  AddVar(s, "free_sys", {-2, 2});                                   // unused, system: stays
-  AddVar(s, "free_sec", {-3, 3}, VariableKind::kSecondary);         // unused: removed
+  AddVar(s, "free_sys", {-2, 2});                            // unused, system: stays
+  AddVar(s, "free_sec", {-3, 3}, VariableKind::kSecondary);  // unused: removed
   const int b = AddVar(s, "b", {0, 1}, VariableKind::kCartesian);
-  const int d = AddVar(s, "d", {0, 1}, VariableKind::kDummy);       // only in its dummy equation
-  const int e = AddVar(s, "e", {0, 4}, VariableKind::kDummy);       // used by a system equation
+  const int d = AddVar(s, "d", {0, 1}, VariableKind::kDummy);  // only in its dummy equation
+  const int e = AddVar(s, "e", {0, 4}, VariableKind::kDummy);  // used by a system equation
   const int v = AddVar(s, "diff_a", {-9, 9}, VariableKind::kVelocity);
-  AddVar(s, "free_cart", {-1, 1}, VariableKind::kCartesian);        // unused: removed
+  AddVar(s, "free_cart", {-1, 1}, VariableKind::kCartesian);  // unused: removed
   AddEq(s, {Mono(1, {{a, 1}}), Mono(1, {{b, 1}}), Mono(1, {{e, 1}})}, 1);
   AddEq(s, {Mono(1, {{a, 2}}), Mono(-1, {{d, 1}})}, 0, Comparison::kEqual, EquationRole::kDummy);
   AddEq(s, {Mono(1, {{b, 2}}), Mono(-1, {{e, 1}})}, 0, Comparison::kEqual, EquationRole::kDummy);

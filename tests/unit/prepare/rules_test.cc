@@ -107,7 +107,8 @@ TEST(Simplify, InconsistenciesNameTheirCause) {
   System t;
   AddVar(t, "x", {-1, 1});
   AddVar(t, "y", {-1, 1});
-  AddEq(t, {Mono(1, {{x, 1}}), Mono(1, {{y, 1}})}, 10, Comparison::kEqual, EquationRole::kSystem, 4);
+  AddEq(t, {Mono(1, {{x, 1}}), Mono(1, {{y, 1}})}, 10, Comparison::kEqual, EquationRole::kSystem,
+        4);
   EXPECT_TRUE(Prepare(t, Level(2)).inconsistent);
   EXPECT_FALSE(Prepare(t, Level(1)).inconsistent);
 
@@ -115,7 +116,7 @@ TEST(Simplify, InconsistenciesNameTheirCause) {
   AddVar(u, "x", {-1, 1});
   AddVar(u, "y", {-1, 1});
   AddEq(u, {Mono(2, {{x, 1}})}, 1);
-  AddEq(u, {Mono(4, {{x, 2}})}, 0, Comparison::kLessEqual);     // becomes 0 <= -1
+  AddEq(u, {Mono(4, {{x, 2}})}, 0, Comparison::kLessEqual);  // becomes 0 <= -1
   AddEq(u, {Mono(4, {{x, 2}}), Mono(1, {{y, 1}})}, 3, Comparison::kGreaterEqual);
   const PreparedSystem c = Prepare(u, Level(1));
   EXPECT_TRUE(c.inconsistent);
@@ -136,12 +137,15 @@ TEST(Simplify, FunctionsOnlyAcceptConstantsAndSymmetricRenames) {
   const int x = AddVar(s, "x", {-3, 3}), y = AddVar(s, "y", {-2, 2});
   const int z = AddVar(s, "z", {-3, 3}), u = AddVar(s, "u", {-3, 3});
   const int v = AddVar(s, "v", {-3, 3}), a = AddVar(s, "a", {-3, 3}), b = AddVar(s, "b", {-3, 3});
-  AddEq(s, {FunctionTerm(1, FactorKind::kSin, x), Monomial{2, {{x, FactorKind::kCos, 1}, {y, FactorKind::kPower, 1}}}}, 0.5);
-  AddEq(s, {Mono(1, {{x, 1}}), Mono(1, {{z, 1}})}, 0);        // x = -z: sin, cos follow
+  AddEq(s,
+        {FunctionTerm(1, FactorKind::kSin, x),
+         Monomial{2, {{x, FactorKind::kCos, 1}, {y, FactorKind::kPower, 1}}}},
+        0.5);
+  AddEq(s, {Mono(1, {{x, 1}}), Mono(1, {{z, 1}})}, 0);  // x = -z: sin, cos follow
   AddEq(s, {FunctionTerm(1, FactorKind::kExp, u), Mono(1, {{v, 1}})}, 2);
-  AddEq(s, {Mono(1, {{u, 1}}), Mono(1, {{v, 1}})}, 1);        // offset: u stays, v = 1 - u ok
+  AddEq(s, {Mono(1, {{u, 1}}), Mono(1, {{v, 1}})}, 1);  // offset: u stays, v = 1 - u ok
   AddEq(s, {FunctionTerm(1, FactorKind::kTan, a), FunctionTerm(1, FactorKind::kTan, b)}, 0.25);
-  AddEq(s, {Mono(3, {{a, 1}}), Mono(7, {{b, 1}})}, 0);        // level 3 only: capped at 2
+  AddEq(s, {Mono(3, {{a, 1}}), Mono(7, {{b, 1}})}, 0);  // level 3 only: capped at 2
   const PreparedSystem p = Prepare(s, Level(3));
   ASSERT_FALSE(p.inconsistent) << p.inconsistency;
   EXPECT_EQ(Find(p, "x"), -1);
@@ -174,9 +178,9 @@ TEST(Simplify, CircularAndMatrixVariablesAreProtected) {
   const int t = AddVar(s, "t", {-std::numbers::pi, std::numbers::pi});
   s.variables[t].circular = true;
   const int w = AddVar(s, "w", {-3, 3}), q = AddVar(s, "q", {-3, 3}), r = AddVar(s, "r", {-3, 3});
-  AddEq(s, {Mono(1, {{t, 1}}), Mono(1, {{w, 1}})}, 1);   // t circular, w inside sin: no move
+  AddEq(s, {Mono(1, {{t, 1}}), Mono(1, {{w, 1}})}, 1);  // t circular, w inside sin: no move
   AddEq(s, {FunctionTerm(1, FactorKind::kSin, w), Mono(1, {{r, 1}})}, 0);
-  AddEq(s, {Mono(1, {{q, 1}})}, 0.5);                    // q is a matrix-equation argument
+  AddEq(s, {Mono(1, {{q, 1}})}, 0.5);  // q is a matrix-equation argument
   MatrixEquation loop;
   loop.products = {{MatrixFactor{"rz", {}, {q}, false, 1.0, -1}}};
   s.matrix_equations.push_back(loop);

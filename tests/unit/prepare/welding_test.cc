@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "prepare/prepare.h"
 #include "builder.h"
+#include "prepare/prepare.h"
 
 namespace cuik {
 namespace {
