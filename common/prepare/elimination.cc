@@ -6,14 +6,6 @@
 namespace cuik {
 namespace {
 
-bool Takes(const Equation& eq) {
-  return eq.IsEquality() && eq.IsPolynomial() &&
-         (eq.role == EquationRole::kSystem || eq.role == EquationRole::kCoord ||
-          eq.role == EquationRole::kDummy);
-}
-
-bool IsLinearTerm(const Monomial& m) { return m.factors.size() == 1 && m.factors[0].exponent == 1; }
-
 const Monomial* FindTerm(const Equation& eq, const std::vector<Factor>& factors) {
   for (const Monomial& m : eq.terms)
     if (m.factors == factors) return &m;
@@ -74,11 +66,11 @@ std::optional<Equation> Reduce(const Equation& a, const Equation& b) {
 bool ReducePass(Workspace& ws) {
   bool changed = false;
   for (int i = 0; i < ws.size(); ++i) {
-    if (!Takes(ws.system.equations[i])) continue;
+    if (!IsSubstitutionSource(ws.system.equations[i])) continue;
     for (int j = 0; j < ws.size(); ++j) {
       const Equation& a = ws.system.equations[i];
       const Equation& b = ws.system.equations[j];
-      if (i == j || !Takes(b) || a.terms.size() > b.terms.size()) continue;
+      if (i == j || !IsSubstitutionSource(b) || a.terms.size() > b.terms.size()) continue;
       std::optional<Equation> reduced = Reduce(a, b);
       if (!reduced) continue;
       changed = true;

@@ -97,21 +97,10 @@ void WidenForTaint(Substitution& s, double scale, double pivot) {
     s.beta_enclosure = Inflate(s.beta_enclosure, RoundUp(d * (1.0 + std::fabs(s.beta))));
 }
 
-bool IsSource(const Equation& eq) {
-  return eq.IsEquality() && eq.IsPolynomial() &&
-         (eq.role == EquationRole::kSystem || eq.role == EquationRole::kCoord ||
-          eq.role == EquationRole::kDummy);
-}
-
-bool IsLinearTerm(const Monomial& m) {
-  return m.factors.size() == 1 && m.factors[0].kind == FactorKind::kPower &&
-         m.factors[0].exponent == 1;
-}
-
 // The substitutions equation e offers at this level.
 void CollectFromEquation(const Workspace& ws, int e, int level, std::vector<Candidate>& out) {
   const Equation& eq = ws.system.equations[e];
-  if (!IsSource(eq)) return;
+  if (!IsSubstitutionSource(eq)) return;
   if (eq.terms.size() == 1 && eq.terms[0].factors.size() == 1) {
     const Monomial& m = eq.terms[0];
     const Factor& f = m.factors[0];

@@ -19,6 +19,20 @@ enum class VariableStatus : uint8_t {
   kRemoved,     ///< unused: free in its range
 };
 
+/// True for the equations simplification may take relations from: polynomial equalities of role
+/// SYSTEM, COORD or DUMMY (never inequalities, velocity or non-dynamic equations).
+inline bool IsSubstitutionSource(const Equation& eq) {
+  return eq.IsEquality() && eq.IsPolynomial() &&
+         (eq.role == EquationRole::kSystem || eq.role == EquationRole::kCoord ||
+          eq.role == EquationRole::kDummy);
+}
+
+/// True for a*x.
+inline bool IsLinearTerm(const Monomial& m) {
+  return m.factors.size() == 1 && m.factors[0].kind == FactorKind::kPower &&
+         m.factors[0].exponent == 1;
+}
+
 /// Relative bound (to an equation's scale) assumed for the rounding accumulated in the
 /// coefficients of a tainted equation; enclosures derived from it are widened by this much.
 inline constexpr double kTaintTolerance = 1e-12;
