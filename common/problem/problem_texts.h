@@ -3,6 +3,7 @@
 // them over the wire and prepare them the same way, so only boxes need to travel.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 

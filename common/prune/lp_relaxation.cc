@@ -44,21 +44,12 @@ LpRelaxationContractor::LpRelaxationContractor(const System& system, LpRelaxatio
 
   glp_term_out(GLP_OFF);
   lp_ = glp_create_prob();
-  glp_set_obj_dir(lp_, GLP_MIN);
-  glp_add_cols(lp_, num_structural_ + 2 * rows);
-  if (rows > 0) glp_add_rows(lp_, rows);
-  for (int c = 1; c <= num_structural_ + 2 * rows; ++c) glp_set_col_bnds(lp_, c, GLP_FX, 0, 0);
-  for (int r = 1; r <= rows; ++r) glp_set_row_bnds(lp_, r, GLP_FR, 0, 0);
+  ResetProblem();
 
-  const int buffer = relaxation_.max_row_length() + 3;
-  ind_.assign(buffer, 0);
-  val_.assign(buffer, 0.0);
-  loaded_.resize(rows);
-  for (SparseLpRow& row : loaded_) {
-    row.cols.reserve(relaxation_.max_row_length());
-    row.coefs.reserve(relaxation_.max_row_length());
-    row.cols.push_back(-1);  // never equal to a built row: forces the first load
-  }
+  const size_t capacity = static_cast<size_t>(rows) * (relaxation_.max_row_length() + 2) + 1;
+  ia_.reserve(capacity);
+  ja_.reserve(capacity);
+  ar_.reserve(capacity);
   objective_.assign(num_structural_, 0.0);
   duals_.assign(rows, 0.0);
   reduced_.reserve(num_structural_);
@@ -68,40 +59,46 @@ LpRelaxationContractor::~LpRelaxationContractor() {
   if (lp_ != nullptr) glp_delete_prob(lp_);
 }
 
-// Pushes the rows of the last Build() into GLPK; rows with unchanged coefficients keep their
-// matrix entries (and, when all do, the basis factorisation stays valid).
+// Loads the rows of the last Build() into GLPK as one whole matrix. Rebuilding it (rather than
+// updating changed rows) keeps GLPK's internal element order, and so its pivoting, a function of
+// this box alone; every box also starts from the standard basis (the identity). Otherwise the
+// duals, and so the safe bounds, would depend on which boxes this thread saw before, and results
+// would differ between thread and worker counts. The LPs of one box warm-start from each other.
+void LpRelaxationContractor::ResetProblem() {
+  const int rows = relaxation_.num_rows();
+  glp_erase_prob(lp_);
+  glp_set_obj_dir(lp_, GLP_MIN);
+  glp_add_cols(lp_, num_structural_ + 2 * rows);
+  if (rows > 0) glp_add_rows(lp_, rows);
+  for (int c = 1; c <= num_structural_ + 2 * rows; ++c) glp_set_col_bnds(lp_, c, GLP_FX, 0, 0);
+  std::fill(objective_.begin(), objective_.end(), 0.0);
+  objective_col_ = -1;
+}
+
 void LpRelaxationContractor::LoadRows() {
+  ResetProblem();
   const auto rows = relaxation_.rows();
-  bool pattern_changed = false;
+  ia_.assign(1, 0);  // GLPK arrays are 1-based
+  ja_.assign(1, 0);
+  ar_.assign(1, 0.0);
   for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
     const SparseLpRow& row = rows[r];
-    SparseLpRow& old = loaded_[r];
-    if (row.cols != old.cols || row.coefs != old.coefs) {
-      pattern_changed = pattern_changed || row.cols != old.cols;
-      int len = 0;
-      for (size_t k = 0; k < row.cols.size(); ++k) {
-        ++len;
-        ind_[len] = row.cols[k] + 1;
-        val_[len] = row.coefs[k];
-      }
-      // The elastic pair of this row: + s_plus - s_minus.
-      ind_[++len] = num_structural_ + 2 * r + 1;
-      val_[len] = 1.0;
-      ind_[++len] = num_structural_ + 2 * r + 2;
-      val_[len] = -1.0;
-      glp_set_mat_row(lp_, r + 1, len, ind_.data(), val_.data());
-      old.cols.assign(row.cols.begin(), row.cols.end());
-      old.coefs.assign(row.coefs.begin(), row.coefs.end());
-    }
+    auto add = [&](int col, double value) {
+      ia_.push_back(r + 1);
+      ja_.push_back(col);
+      ar_.push_back(value);
+    };
+    for (size_t k = 0; k < row.cols.size(); ++k) add(row.cols[k] + 1, row.coefs[k]);
+    // The elastic pair of this row: + s_plus - s_minus.
+    add(num_structural_ + 2 * r + 1, 1.0);
+    add(num_structural_ + 2 * r + 2, -1.0);
     int type;
     double lo, hi;
     BoundsToGlpk(row.bounds, type, lo, hi);
     glp_set_row_bnds(lp_, r + 1, type, lo, hi);
   }
-  // A basis chosen for another sparsity pattern may be structurally singular, which GLPK's
-  // factoriser does not always survive (it can abort in bflib/sgf.c): start from the standard
-  // basis, whose basis matrix is the identity. Same pattern: keep the basis (warm start).
-  if (pattern_changed) glp_std_basis(lp_);
+  glp_load_matrix(lp_, static_cast<int>(ia_.size()) - 1, ia_.data(), ja_.data(), ar_.data());
+  glp_std_basis(lp_);
 }
 
 void LpRelaxationContractor::SetColumn(int col, const Interval& bounds) {

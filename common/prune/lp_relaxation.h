@@ -43,6 +43,7 @@ class LpRelaxationContractor : public Contractor {
  private:
   enum class LpOutcome { kBound, kInfeasible, kFailed };
 
+  void ResetProblem();
   void LoadRows();
   void SetColumn(int col, const Interval& bounds);
   void SetObjective(int col, double sense);
@@ -60,9 +61,9 @@ class LpRelaxationContractor : public Contractor {
   std::vector<int> targets_;  // variables to minimise/maximise
   PruneStats stats_;
   // Scratch reused across boxes.
-  std::vector<SparseLpRow> loaded_;  // rows as last given to GLPK (skip unchanged ones)
-  std::vector<int> ind_;             // 1-based GLPK index buffer
-  std::vector<double> val_;          // 1-based GLPK value buffer
+  std::vector<int> ia_;     // 1-based GLPK triplets of the whole matrix: row indices,
+  std::vector<int> ja_;     // column indices,
+  std::vector<double> ar_;  // values
   std::vector<double> objective_;    // dense objective for the safe bound
   std::vector<double> duals_;
   std::vector<Interval> reduced_;

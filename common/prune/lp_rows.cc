@@ -202,9 +202,14 @@ bool LpRelaxationRows::BuildEquationRow(const EquationPlan& plan, const Box& box
 
 namespace {
 
-// Any coefficients are valid on a free row: keeping the previous ones keeps the LP's sparsity
-// pattern, and with it the LP solver's warm start.
-void MakeFree(SparseLpRow& row) { row.bounds = Interval::Entire(); }
+// A free row constrains nothing. It is emptied rather than left with the previous box's
+// coefficients: those would steer the simplex path, and so the duals and the safe bounds, by
+// the history of the thread, and results would differ between thread and worker counts.
+void MakeFree(SparseLpRow& row) {
+  row.cols.clear();
+  row.coefs.clear();
+  row.bounds = Interval::Entire();
+}
 
 }  // namespace
 

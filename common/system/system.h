@@ -1,7 +1,7 @@
 // The equation system in canonical form: variables with ranges and roles, scalar equations as
 // sums of monomials compared with a constant, matrix (loop) equations kept for the atlas, and the
 // search criterion. Parsed from a `.cuik` file (expr/cuik_parser.h), transformed by preparation
-// (system/prepare.h), read by the contractors (prune/).
+// (prepare/prepare.h), read by the contractors (prune/).
 #pragma once
 
 #include <cstdint>
