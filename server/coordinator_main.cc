@@ -53,7 +53,7 @@ std::string RenderMetrics(cuik::JobManager& manager) {
 int main(int argc, char** argv) {
   CLI::App app{"Cuik coordinator: holds job search trees, leases tasks to cuik-worker processes"};
   std::string listen = "127.0.0.1:7070", data_dir = "cuik-data", tokens_file, tls_cert, tls_key, tls_client_ca,
-              metrics_listen, log_level = "info";
+              metrics_listen, port_file, log_level = "info";
   cuik::ManagerOptions options;
   app.set_config("--config", "", "Read options from a TOML/INI file");
   app.add_option("--listen", listen, "Address to serve gRPC on")->envname("CUIK_LISTEN")->capture_default_str();
@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
       ->envname("CUIK_MAX_PENDING_BOXES")->capture_default_str();
   app.add_option("--max-job-seconds", options.max_job_seconds, "Per-job wall-time limit (0: none)")
       ->envname("CUIK_MAX_JOB_SECONDS")->capture_default_str();
+  app.add_option("--port-file", port_file, "Write the bound gRPC port to this file (for --listen HOST:0)")
+      ->envname("CUIK_PORT_FILE");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->envname("CUIK_LOG_LEVEL")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
       std::cerr << "cuik-coordinator: cannot listen on " << listen << "\n";
       return 1;
     }
+    if (!port_file.empty()) cuik::WriteTextFileAtomically(port_file, std::to_string(port) + "\n");
     std::unique_ptr<cuik::MetricsHttpServer> metrics;
     if (!metrics_listen.empty())
       metrics = std::make_unique<cuik::MetricsHttpServer>(metrics_listen, [&] { return RenderMetrics(manager); });

@@ -22,3 +22,8 @@ endforeach()
 if(CUIK_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The distributed smoke test: real coordinator and worker processes on loopback, kills included.
+add_test(NAME DistributedSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/distributed_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(DistributedSmokeTest PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
