@@ -13,7 +13,8 @@ foreach(dir IN LISTS unit_dirs)
     continue()
   endif()
   add_executable(cuik_${name}_tests ${test_sources})
-  target_link_libraries(cuik_${name}_tests PRIVATE cuik_common GTest::gtest_main GTest::gmock)
+  target_link_libraries(cuik_${name}_tests PRIVATE cuik_client cuik_server cuik_worker cuik_common
+                        GTest::gtest_main GTest::gmock)
   target_compile_definitions(cuik_${name}_tests PRIVATE
     CUIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CUIK_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(cuik_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
