@@ -9,6 +9,8 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -18,16 +20,17 @@ namespace cuik {
 /// Ulps added on each side of a libm result to bound its error.
 inline constexpr int kTranscendentalUlps = 4;
 
-/// Next double towards -inf (identity on -inf and NaN).
-inline double RoundDown(double x) {
-  return x == -std::numeric_limits<double>::infinity() ? x
-                                                        : std::nextafter(x, -std::numeric_limits<double>::infinity());
-}
-/// Next double towards +inf (identity on +inf and NaN).
+/// Next double towards +inf (identity on +inf and NaN). Bit arithmetic on the IEEE-754 encoding:
+/// this sits on the hot path of every interval operation, and libm's nextafter is a call.
 inline double RoundUp(double x) {
-  return x == std::numeric_limits<double>::infinity() ? x
-                                                       : std::nextafter(x, std::numeric_limits<double>::infinity());
+  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  uint64_t bits = std::bit_cast<uint64_t>(x);
+  bits += (x > 0) ? 1 : -1;  // away from zero for positives, towards zero for negatives
+  return std::bit_cast<double>(bits);
 }
+/// Next double towards -inf (identity on -inf and NaN).
+inline double RoundDown(double x) { return -RoundUp(-x); }
 
 /// A closed interval [lo, hi] of reals; empty when lo > hi (or either bound is NaN).
 struct Interval {

@@ -10,15 +10,16 @@ ContractResult FixpointContractor::Contract(Box& box) {
   ++stats_.contractions;
   bool reduced = false;
   last_rounds_ = 0;
-  for (int round = 0; round < options_.max_rounds; ++round) {
+  size_t i = 0;
+  while (i < contractors_.size() && last_rounds_ < options_.max_rounds) {
     ++last_rounds_;
     round_start_ = box;
-    for (auto& contractor : contractors_) {
-      const ContractResult r = contractor->Contract(box);
-      if (r == ContractResult::kEmpty) return ContractResult::kEmpty;
-      if (r == ContractResult::kReduced) reduced = true;
-    }
-    if (!ShouldRepeat(round_start_, box)) break;
+    const ContractResult r = contractors_[i]->Contract(box);
+    if (r == ContractResult::kEmpty) return ContractResult::kEmpty;
+    if (r == ContractResult::kReduced) reduced = true;
+    // A large gain sends the cascade back to the cheapest contractor; a stall moves it on.
+    i = ShouldRepeat(round_start_, box) ? 0 : i + 1;
+    if (MaxWidth(box, options_.watched) <= options_.small_sigma) break;
   }
   return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
 }

@@ -1,6 +1,9 @@
-// Composition of contractors iterated to a fixpoint (ALGORITHMS.md §6.2, ReduceBox): the
-// contractors run in order, and the whole sequence repeats while some watched side shrank below
-// RHO of its length at the start of the round and the box is larger than SMALL_SIGMA.
+// Composition of contractors iterated to a fixpoint (ALGORITHMS.md §6.2, ReduceBox), cheapest
+// first: contractor i+1 runs only once contractor i has stalled, i.e. did not shrink any watched
+// side below RHO of its length. Whenever a contractor does shrink the box that much, the cascade
+// starts again from the cheapest one. It stops when the most expensive contractor stalls too, or
+// once the box is no larger than SMALL_SIGMA. (With [propagation, LP] this runs the LP only when
+// propagation has stalled.)
 #pragma once
 
 #include <memory>
@@ -14,7 +17,7 @@ namespace cuik {
 struct FixpointOptions {
   double rho = 0.45;           ///< repeat while some side shrank to < rho of its previous length
   double small_sigma = 1e-4;   ///< stop once the watched sides are all at most this wide
-  int max_rounds = 100;        ///< hard bound (termination guarantee)
+  int max_rounds = 100;        ///< bound on contractor calls (termination guarantee)
   std::vector<bool> watched;   ///< sides that count for rho and small_sigma (empty = all)
 };
 
@@ -26,7 +29,7 @@ class FixpointContractor : public Contractor {
   ContractResult Contract(Box& box) override;
   /// Sum of the members' counters plus this composition's own contractions.
   const PruneStats& stats() const override;
-  /// Rounds run by the last Contract() call.
+  /// Contractor calls made by the last Contract() call.
   int last_rounds() const { return last_rounds_; }
 
  private:

@@ -41,6 +41,8 @@ LpRelaxationContractor::LpRelaxationContractor(const System& system, LpRelaxatio
             : (v < static_cast<int>(options_.optimise.size()) && options_.optimise[v]);
     if (wanted) targets_.push_back(v);
   }
+  need_min_.assign(targets_.size(), 1);
+  need_max_.assign(targets_.size(), 1);
 
   glp_term_out(GLP_OFF);
   lp_ = glp_create_prob();
@@ -129,8 +131,10 @@ bool LpRelaxationContractor::RunSimplex() {
   parm.msg_lev = GLP_MSG_OFF;
   parm.meth = GLP_PRIMAL;
   parm.presolve = GLP_OFF;
+  // A time limit makes GLPK read the clock at every iteration (measurably slow on LPs this small):
+  // use it only when asked for; the iteration limit below always bounds the work.
   const double ms = options_.time_limit_s * 1000.0;
-  parm.tm_lim = ms >= INT_MAX ? INT_MAX : std::max(1, static_cast<int>(ms));
+  parm.tm_lim = (options_.time_limit_s <= 0 || ms >= INT_MAX) ? INT_MAX : std::max(1, static_cast<int>(ms));
   parm.it_lim = 50 * (glp_get_num_rows(lp_) + glp_get_num_cols(lp_)) + 1000;
   ++stats_.lps_solved;
   int ret = glp_simplex(lp_, &parm);
@@ -211,8 +215,12 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
   LoadRows();
   for (int c = 0; c < num_structural_; ++c) SetColumn(c, relaxation_.col_bounds()[c]);
   bool reduced = false;
-  for (int var : targets_) {
+  std::fill(need_min_.begin(), need_min_.end(), 1);
+  std::fill(need_max_.begin(), need_max_.end(), 1);
+  for (size_t t = 0; t < targets_.size(); ++t) {
+    const int var = targets_[t];
     for (double sense : {1.0, -1.0}) {
+      if (!(sense > 0 ? need_min_[t] : need_max_[t])) continue;
       const Interval before = box[var];
       if (!(before.Width() >= options_.epsilon)) break;
       double bound = 0.0;
@@ -226,9 +234,24 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
         return ContractResult::kEmpty;
       }
       if (!(box[var] == before)) reduced = true;
+      SkipBoundsAttained(box, t);
     }
   }
   return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
+}
+
+// The optimum just found is a feasible point of the relaxation: a later target already at its
+// lower (upper) bound there cannot have its lower (upper) bound raised (lowered) by its own LP.
+// Skipping those LPs changes no bound by more than the tolerance.
+void LpRelaxationContractor::SkipBoundsAttained(const Box& box, size_t done) {
+  for (size_t t = done + 1; t < targets_.size(); ++t) {
+    const int v = targets_[t];
+    const Interval& x = box[v];
+    const double value = glp_get_col_prim(lp_, v + 1);
+    const double tol = 1e-9 * std::max(1.0, x.Width());
+    if (value <= x.lo + tol) need_min_[t] = 0;
+    if (value >= x.hi - tol) need_max_[t] = 0;
+  }
 }
 
 }  // namespace cuik

@@ -44,6 +44,7 @@ class LpRelaxationContractor : public Contractor {
   enum class LpOutcome { kBound, kInfeasible, kFailed };
 
   void ResetProblem();
+  void SkipBoundsAttained(const Box& box, size_t done);
   void LoadRows();
   void SetColumn(int col, const Interval& bounds);
   void SetObjective(int col, double sense);
@@ -59,6 +60,8 @@ class LpRelaxationContractor : public Contractor {
   glp_prob* lp_ = nullptr;    // owned
   int num_structural_ = 0;    // variables + auxiliary columns
   std::vector<int> targets_;  // variables to minimise/maximise
+  std::vector<char> need_min_;  // per target: its minimisation may still tighten the box
+  std::vector<char> need_max_;
   PruneStats stats_;
   // Scratch reused across boxes.
   std::vector<int> ia_;     // 1-based GLPK triplets of the whole matrix: row indices,

@@ -26,6 +26,7 @@ std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Para
   lp.epsilon = params.epsilon;
   lp.lr2tm_q = params.lr2tm_q;
   lp.lr2tm_s = params.lr2tm_s;
+  lp.time_limit_s = 0;  // the LP's iteration limit bounds the work
   lp.optimise.resize(system.variables.size());
   for (size_t i = 0; i < system.variables.size(); ++i)
     lp.optimise[i] = system.variables[i].kind != VariableKind::kDummy;
