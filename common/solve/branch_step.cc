@@ -1,5 +1,7 @@
 #include "solve/branch_step.h"
 
+#include <algorithm>
+
 #include "prune/fixpoint.h"
 #include "prune/krawczyk.h"
 #include "prune/lp_relaxation.h"
@@ -77,7 +79,7 @@ StepResult BranchAndPruneStep::Process(const SearchNode& node) {
       result.outcome = StepOutcome::kEmpty;
       return result;
     }
-    result.verified = certifier_->last_box_verified();
+    result.verified = certifier_->last_box_verified() || CertifyInflated(node.box, result.box);
     result.outcome = StepOutcome::kSolution;
     return result;
   }
@@ -86,6 +88,20 @@ StepResult BranchAndPruneStep::Process(const SearchNode& node) {
   result.children = {std::move(lower), std::move(upper)};
   result.outcome = StepOutcome::kSplit;
   return result;
+}
+
+// A reduced box can be so thin (or degenerate) that K(X) cannot fit strictly inside it. Retry on
+// X inflated by a few ulps-worth, clipped to the node's box: a solution proven in that box is in
+// the node's box, hence (pruning loses no solution) in X.
+bool BranchAndPruneStep::CertifyInflated(const Box& node_box, Box& box) {
+  Box inflated = box;
+  for (size_t i = 0; i < box.size(); ++i) {
+    const double d = 1e-10 * std::max(1.0, box[i].Magnitude());
+    inflated[i] = Intersect(Interval(box[i].lo - d, box[i].hi + d), node_box[i]);
+  }
+  if (certifier_->Contract(inflated) == ContractResult::kEmpty || !certifier_->last_box_verified()) return false;
+  for (size_t i = 0; i < box.size(); ++i) box[i] = Intersect(box[i], inflated[i]);
+  return true;
 }
 
 const PruneStats& BranchAndPruneStep::stats() const { return reducer_->stats(); }

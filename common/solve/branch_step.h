@@ -55,6 +55,7 @@ class BranchAndPruneStep {
 
  private:
   bool IsSolutionSized(const Box& box) const;
+  bool CertifyInflated(const Box& node_box, Box& box);
 
   const System& system_;
   Params params_;

@@ -80,7 +80,7 @@ bool Covered(const Solved& s, const nlohmann::json& point, double tol) {
   return false;
 }
 
-void CheckExample(const std::string& name, int threads = 2) {
+void CheckExample(const std::string& name, bool expect_verified = false, int threads = 2) {
   const nlohmann::json e = Expected()[name];
   const Solved s = Solve(e["file"], threads);
   ASSERT_FALSE(s.boxes.empty()) << name;
@@ -89,6 +89,8 @@ void CheckExample(const std::string& name, int threads = 2) {
   for (const ReportedBox& b : s.boxes)
     EXPECT_LT(b.error, dim == 0 ? 1e-3 : 10 * s.params.sigma) << name << ": residual at a box centre";
   const double tol = 10 * s.params.epsilon;
+  if (expect_verified)
+    for (const ReportedBox& b : s.boxes) EXPECT_TRUE(b.verified) << name << ": a square system's isolated root";
   if (dim == 0 && e.value("complete", false))
     EXPECT_EQ(Components(s.boxes, tol), e["solutions"].get<int>()) << name;
   if (e.contains("components")) {
@@ -97,10 +99,10 @@ void CheckExample(const std::string& name, int threads = 2) {
   }
 }
 
-TEST(ExamplesTest, Welding0DHasTwoSolutions) { CheckExample("welding0D"); }
-TEST(ExamplesTest, Planar2RWithInequalityHasOne) { CheckExample("planar2r"); }
-TEST(ExamplesTest, Planar2RBothBranches) { CheckExample("planar2r_both"); }
-TEST(ExamplesTest, ThreeRprHasSixSolutions) { CheckExample("rpr3"); }
+TEST(ExamplesTest, Welding0DHasTwoSolutions) { CheckExample("welding0D", true); }
+TEST(ExamplesTest, Planar2RWithInequalityHasOne) { CheckExample("planar2r", true); }
+TEST(ExamplesTest, Planar2RBothBranches) { CheckExample("planar2r_both", true); }
+TEST(ExamplesTest, ThreeRprHasSixSolutions) { CheckExample("rpr3", true); }
 TEST(ExamplesTest, FourBarIsTwoClosedCurves) { CheckExample("fourbar"); }
 TEST(ExamplesTest, Welding1DIsOneCurve) { CheckExample("welding1D"); }
 TEST(ExamplesTest, CyclohexaneIsACurvePlusTwoChairs) { CheckExample("cyclohexane"); }
