@@ -1,0 +1,159 @@
+// The whole service in one process over gRPC (EmbeddedService: coordinator + a 2-thread worker,
+// driven through JobClient): a job gives exactly SolveLocally's boxes, a watcher re-attaching
+// from solution k gets only the rest, and bad requests come back with the right status codes.
+#include "client/embedded_service.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <vector>
+
+#include "client/job_client.h"
+#include "client/problem_loader.h"
+#include "proto/convert.h"
+#include "solve/local_driver.h"
+
+namespace cuik {
+namespace {
+
+ProblemTexts ExampleTexts(const std::string& name) {
+  std::string base;
+  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/" + name + ".cuik", "", {}}, &base);
+}
+
+SolveResult SolveHere(const ReadyProblem& ready, uint64_t seed) {
+  LocalDriverOptions options;
+  options.seed = seed;
+  options.criterion = CriterionOf(ready);
+  return SolveLocally(ready.prepared.system, ready.params, options);
+}
+
+// Solutions of a raw WatchJob stream from `from` on; checks the stream's shape.
+std::vector<v1::Solution> WatchFrom(const std::shared_ptr<grpc::Channel>& channel, const std::string& id,
+                                    uint64_t from) {
+  auto stub = v1::JobService::NewStub(channel);
+  grpc::ClientContext ctx;
+  v1::WatchJobRequest req;
+  req.set_job_id(id);
+  req.set_from_solution(from);
+  auto reader = stub->WatchJob(&ctx, req);
+  std::vector<v1::JobEvent> events;
+  for (v1::JobEvent e; reader->Read(&e);) events.push_back(e);
+  EXPECT_TRUE(reader->Finish().ok());
+  std::vector<v1::Solution> out;
+  if (events.empty()) {
+    ADD_FAILURE() << "no events";
+    return out;
+  }
+  EXPECT_TRUE(events.front().has_accepted());
+  EXPECT_TRUE(events.back().has_finished());
+  for (const v1::JobEvent& e : events)
+    if (e.has_solution()) out.push_back(e.solution());
+  return out;
+}
+
+class EmbeddedServiceTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { service_ = new EmbeddedService(2); }
+  static void TearDownTestSuite() {
+    delete service_;
+    service_ = nullptr;
+  }
+  static EmbeddedService* service_;
+};
+EmbeddedService* EmbeddedServiceTest::service_ = nullptr;
+
+void ExpectSolvesLikeLocally(EmbeddedService& service, const std::string& name, uint64_t seed) {
+  const ProblemTexts texts = ExampleTexts(name);
+  const ReadyProblem ready = ReadyFromTexts(texts);
+  JobClient client(service.channel(), "");
+  const v1::JobInfo job = client.Submit(texts, seed, 0);
+  size_t streamed = 0;
+  const WatchedJob watched = client.Watch(job.job_id(), nullptr, [&](const SolutionBox&) { ++streamed; });
+  ASSERT_EQ(watched.final_info.state(), v1::JOB_STATE_SUCCEEDED) << watched.final_info.message();
+  EXPECT_EQ(streamed, watched.solutions.size());
+
+  const SolveResult local = SolveHere(ready, seed);
+  std::vector<SolutionBox> got = watched.solutions;
+  SortCanonically(got, ready.prepared.system.search, CriterionOf(ready));
+  ASSERT_EQ(got.size(), local.solutions.size()) << name;
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].path, local.solutions[i].path) << name << " " << i;
+    EXPECT_EQ(got[i].box, local.solutions[i].box) << name << " " << i;
+    EXPECT_EQ(got[i].verified, local.solutions[i].verified) << name << " " << i;
+  }
+  EXPECT_EQ(watched.final_info.statistics().boxes_processed(), local.statistics.boxes_processed) << name;
+  EXPECT_EQ(watched.final_info.statistics().solutions(), local.solutions.size()) << name;
+
+  // A second client re-attaching from solution k gets exactly solutions k.. of the first watch.
+  const uint64_t k = watched.solutions.size() / 2;
+  const std::vector<v1::Solution> tail = WatchFrom(service.channel(), job.job_id(), k);
+  ASSERT_EQ(tail.size(), watched.solutions.size() - k);
+  for (size_t i = 0; i < tail.size(); ++i) {
+    EXPECT_EQ(tail[i].sequence(), k + i);
+    SolutionBox s;
+    ASSERT_TRUE(FromProto(tail[i], &s));
+    EXPECT_EQ(s.path, watched.solutions[k + i].path);
+    EXPECT_EQ(s.box, watched.solutions[k + i].box);
+  }
+  const v1::JobInfo info = client.Get(job.job_id(), true);
+  EXPECT_EQ(info.state(), v1::JOB_STATE_SUCCEEDED);
+  EXPECT_EQ(info.problem().cuik_text(), texts.cuik_text);
+}
+
+TEST_F(EmbeddedServiceTest, Rpr3GivesTheLocalBoxes) { ExpectSolvesLikeLocally(*service_, "rpr3/rpr3", 3); }
+
+TEST_F(EmbeddedServiceTest, FourbarGivesTheLocalBoxes) { ExpectSolvesLikeLocally(*service_, "fourbar/fourbar", 5); }
+
+TEST_F(EmbeddedServiceTest, BadProblemIsInvalidArgumentWithLocation) {
+  JobClient client(service_->channel(), "");
+  const ProblemTexts bad{"bad.cuik", "[SYSTEM VARS]\n x : [0, 1]\n[SYSTEM EQS]\n x^2 = ;\n", "", "", {}};
+  try {
+    client.Submit(bad, 1, 0);
+    ADD_FAILURE() << "no error";
+  } catch (const ClientError& e) {
+    EXPECT_EQ(e.code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_EQ(std::string(e.what()).rfind("bad.cuik:4:", 0), 0u) << e.what();
+  }
+  ProblemTexts bad_override = ExampleTexts("rpr3/rpr3");
+  bad_override.overrides = {"SIGMA"};
+  try {
+    client.Submit(bad_override, 1, 0);
+    ADD_FAILURE() << "no error";
+  } catch (const ClientError& e) {
+    EXPECT_EQ(e.code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_NE(std::string(e.what()).find("KEY=VALUE"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(EmbeddedServiceTest, UnknownJobIsNotFound) {
+  JobClient client(service_->channel(), "");
+  for (const auto& call : std::vector<std::function<void()>>{
+           [&] { client.Watch("j-none", nullptr, nullptr, 1); }, [&] { client.Get("j-none", false); },
+           [&] { client.Cancel("j-none"); }}) {
+    try {
+      call();
+      ADD_FAILURE() << "no error";
+    } catch (const ClientError& e) {
+      EXPECT_EQ(e.code(), grpc::StatusCode::NOT_FOUND) << e.what();
+      EXPECT_NE(std::string(e.what()).find("j-none"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST_F(EmbeddedServiceTest, CancelEndsTheWatch) {
+  JobClient client(service_->channel(), "");
+  ProblemTexts texts = ExampleTexts("fourbar/fourbar");
+  texts.overrides = {"SIGMA=0.001"};  // far too long to finish during the test
+  const v1::JobInfo job = client.Submit(texts, 1, 0);
+  EXPECT_EQ(client.Cancel(job.job_id()).state(), v1::JOB_STATE_CANCELLED);
+  const WatchedJob watched = client.Watch(job.job_id(), nullptr, nullptr);
+  EXPECT_EQ(watched.final_info.state(), v1::JOB_STATE_CANCELLED);
+  bool listed = false;
+  for (const v1::JobInfo& j : client.List(true)) listed |= j.job_id() == job.job_id();
+  EXPECT_TRUE(listed);
+  for (const v1::JobInfo& j : client.List(false)) EXPECT_NE(j.job_id(), job.job_id());
+}
+
+}  // namespace
+}  // namespace cuik
