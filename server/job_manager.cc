@@ -57,6 +57,11 @@ double UnixNow() {
 }  // namespace
 
 JobManager::JobManager(ManagerOptions options) : options_(std::move(options)), store_(options_.data_dir) {
+  // Lease ids must not repeat across restarts: workers deliver results for leases granted before
+  // a restart, and such a result must not match a lease granted since (for another box). A random
+  // start in [1, 2^62) makes a collision between two incarnations negligible.
+  std::random_device entropy;
+  next_lease_id_ = ((static_cast<uint64_t>(entropy()) << 32 | entropy()) >> 2) | 1;
   RestoreJobs();
   expiry_thread_ = std::thread([this] { ExpiryLoop(); });
 }
@@ -94,6 +99,8 @@ void JobManager::RestoreJobs() {
     v1::JobStatistics stats;
     stats.ParseFromString(c.job.statistics);
     job->wall_offset = stats.wall_seconds();
+    // QUEUED -> RUNNING is not written to the store; a job with processed boxes was running.
+    if (job->state == v1::JOB_STATE_QUEUED && stats.boxes_processed() > 0) job->state = v1::JOB_STATE_RUNNING;
     try {
       job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(job->problem)));
     } catch (const std::exception& e) {
@@ -110,7 +117,10 @@ void JobManager::RestoreJobs() {
     }
     spdlog::info("restored job {} ({} pending boxes, {} solutions)", job->id, c.pending.size(), c.solutions.size());
     problem_by_hash_[job->hash] = job->id;
+    Job& ref = *job;
     jobs_[job->id] = std::move(job);
+    // The last completion may have been committed without the state change that follows it.
+    FinishIfDone(ref);
   }
 }
 
@@ -228,6 +238,12 @@ void JobManager::SetState(Job& job, v1::JobState state, const std::string& messa
   store_.UpdateJobState(job.id, state, job.message, st.SerializeAsString());
 }
 
+void JobManager::Fail(Job& job, const std::string& message) {
+  for (uint64_t id : job.search->Clear()) lease_owner_job_.erase(id);
+  store_.DropPending(job.id);
+  SetState(job, v1::JOB_STATE_FAILED, message);
+}
+
 void JobManager::FinishIfDone(Job& job) {
   if (job.Done() || !job.search || !job.search->Finished()) return;
   const bool early = job.search->pending() > 0 || job.search->leased() > 0;
@@ -313,11 +329,14 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
   std::vector<StoredCompletion> batch;
   std::vector<TaskOutcome> outcomes(results.size());  // keep alive for the batch
   std::vector<Job*> touched;
+  std::vector<Job*> overflowing;
   batch.reserve(results.size());
   for (int i = 0; i < results.size(); ++i) {
     const v1::TaskResult& r = results[i];
     auto owner = lease_owner_job_.find(r.lease_id());
-    Job* job = owner == lease_owner_job_.end() ? nullptr : jobs_.count(owner->second) ? jobs_[owner->second].get() : nullptr;
+    // An expired or dropped lease has no owner entry any more: count it against the job it names.
+    auto found = jobs_.find(owner == lease_owner_job_.end() ? r.job_id() : owner->second);
+    Job* job = found == jobs_.end() ? nullptr : found->second.get();
     const cuik::Lease* lease = job && job->search ? job->search->FindLease(r.lease_id()) : nullptr;
     if (!lease || job->id != r.job_id()) {
       ++counters_.duplicates;
@@ -355,8 +374,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     touched.push_back(job);
     accepted.push_back(true);
     ++counters_.tasks_completed;
-    if (job->search->pending() > options_.max_pending_boxes)
-      SetState(*job, v1::JOB_STATE_FAILED, "more than " + std::to_string(options_.max_pending_boxes) + " pending boxes");
+    if (job->search->pending() > options_.max_pending_boxes) overflowing.push_back(job);
   }
   if (!batch.empty()) {
     try {
@@ -368,6 +386,9 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     }
     ++counters_.store_commits;
   }
+  // After the batch is stored, so that its boxes are dropped from the store too.
+  for (Job* job : overflowing)
+    if (!job->Done()) Fail(*job, "more than " + std::to_string(options_.max_pending_boxes) + " pending boxes");
   for (Job* job : touched) FinishIfDone(*job);
   changed_.notify_all();
   return accepted;
@@ -409,9 +430,7 @@ void JobManager::ExpiryLoop() {
         any = true;
       }
       if (options_.max_job_seconds > 0 && job->Wall() > options_.max_job_seconds) {
-        for (uint64_t lease : job->search->Clear()) lease_owner_job_.erase(lease);
-        store_.DropPending(job->id);
-        SetState(*job, v1::JOB_STATE_FAILED, "wall-time limit reached");
+        Fail(*job, "wall-time limit reached");
         any = true;
       }
     }

@@ -113,6 +113,8 @@ class JobManager {
   void RestoreJobs();
   void ExpiryLoop();
   void FinishIfDone(Job& job);
+  // Stops a job's search (leases and pending boxes dropped) and marks it failed.
+  void Fail(Job& job, const std::string& message);
   void SetState(Job& job, v1::JobState state, const std::string& message);
   Job* PickJobForLease();
   std::string NewJobId();

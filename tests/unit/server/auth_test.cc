@@ -127,7 +127,9 @@ class Coordinator {
     v1::SubmitJobResponse resp;
     const grpc::Status s = job_stub_->SubmitJob(&ctx, req, &resp);
     if (job_id) *job_id = resp.job().job_id();
-    if (s.ok()) EXPECT_EQ(resp.job().owner(), subject_of_[token]);
+    if (s.ok()) {
+      EXPECT_EQ(resp.job().owner(), subject_of_[token]);
+    }
     return s;
   }
   grpc::Status Lease(const std::string& token) {

@@ -126,7 +126,7 @@ class HandWorker {
   /// boxes come back).
   void Finish(const std::string& job_id) {
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(40);
-    while (manager_.Get(job_id, false).state < v1::JOB_STATE_SUCCEEDED) {
+    while (manager_.Get(job_id, false).state() < v1::JOB_STATE_SUCCEEDED) {
       ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "job did not finish";
       Round();
     }
@@ -496,7 +496,7 @@ TEST_F(JobManagerTest, CompletionFromBeforeARestartIsStale) {
   options_.lease_seconds = 5;
   const ProblemTexts texts = ExampleTexts("fourbar/fourbar");
   std::string id;
-  v1::TaskResult stale;
+  std::vector<v1::TaskResult> stale;
   {
     JobManager first(options_);
     id = first.Submit(Request(texts), "alice").job_id();
@@ -506,13 +506,14 @@ TEST_F(JobManagerTest, CompletionFromBeforeARestartIsStale) {
     ASSERT_EQ(worker.Complete({worker.Explore(root)}), 1);
     const std::vector<v1::Task> children = first.Lease("w", 2, 0);
     ASSERT_EQ(children.size(), 2u);
-    stale = worker.Explore(children[1]);
+    for (const v1::Task& t : children) stale.push_back(worker.Explore(t));
   }
   JobManager second(options_);
   HandWorker worker(second);
   std::vector<v1::Task> fresh = second.Lease("w", 2, 0);
   ASSERT_EQ(fresh.size(), 2u);
-  EXPECT_EQ(worker.Complete({stale}), 0) << "lease id " << stale.lease_id() << " was granted before the restart";
+  for (const v1::TaskResult& r : stale)
+    EXPECT_EQ(worker.Complete({r}), 0) << "lease " << r.lease_id() << " was granted before the restart";
   std::vector<v1::TaskResult> results;
   for (const v1::Task& t : fresh) results.push_back(worker.Explore(t));
   EXPECT_EQ(worker.Complete(results), 2);

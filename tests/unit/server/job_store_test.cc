@@ -150,7 +150,7 @@ TEST(JobStore, DeleteAndDropPendingTouchOneJobOnly) {
   EXPECT_TRUE(all[1].pending.empty());
   EXPECT_EQ(all[1].solutions.size(), 1u);  // results stay; only the frontier goes
   // A deleted id can be reused without clashing with leftover rows.
-  reopened.CreateJob(Job("b", 9), Node("", 0, 1));
+  reopened.CreateJob(Job("b", 200), Node("", 0, 1));
   const auto again = reopened.LoadAll();
   ASSERT_EQ(again.size(), 3u);
   EXPECT_EQ(again[2].job.id, "b");
