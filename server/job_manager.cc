@@ -3,6 +3,7 @@
 #include <openssl/sha.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -62,6 +63,9 @@ JobManager::JobManager(ManagerOptions options) : options_(std::move(options)), s
   // start in [1, 2^62) makes a collision between two incarnations negligible.
   std::random_device entropy;
   next_lease_id_ = ((static_cast<uint64_t>(entropy()) << 32 | entropy()) >> 2) | 1;
+  // A task must process at least one box, or the search never advances.
+  options_.task_boxes = std::max<uint32_t>(options_.task_boxes, 1);
+  options_.task_ms = std::max<uint32_t>(options_.task_ms, 1);
   RestoreJobs();
   expiry_thread_ = std::thread([this] { ExpiryLoop(); });
 }
@@ -275,8 +279,15 @@ void JobManager::Delete(const std::string& id, const std::string& caller, bool a
   if (!admin && job.owner != caller) throw ServiceError(Code::kPermissionDenied, "job '" + id + "' belongs to another client");
   if (!job.Done()) throw ServiceError(Code::kFailedPrecondition, "job '" + id + "' is still running: cancel it first");
   store_.DeleteJob(id);
-  problem_by_hash_.erase(job.hash);
+  const std::string hash = job.hash;
   jobs_.erase(id);
+  // Another job of the same problem still needs it to be fetchable by hash.
+  problem_by_hash_.erase(hash);
+  for (const auto& [other_id, other] : jobs_)
+    if (other->hash == hash) {
+      problem_by_hash_[hash] = other_id;
+      break;
+    }
   changed_.notify_all();
 }
 
@@ -448,7 +459,8 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
       *out->emplace_back().mutable_accepted() = InfoOf(job, false);
       cursor.accepted_sent = true;
     }
-    const auto& sols = job.search ? job.search->solutions() : std::vector<SolutionBox>{};
+    static const std::vector<SolutionBox> kNone;
+    const auto& sols = job.search ? job.search->solutions() : kNone;  // a reference, not a copy
     while (cursor.next_solution < sols.size() && out->size() < kMaxSolutionsPerCall) {
       *out->emplace_back().mutable_solution() = ToProto(sols[cursor.next_solution], cursor.next_solution);
       ++cursor.next_solution;

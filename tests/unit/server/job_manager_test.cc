@@ -567,5 +567,44 @@ TEST_F(JobManagerTest, RestoredJobWithNothingLeftIsFinished) {
   EXPECT_TRUE(m.Lease("w", 1, 0).empty());
 }
 
+// Two jobs of the same problem share its content hash; deleting one must leave the problem
+// fetchable for the other's workers.
+TEST_F(JobManagerTest, SharedProblemStaysFetchableAfterADelete) {
+  options_.lease_seconds = 5;
+  const v1::SubmitJobRequest req = Request(ExampleTexts("fourbar/fourbar"));
+  for (const bool delete_newer : {true, false}) {
+    JobManager m(options_);
+    const v1::JobInfo older = m.Submit(req, "alice");
+    const v1::JobInfo newer = m.Submit(req, "alice");
+    const std::string hash = ProblemHash(req.problem());
+    const std::string gone = delete_newer ? newer.job_id() : older.job_id();
+    const std::string kept = delete_newer ? older.job_id() : newer.job_id();
+    m.Cancel(gone, "alice", false);
+    m.Delete(gone, "alice", false);
+    EXPECT_EQ(m.ProblemByHash(hash).cuik_text(), req.problem().cuik_text()) << "deleted the newer: " << delete_newer;
+    HandWorker worker(m);  // fetches the problem afresh
+    worker.Finish(kept);
+    EXPECT_EQ(m.Get(kept, false).state(), v1::JOB_STATE_SUCCEEDED);
+    m.Delete(kept, "alice", false);
+    EXPECT_EQ(ErrorOf([&] { m.ProblemByHash(hash); }).first, Code::kNotFound);
+  }
+}
+
+// A zero budget would hand out tasks that process no box: the job would never progress.
+TEST_F(JobManagerTest, ZeroTaskBudgetsStillMakeProgress) {
+  options_.lease_seconds = 5;
+  options_.task_boxes = 0;
+  options_.task_ms = 0;
+  JobManager m(options_);
+  const std::string id = m.Submit(Request(ExampleTexts("fourbar/fourbar")), "alice").job_id();
+  const std::vector<v1::Task> tasks = m.Lease("w", 1, 0);
+  ASSERT_EQ(tasks.size(), 1u);
+  EXPECT_GE(tasks[0].budget_boxes(), 1u);
+  EXPECT_GE(tasks[0].budget_ms(), 1u);
+  HandWorker worker(m);
+  ASSERT_EQ(worker.Complete({worker.Explore(tasks[0])}), 1);
+  EXPECT_GE(m.Get(id, false).statistics().boxes_processed(), 1u);
+}
+
 }  // namespace
 }  // namespace cuik
