@@ -1,0 +1,173 @@
+// The worker against a real in-process coordinator: a stopped worker drains (its running tasks
+// are completed with their unfinished boxes, so nothing waits for a lease to expire) and another
+// worker finishes the job with the local boxes; a cancelled job's leases are abandoned at the next
+// heartbeat instead of being worked on to the end of their budget.
+#include "worker/worker.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "client/problem_loader.h"
+#include "proto/convert.h"
+#include "server/services.h"
+#include "solve/local_driver.h"
+
+namespace cuik {
+namespace {
+
+using std::chrono::milliseconds;
+
+ProblemTexts Fourbar(const std::string& sigma) {
+  std::string base;
+  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/fourbar/fourbar.cuik", "", {"SIGMA=" + sigma}},
+                          &base);
+}
+
+// An in-memory coordinator on an in-process channel.
+class Coordinator {
+ public:
+  explicit Coordinator(ManagerOptions options) : manager_(options), jobs_(manager_, auth_), work_(manager_, auth_) {
+    grpc::ServerBuilder builder;
+    builder.RegisterService(&jobs_);
+    builder.RegisterService(&work_);
+    server_ = builder.BuildAndStart();
+    channel_ = server_->InProcessChannel(grpc::ChannelArguments());
+  }
+  ~Coordinator() {
+    manager_.Shutdown();
+    server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(1));
+  }
+  JobManager& manager() { return manager_; }
+  std::shared_ptr<grpc::Channel> channel() { return channel_; }
+
+ private:
+  Authenticator auth_;
+  JobManager manager_;
+  JobServiceImpl jobs_;
+  WorkServiceImpl work_;
+  std::unique_ptr<grpc::Server> server_;
+  std::shared_ptr<grpc::Channel> channel_;
+};
+
+// A worker running on its own thread until Stop().
+class RunningWorker {
+ public:
+  RunningWorker(std::shared_ptr<grpc::Channel> channel, WorkerOptions options)
+      : worker_(std::move(channel), std::move(options)), thread_([this] { worker_.Run(stop_); }) {}
+  ~RunningWorker() { Stop(); }
+  /// Stops and waits for the drain; the seconds it took.
+  double Stop() {
+    const auto start = std::chrono::steady_clock::now();
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  const WorkerCounters& counters() const { return worker_.counters(); }
+
+ private:
+  Worker worker_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+WorkerOptions Options(const std::string& id, int threads) {
+  WorkerOptions o;
+  o.worker_id = id;
+  o.threads = threads;
+  o.heartbeat_seconds = 0.05;
+  o.lease_wait_ms = 50;
+  return o;
+}
+
+// Waits until pred holds (or fails after 20 s).
+template <typename Pred>
+void WaitFor(Pred pred, const char* what) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!pred()) {
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "timed out waiting for " << what;
+    std::this_thread::sleep_for(milliseconds(5));
+  }
+}
+
+std::vector<SolutionBox> FeedSolutions(JobManager& m, const std::string& id) {
+  WatchCursor cursor;
+  std::vector<v1::JobEvent> events;
+  while (!cursor.finished_sent) m.NextEvents(id, cursor, 0.05, &events);
+  std::vector<SolutionBox> out;
+  for (const v1::JobEvent& e : events) {
+    if (!e.has_solution()) continue;
+    SolutionBox s;
+    EXPECT_TRUE(FromProto(e.solution(), &s));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+TEST(Worker, StopDrainsRunningTasksAndAnotherWorkerFinishes) {
+  ManagerOptions options;
+  options.lease_seconds = 30;  // an undrained lease would hold the job up for the whole test
+  options.task_boxes = 32;
+  options.task_ms = 20;
+  Coordinator c(options);
+  const ProblemTexts texts = Fourbar("0.02");
+  const std::string id = c.manager().Submit([&] {
+    v1::SubmitJobRequest r;
+    *r.mutable_problem() = ToProto(texts, 4);
+    return r;
+  }(), "alice").job_id();
+
+  auto first = std::make_unique<RunningWorker>(c.channel(), Options("first", 2));
+  WaitFor([&] { return c.manager().Get(id, false).statistics().boxes_processed() > 100; }, "progress");
+  const double drain_seconds = first->Stop();
+  EXPECT_LT(drain_seconds, 5.0);
+  const v1::JobInfo after = c.manager().Get(id, false);
+  ASSERT_EQ(after.state(), v1::JOB_STATE_RUNNING) << "the job finished before the worker was stopped";
+  EXPECT_EQ(after.statistics().leased_boxes(), 0u) << "a running task was not completed on stop";
+  EXPECT_GT(after.statistics().pending_boxes(), 0u);
+  EXPECT_EQ(first->counters().rejected.load(), 0u);
+
+  RunningWorker second(c.channel(), Options("second", 2));
+  WaitFor([&] { return c.manager().Get(id, false).state() == v1::JOB_STATE_SUCCEEDED; }, "the job to finish");
+  second.Stop();
+  const v1::JobInfo done = c.manager().Get(id, false);
+  EXPECT_EQ(done.statistics().leases_expired(), 0u);
+
+  const ReadyProblem ready = ReadyFromTexts(texts);
+  LocalDriverOptions local_options;
+  local_options.seed = 4;
+  const SolveResult local = SolveLocally(ready.prepared.system, ready.params, local_options);
+  std::vector<SolutionBox> got = FeedSolutions(c.manager(), id);
+  SortCanonically(got, ready.prepared.system.search, {});
+  ASSERT_EQ(got.size(), local.solutions.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].path, local.solutions[i].path) << i;
+    EXPECT_EQ(got[i].box, local.solutions[i].box) << i;
+  }
+  EXPECT_EQ(done.statistics().boxes_processed(), local.statistics.boxes_processed);
+  EXPECT_EQ(first->counters().boxes.load() + second.counters().boxes.load(), local.statistics.boxes_processed);
+}
+
+TEST(Worker, CancelledLeasesAreAbandonedAtTheNextHeartbeat) {
+  ManagerOptions options;
+  options.lease_seconds = 30;
+  options.task_boxes = 1000000;
+  options.task_ms = 20000;  // a task would run for 20 s unless abandoned
+  Coordinator c(options);
+  v1::SubmitJobRequest r;
+  *r.mutable_problem() = ToProto(Fourbar("0.002"), 1);
+  const std::string id = c.manager().Submit(r, "alice").job_id();
+  RunningWorker worker(c.channel(), Options("w", 1));
+  WaitFor([&] { return c.manager().Get(id, false).statistics().leased_boxes() == 1; }, "a lease");
+  c.manager().Cancel(id, "alice", false);
+  // The heartbeat tells the worker to abandon the task: it must not complete it (a completion
+  // would be rejected), not even when the stop below drains the worker.
+  std::this_thread::sleep_for(milliseconds(500));
+  EXPECT_LT(worker.Stop(), 1.0);
+  EXPECT_EQ(worker.counters().tasks.load(), 0u);
+  EXPECT_EQ(worker.counters().rejected.load(), 0u) << "the cancelled task was completed instead of abandoned";
+  EXPECT_EQ(c.manager().counters().duplicates, 0u);
+}
+
+}  // namespace
+}  // namespace cuik
