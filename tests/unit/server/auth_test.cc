@@ -103,7 +103,10 @@ TEST(Authenticator, NoMetadataIsUnauthenticatedWhenTokensExist) {
 class Coordinator {
  public:
   explicit Coordinator(Authenticator auth)
-      : auth_(std::move(auth)), manager_(ManagerOptions{}), jobs_(manager_, auth_), work_(manager_, auth_) {
+      : auth_(std::move(auth)),
+        manager_(ManagerOptions{}),
+        jobs_(manager_, auth_),
+        work_(manager_, auth_) {
     grpc::ServerBuilder builder;
     builder.RegisterService(&jobs_);
     builder.RegisterService(&work_);
@@ -123,7 +126,9 @@ class Coordinator {
     v1::SubmitJobRequest req;
     std::string base;
     *req.mutable_problem() =
-        ToProto(ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/rpr3/rpr3.cuik", "", {}}, &base), 1);
+        ToProto(ReadProblemTexts(
+                    {std::string(CUIK_SOURCE_DIR) + "/examples/rpr3/rpr3.cuik", "", {}}, &base),
+                1);
     v1::SubmitJobResponse resp;
     const grpc::Status s = job_stub_->SubmitJob(&ctx, req, &resp);
     if (job_id) *job_id = resp.job().job_id();
@@ -174,8 +179,9 @@ class Coordinator {
 };
 
 TEST(Authenticator, RolesSeparateClientsFromWorkers) {
-  TokenFile file("# role subject token\nclient alice tok-alice\nclient bob tok-bob   # second client\n"
-                 "\nworker w1 tok-worker\nadmin root tok-admin\n");
+  TokenFile file(
+      "# role subject token\nclient alice tok-alice\nclient bob tok-bob   # second client\n"
+      "\nworker w1 tok-worker\nadmin root tok-admin\n");
   Coordinator c(Authenticator::FromFile(file.path()));
   c.subject_of_ = {{"tok-alice", "alice"}, {"tok-admin", "root"}};
   using grpc::StatusCode;

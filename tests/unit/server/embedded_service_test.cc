@@ -18,7 +18,8 @@ namespace {
 
 ProblemTexts ExampleTexts(const std::string& name) {
   std::string base;
-  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/" + name + ".cuik", "", {}}, &base);
+  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/" + name + ".cuik", "", {}},
+                          &base);
 }
 
 SolveResult SolveHere(const ReadyProblem& ready, uint64_t seed) {
@@ -29,8 +30,8 @@ SolveResult SolveHere(const ReadyProblem& ready, uint64_t seed) {
 }
 
 // Solutions of a raw WatchJob stream from `from` on; checks the stream's shape.
-std::vector<v1::Solution> WatchFrom(const std::shared_ptr<grpc::Channel>& channel, const std::string& id,
-                                    uint64_t from) {
+std::vector<v1::Solution> WatchFrom(const std::shared_ptr<grpc::Channel>& channel,
+                                    const std::string& id, uint64_t from) {
   auto stub = v1::JobService::NewStub(channel);
   grpc::ClientContext ctx;
   v1::WatchJobRequest req;
@@ -69,7 +70,8 @@ void ExpectSolvesLikeLocally(EmbeddedService& service, const std::string& name, 
   JobClient client(service.channel(), "");
   const v1::JobInfo job = client.Submit(texts, seed, 0);
   size_t streamed = 0;
-  const WatchedJob watched = client.Watch(job.job_id(), nullptr, [&](const SolutionBox&) { ++streamed; });
+  const WatchedJob watched =
+      client.Watch(job.job_id(), nullptr, [&](const SolutionBox&) { ++streamed; });
   ASSERT_EQ(watched.final_info.state(), v1::JOB_STATE_SUCCEEDED) << watched.final_info.message();
   EXPECT_EQ(streamed, watched.solutions.size());
 
@@ -82,7 +84,8 @@ void ExpectSolvesLikeLocally(EmbeddedService& service, const std::string& name, 
     EXPECT_EQ(got[i].box, local.solutions[i].box) << name << " " << i;
     EXPECT_EQ(got[i].verified, local.solutions[i].verified) << name << " " << i;
   }
-  EXPECT_EQ(watched.final_info.statistics().boxes_processed(), local.statistics.boxes_processed) << name;
+  EXPECT_EQ(watched.final_info.statistics().boxes_processed(), local.statistics.boxes_processed)
+      << name;
   EXPECT_EQ(watched.final_info.statistics().solutions(), local.solutions.size()) << name;
 
   // A second client re-attaching from solution k gets exactly solutions k.. of the first watch.
@@ -101,13 +104,18 @@ void ExpectSolvesLikeLocally(EmbeddedService& service, const std::string& name, 
   EXPECT_EQ(info.problem().cuik_text(), texts.cuik_text);
 }
 
-TEST_F(EmbeddedServiceTest, Rpr3GivesTheLocalBoxes) { ExpectSolvesLikeLocally(*service_, "rpr3/rpr3", 3); }
+TEST_F(EmbeddedServiceTest, Rpr3GivesTheLocalBoxes) {
+  ExpectSolvesLikeLocally(*service_, "rpr3/rpr3", 3);
+}
 
-TEST_F(EmbeddedServiceTest, FourbarGivesTheLocalBoxes) { ExpectSolvesLikeLocally(*service_, "fourbar/fourbar", 5); }
+TEST_F(EmbeddedServiceTest, FourbarGivesTheLocalBoxes) {
+  ExpectSolvesLikeLocally(*service_, "fourbar/fourbar", 5);
+}
 
 TEST_F(EmbeddedServiceTest, BadProblemIsInvalidArgumentWithLocation) {
   JobClient client(service_->channel(), "");
-  const ProblemTexts bad{"bad.cuik", "[SYSTEM VARS]\n x : [0, 1]\n[SYSTEM EQS]\n x^2 = ;\n", "", "", {}};
+  const ProblemTexts bad{
+      "bad.cuik", "[SYSTEM VARS]\n x : [0, 1]\n[SYSTEM EQS]\n x^2 = ;\n", "", "", {}};
   try {
     client.Submit(bad, 1, 0);
     ADD_FAILURE() << "no error";
@@ -129,8 +137,8 @@ TEST_F(EmbeddedServiceTest, BadProblemIsInvalidArgumentWithLocation) {
 TEST_F(EmbeddedServiceTest, UnknownJobIsNotFound) {
   JobClient client(service_->channel(), "");
   for (const auto& call : std::vector<std::function<void()>>{
-           [&] { client.Watch("j-none", nullptr, nullptr, 1); }, [&] { client.Get("j-none", false); },
-           [&] { client.Cancel("j-none"); }}) {
+           [&] { client.Watch("j-none", nullptr, nullptr, 1); },
+           [&] { client.Get("j-none", false); }, [&] { client.Cancel("j-none"); }}) {
     try {
       call();
       ADD_FAILURE() << "no error";

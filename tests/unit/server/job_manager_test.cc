@@ -26,7 +26,8 @@ using Code = ServiceError::Code;
 
 ProblemTexts ExampleTexts(const std::string& name) {
   std::string base;
-  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/" + name + ".cuik", "", {}}, &base);
+  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/" + name + ".cuik", "", {}},
+                          &base);
 }
 
 v1::SubmitJobRequest Request(const ProblemTexts& texts, uint64_t seed = 1, int priority = 0) {
@@ -38,7 +39,8 @@ v1::SubmitJobRequest Request(const ProblemTexts& texts, uint64_t seed = 1, int p
 }
 
 v1::SubmitJobRequest Request(const std::string& cuik_text, const std::string& param_text = "") {
-  return Request(ProblemTexts{"bad.cuik", cuik_text, param_text.empty() ? "" : "bad.param", param_text, {}});
+  return Request(
+      ProblemTexts{"bad.cuik", cuik_text, param_text.empty() ? "" : "bad.param", param_text, {}});
 }
 
 // The code and message of the ServiceError body throws (fails the test when it throws none).
@@ -62,13 +64,17 @@ const std::vector<SolutionBox>& LocalSolutions(const std::string& name, uint64_t
     LocalDriverOptions options;
     options.seed = seed;
     options.criterion = CriterionOf(ready);
-    it = cache.emplace(std::make_pair(name, seed), SolveLocally(ready.prepared.system, ready.params, options)).first;
+    it = cache
+             .emplace(std::make_pair(name, seed),
+                      SolveLocally(ready.prepared.system, ready.params, options))
+             .first;
   }
   if (statistics) *statistics = it->second.statistics;
   return it->second.solutions;
 }
 
-void ExpectSameBoxes(std::vector<SolutionBox> got, const std::vector<SolutionBox>& want, const ReadyProblem& ready) {
+void ExpectSameBoxes(std::vector<SolutionBox> got, const std::vector<SolutionBox>& want,
+                     const ReadyProblem& ready) {
   SortCanonically(got, ready.prepared.system.search, CriterionOf(ready));
   ASSERT_EQ(got.size(), want.size());
   for (size_t i = 0; i < got.size(); ++i) {
@@ -89,7 +95,8 @@ class HandWorker {
     if (!e.step) {
       const v1::Problem problem = manager_.ProblemByHash(task.problem_hash());
       e.ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(problem)));
-      e.step = std::make_unique<BranchAndPruneStep>(e.ready->prepared.system, e.ready->params, problem.seed());
+      e.step = std::make_unique<BranchAndPruneStep>(e.ready->prepared.system, e.ready->params,
+                                                    problem.seed());
     }
     SearchNode root;
     EXPECT_TRUE(FromProto(task.root(), &root));
@@ -142,8 +149,8 @@ class HandWorker {
 };
 
 // Every event of a finished job from solution `from` on, checking the feed's shape.
-std::vector<SolutionBox> FeedSolutions(JobManager& manager, const std::string& id, uint64_t from = 0,
-                                       v1::JobInfo* finished = nullptr) {
+std::vector<SolutionBox> FeedSolutions(JobManager& manager, const std::string& id,
+                                       uint64_t from = 0, v1::JobInfo* finished = nullptr) {
   WatchCursor cursor;
   cursor.next_solution = from;
   std::vector<v1::JobEvent> events;
@@ -181,12 +188,14 @@ class JobManagerTest : public ::testing::Test {
 TEST_F(JobManagerTest, MalformedProblemIsInvalidArgumentWithLocation) {
   JobManager m(options_);
   const std::regex location(R"(^bad\.cuik:\d+:\d+: )");
-  auto [code, message] = ErrorOf([&] { m.Submit(Request("[SYSTEM VARS]\n x : [0, 1]\n[SYSTEM EQS]\n x^2 = ;\n"), "a"); });
+  auto [code, message] = ErrorOf(
+      [&] { m.Submit(Request("[SYSTEM VARS]\n x : [0, 1]\n[SYSTEM EQS]\n x^2 = ;\n"), "a"); });
   EXPECT_EQ(code, Code::kInvalidArgument);
   EXPECT_TRUE(std::regex_search(message, location)) << message;
   EXPECT_EQ(message.rfind("bad.cuik:4:", 0), 0u) << message;
 
-  std::tie(code, message) = ErrorOf([&] { m.Submit(Request("[SYSTEM VARS]\n x : [0, 1]\n", "SIGMA = banana\n"), "a"); });
+  std::tie(code, message) =
+      ErrorOf([&] { m.Submit(Request("[SYSTEM VARS]\n x : [0, 1]\n", "SIGMA = banana\n"), "a"); });
   EXPECT_EQ(code, Code::kInvalidArgument);
   EXPECT_EQ(message.rfind("bad.param:1:", 0), 0u) << message;
   EXPECT_TRUE(m.List(true).empty());  // nothing was queued
@@ -207,14 +216,16 @@ TEST_F(JobManagerTest, LimitsAndUnsupportedProblemsAreRefused) {
   ManagerOptions tiny = options_;
   tiny.max_problem_bytes = 64;
   JobManager small(tiny);
-  auto [code, message] = ErrorOf([&] { small.Submit(Request(ExampleTexts("fourbar/fourbar")), "a"); });
+  auto [code, message] =
+      ErrorOf([&] { small.Submit(Request(ExampleTexts("fourbar/fourbar")), "a"); });
   EXPECT_EQ(code, Code::kResourceExhausted);
   EXPECT_NE(message.find("too large"), std::string::npos) << message;
 
   options_.max_jobs = 1;
   JobManager m(options_);
-  std::tie(code, message) =
-      ErrorOf([&] { m.Submit(Request("[SYSTEM VARS] q ~ [-pi,pi]\n[SYSTEM EQS]\n Rz(q)*Rz(q)^-1 = Id;\n"), "a"); });
+  std::tie(code, message) = ErrorOf([&] {
+    m.Submit(Request("[SYSTEM VARS] q ~ [-pi,pi]\n[SYSTEM EQS]\n Rz(q)*Rz(q)^-1 = Id;\n"), "a");
+  });
   EXPECT_EQ(code, Code::kInvalidArgument);
   EXPECT_NE(message.find("matrix"), std::string::npos) << message;
   EXPECT_TRUE(std::regex_search(message, std::regex(R"(^bad\.cuik:\d+:\d+: )"))) << message;
@@ -513,7 +524,8 @@ TEST_F(JobManagerTest, CompletionFromBeforeARestartIsStale) {
   std::vector<v1::Task> fresh = second.Lease("w", 2, 0);
   ASSERT_EQ(fresh.size(), 2u);
   for (const v1::TaskResult& r : stale)
-    EXPECT_EQ(worker.Complete({r}), 0) << "lease " << r.lease_id() << " was granted before the restart";
+    EXPECT_EQ(worker.Complete({r}), 0)
+        << "lease " << r.lease_id() << " was granted before the restart";
   std::vector<v1::TaskResult> results;
   for (const v1::Task& t : fresh) results.push_back(worker.Explore(t));
   EXPECT_EQ(worker.Complete(results), 2);
@@ -540,12 +552,13 @@ TEST_F(JobManagerTest, RestoredJobWithNothingLeftIsFinished) {
   {
     JobStore store(dir_);
     const SearchNode root{Box(n, Interval(0, 1)), ""};
-    store.CreateJob({"exhausted", 1, v1::JOB_STATE_RUNNING, "a", 0,
-                     Request(ExampleTexts("fourbar/fourbar")).problem().SerializeAsString(), 1, "", stats},
-                    root);
+    store.CreateJob(
+        {"exhausted", 1, v1::JOB_STATE_RUNNING, "a", 0,
+         Request(ExampleTexts("fourbar/fourbar")).problem().SerializeAsString(), 1, "", stats},
+        root);
     store.ApplyCompletions({{"exhausted", "", &none, &solution, 0, stats}});
-    store.CreateJob({"enough", 1, v1::JOB_STATE_RUNNING, "a", 0, Request(limited).problem().SerializeAsString(), 2,
-                     "", stats},
+    store.CreateJob({"enough", 1, v1::JOB_STATE_RUNNING, "a", 0,
+                     Request(limited).problem().SerializeAsString(), 2, "", stats},
                     root);
     store.ApplyCompletions({{"enough", "", &one_left, &solution, 0, stats}});
     store.CreateJob({"broken", 1, v1::JOB_STATE_RUNNING, "a", 0,
@@ -581,7 +594,8 @@ TEST_F(JobManagerTest, SharedProblemStaysFetchableAfterADelete) {
     const std::string kept = delete_newer ? older.job_id() : newer.job_id();
     m.Cancel(gone, "alice", false);
     m.Delete(gone, "alice", false);
-    EXPECT_EQ(m.ProblemByHash(hash).cuik_text(), req.problem().cuik_text()) << "deleted the newer: " << delete_newer;
+    EXPECT_EQ(m.ProblemByHash(hash).cuik_text(), req.problem().cuik_text())
+        << "deleted the newer: " << delete_newer;
     HandWorker worker(m);  // fetches the problem afresh
     worker.Finish(kept);
     EXPECT_EQ(m.Get(kept, false).state(), v1::JOB_STATE_SUCCEEDED);

@@ -15,7 +15,9 @@ namespace {
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-SearchNode Node(const std::string& path, double lo = 0, double hi = 1) { return {Box{Interval(lo, hi)}, path}; }
+SearchNode Node(const std::string& path, double lo = 0, double hi = 1) {
+  return {Box{Interval(lo, hi)}, path};
+}
 
 SolutionBox Solution(const std::string& path) {
   SolutionBox s;
@@ -24,7 +26,9 @@ SolutionBox Solution(const std::string& path) {
   return s;
 }
 
-JobSearch DepthFirst(int n_solutions = 0) { return JobSearch(SearchOrder::kDepthFirst, {}, n_solutions); }
+JobSearch DepthFirst(int n_solutions = 0) {
+  return JobSearch(SearchOrder::kDepthFirst, {}, n_solutions);
+}
 
 const LeaseClock::time_point kT0 = LeaseClock::now();
 
@@ -33,7 +37,8 @@ TEST(JobSearch, LeasesComeOutDeepestThenLowestPath) {
   for (const char* p : {"1", "01", "10", "011", "00", "0101"}) search.AddPending(Node(p));
   std::vector<std::string> order;
   uint64_t id = 1;
-  while (auto lease = search.LeaseNext(id++, "w", kT0 + seconds(10))) order.push_back(lease->node.path);
+  while (auto lease = search.LeaseNext(id++, "w", kT0 + seconds(10)))
+    order.push_back(lease->node.path);
   EXPECT_EQ(order, (std::vector<std::string>{"0101", "011", "00", "01", "10", "1"}));
   EXPECT_EQ(search.pending(), 0u);
   EXPECT_EQ(search.leased(), 6u);
@@ -45,7 +50,8 @@ TEST(JobSearch, BreadthFirstLeasesShallowestFirst) {
   for (const char* p : {"011", "1", "00", "01"}) search.AddPending(Node(p));
   std::vector<std::string> order;
   uint64_t id = 1;
-  while (auto lease = search.LeaseNext(id++, "w", kT0 + seconds(10))) order.push_back(lease->node.path);
+  while (auto lease = search.LeaseNext(id++, "w", kT0 + seconds(10)))
+    order.push_back(lease->node.path);
   EXPECT_EQ(order, (std::vector<std::string>{"1", "00", "01", "011"}));
 }
 

@@ -45,7 +45,9 @@ StoredJob Job(const std::string& id, double submitted) {
   return j;
 }
 
-SearchNode Node(const std::string& path, double lo, double hi) { return {Box{Interval(lo, hi), Interval(-1, 1)}, path}; }
+SearchNode Node(const std::string& path, double lo, double hi) {
+  return {Box{Interval(lo, hi), Interval(-1, 1)}, path};
+}
 
 SolutionBox Solution(const std::string& path, double x, bool verified) {
   SolutionBox s;
@@ -111,7 +113,8 @@ TEST(JobStore, GroupCommitTouchesSeveralJobs) {
     JobStore store(dir.path());
     store.CreateJob(Job("a", 1), Node("", 0, 1));
     store.CreateJob(Job("b", 2), Node("", 0, 1));
-    store.ApplyCompletions({{"a", "", &kids_a, &no_sols, 0, "sa"}, {"b", "", &none, &sols_b, 0, "sb"}});
+    store.ApplyCompletions(
+        {{"a", "", &kids_a, &no_sols, 0, "sa"}, {"b", "", &none, &sols_b, 0, "sb"}});
   }
   JobStore reopened(dir.path());
   const auto all = reopened.LoadAll();
@@ -175,8 +178,8 @@ TEST(JobStore, DuplicateJobIdIsRefusedAndLeavesNoTrace) {
 TEST(JobStore, BoxesRoundTripBitForBit) {
   const double inf = std::numeric_limits<double>::infinity();
   const double tiny = std::numeric_limits<double>::denorm_min();
-  const Box box = {Interval(-inf, inf), Interval(-0.0, 0.0), Interval(tiny, 1e308), Interval(-inf, -1),
-                   Interval(0.1, std::nextafter(0.1, 1.0))};
+  const Box box = {Interval(-inf, inf), Interval(-0.0, 0.0), Interval(tiny, 1e308),
+                   Interval(-inf, -1), Interval(0.1, std::nextafter(0.1, 1.0))};
   const std::string blob = EncodeBox(box);
   EXPECT_EQ(blob.size(), box.size() * 2 * sizeof(double));
   const Box back = DecodeBox(blob);

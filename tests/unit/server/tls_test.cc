@@ -34,23 +34,33 @@ class Certificates {
     const std::string d = dir_ + "/";
     const std::string key = " -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes";
     const std::string quiet = " >>" + d + "openssl.log 2>&1";
-    ok_ = Run("openssl req -x509" + key + " -keyout " + d + "ca.key -out " + d + "ca.crt -days 1 -subj /CN=cuik-test-ca" +
-              " -addext basicConstraints=critical,CA:TRUE -addext keyUsage=critical,keyCertSign,cRLSign" + quiet) &&
-          Run("openssl req -x509" + key + " -keyout " + d + "other.key -out " + d + "other.crt -days 1 -subj /CN=other-ca" +
-              " -addext basicConstraints=critical,CA:TRUE -addext keyUsage=critical,keyCertSign,cRLSign" + quiet) &&
-          Run("openssl req" + key + " -keyout " + d + "server.key -out " + d + "server.csr -subj /CN=localhost" + quiet);
+    ok_ = Run("openssl req -x509" + key + " -keyout " + d + "ca.key -out " + d +
+              "ca.crt -days 1 -subj /CN=cuik-test-ca" +
+              " -addext basicConstraints=critical,CA:TRUE -addext "
+              "keyUsage=critical,keyCertSign,cRLSign" +
+              quiet) &&
+          Run("openssl req -x509" + key + " -keyout " + d + "other.key -out " + d +
+              "other.crt -days 1 -subj /CN=other-ca" +
+              " -addext basicConstraints=critical,CA:TRUE -addext "
+              "keyUsage=critical,keyCertSign,cRLSign" +
+              quiet) &&
+          Run("openssl req" + key + " -keyout " + d + "server.key -out " + d +
+              "server.csr -subj /CN=localhost" + quiet);
     if (ok_) {
       const std::string ext = d + "ext.cnf";
-      WriteTextFileAtomically(ext,
-                    "subjectAltName=DNS:localhost,IP:127.0.0.1\nbasicConstraints=CA:FALSE\n"
-                    "keyUsage=digitalSignature,keyEncipherment\nextendedKeyUsage=serverAuth\n");
+      WriteTextFileAtomically(
+          ext,
+          "subjectAltName=DNS:localhost,IP:127.0.0.1\nbasicConstraints=CA:FALSE\n"
+          "keyUsage=digitalSignature,keyEncipherment\nextendedKeyUsage=serverAuth\n");
       ok_ = Run("openssl x509 -req -in " + d + "server.csr -CA " + d + "ca.crt -CAkey " + d +
                 "ca.key -CAcreateserial -out " + d + "server.crt -days 1 -extfile " + ext + quiet);
     }
   }
   ~Certificates() { fs::remove_all(dir_); }
   bool ok() const { return ok_; }
-  std::string Read(const std::string& name) const { return ReadTextFile(dir_ + "/" + name, 1 << 20); }
+  std::string Read(const std::string& name) const {
+    return ReadTextFile(dir_ + "/" + name, 1 << 20);
+  }
   std::string log() const { return Read("openssl.log"); }
 
  private:
@@ -105,7 +115,8 @@ TEST(Tls, JobRunsOverTlsAndPlainTextIsRefused) {
   const ReadyProblem ready = ReadyFromTexts(texts);
   LocalDriverOptions options;
   options.seed = 1;
-  EXPECT_EQ(watched.solutions.size(), SolveLocally(ready.prepared.system, ready.params, options).solutions.size());
+  EXPECT_EQ(watched.solutions.size(),
+            SolveLocally(ready.prepared.system, ready.params, options).solutions.size());
   EXPECT_GT(worker.counters().tasks.load(), 0u);
 
   // Plain text to a TLS port, and TLS trusting another CA, both fail.

@@ -20,14 +20,16 @@ using std::chrono::milliseconds;
 
 ProblemTexts Fourbar(const std::string& sigma) {
   std::string base;
-  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/fourbar/fourbar.cuik", "", {"SIGMA=" + sigma}},
-                          &base);
+  return ReadProblemTexts(
+      {std::string(CUIK_SOURCE_DIR) + "/examples/fourbar/fourbar.cuik", "", {"SIGMA=" + sigma}},
+      &base);
 }
 
 // An in-memory coordinator on an in-process channel.
 class Coordinator {
  public:
-  explicit Coordinator(ManagerOptions options) : manager_(options), jobs_(manager_, auth_), work_(manager_, auth_) {
+  explicit Coordinator(ManagerOptions options)
+      : manager_(options), jobs_(manager_, auth_), work_(manager_, auth_) {
     grpc::ServerBuilder builder;
     builder.RegisterService(&jobs_);
     builder.RegisterService(&work_);
@@ -111,24 +113,31 @@ TEST(Worker, StopDrainsRunningTasksAndAnotherWorkerFinishes) {
   options.task_ms = 20;
   Coordinator c(options);
   const ProblemTexts texts = Fourbar("0.02");
-  const std::string id = c.manager().Submit([&] {
-    v1::SubmitJobRequest r;
-    *r.mutable_problem() = ToProto(texts, 4);
-    return r;
-  }(), "alice").job_id();
+  const std::string id = c.manager()
+                             .Submit(
+                                 [&] {
+                                   v1::SubmitJobRequest r;
+                                   *r.mutable_problem() = ToProto(texts, 4);
+                                   return r;
+                                 }(),
+                                 "alice")
+                             .job_id();
 
   auto first = std::make_unique<RunningWorker>(c.channel(), Options("first", 2));
-  WaitFor([&] { return c.manager().Get(id, false).statistics().boxes_processed() > 100; }, "progress");
+  WaitFor([&] { return c.manager().Get(id, false).statistics().boxes_processed() > 100; },
+          "progress");
   const double drain_seconds = first->Stop();
   EXPECT_LT(drain_seconds, 5.0);
   const v1::JobInfo after = c.manager().Get(id, false);
-  ASSERT_EQ(after.state(), v1::JOB_STATE_RUNNING) << "the job finished before the worker was stopped";
+  ASSERT_EQ(after.state(), v1::JOB_STATE_RUNNING)
+      << "the job finished before the worker was stopped";
   EXPECT_EQ(after.statistics().leased_boxes(), 0u) << "a running task was not completed on stop";
   EXPECT_GT(after.statistics().pending_boxes(), 0u);
   EXPECT_EQ(first->counters().rejected.load(), 0u);
 
   RunningWorker second(c.channel(), Options("second", 2));
-  WaitFor([&] { return c.manager().Get(id, false).state() == v1::JOB_STATE_SUCCEEDED; }, "the job to finish");
+  WaitFor([&] { return c.manager().Get(id, false).state() == v1::JOB_STATE_SUCCEEDED; },
+          "the job to finish");
   second.Stop();
   const v1::JobInfo done = c.manager().Get(id, false);
   EXPECT_EQ(done.statistics().leases_expired(), 0u);
@@ -145,7 +154,8 @@ TEST(Worker, StopDrainsRunningTasksAndAnotherWorkerFinishes) {
     EXPECT_EQ(got[i].box, local.solutions[i].box) << i;
   }
   EXPECT_EQ(done.statistics().boxes_processed(), local.statistics.boxes_processed);
-  EXPECT_EQ(first->counters().boxes.load() + second.counters().boxes.load(), local.statistics.boxes_processed);
+  EXPECT_EQ(first->counters().boxes.load() + second.counters().boxes.load(),
+            local.statistics.boxes_processed);
 }
 
 TEST(Worker, CancelledLeasesAreAbandonedAtTheNextHeartbeat) {
@@ -165,7 +175,8 @@ TEST(Worker, CancelledLeasesAreAbandonedAtTheNextHeartbeat) {
   std::this_thread::sleep_for(milliseconds(500));
   EXPECT_LT(worker.Stop(), 1.0);
   EXPECT_EQ(worker.counters().tasks.load(), 0u);
-  EXPECT_EQ(worker.counters().rejected.load(), 0u) << "the cancelled task was completed instead of abandoned";
+  EXPECT_EQ(worker.counters().rejected.load(), 0u)
+      << "the cancelled task was completed instead of abandoned";
   EXPECT_EQ(c.manager().counters().duplicates, 0u);
 }
 
