@@ -51,8 +51,10 @@ v1::JobInfo JobClient::Submit(const ProblemTexts& texts, uint64_t seed, int prio
 }
 
 WatchedJob JobClient::Watch(const std::string& job_id, const std::function<void(const v1::JobStatistics&)>& on_progress,
-                            const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds) {
+                            const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds,
+                            uint64_t from_solution) {
   WatchedJob out;
+  const uint64_t skipped = from_solution;
   auto failing_since = std::chrono::steady_clock::now();
   bool failing = false;
   while (true) {
@@ -60,14 +62,14 @@ WatchedJob JobClient::Watch(const std::string& job_id, const std::function<void(
     Authorize(ctx);
     v1::WatchJobRequest req;
     req.set_job_id(job_id);
-    req.set_from_solution(out.solutions.size());
+    req.set_from_solution(skipped + out.solutions.size());
     auto reader = stub_->WatchJob(&ctx, req);
     v1::JobEvent event;
     bool finished = false;
     while (reader->Read(&event)) {
       failing = false;
       if (event.has_solution()) {
-        if (event.solution().sequence() != out.solutions.size()) continue;  // already have it
+        if (event.solution().sequence() != skipped + out.solutions.size()) continue;  // already have it
         SolutionBox s;
         FromProto(event.solution(), &s);
         if (on_solution) on_solution(s);
@@ -106,14 +108,23 @@ v1::JobInfo JobClient::Get(const std::string& job_id, bool include_problem) {
   return resp;
 }
 
-std::vector<v1::JobInfo> JobClient::List(bool include_finished) {
+v1::ListJobsResponse JobClient::List(bool include_finished) {
   v1::ListJobsRequest req;
   req.set_include_finished(include_finished);
   v1::ListJobsResponse resp;
   grpc::ClientContext ctx;
   Authorize(ctx);
   Unary([&] { return stub_->ListJobs(&ctx, req, &resp); }, "coordinator");
-  return {resp.jobs().begin(), resp.jobs().end()};
+  return resp;
+}
+
+void JobClient::Delete(const std::string& job_id) {
+  v1::DeleteJobRequest req;
+  req.set_job_id(job_id);
+  v1::DeleteJobResponse resp;
+  grpc::ClientContext ctx;
+  Authorize(ctx);
+  Unary([&] { return stub_->DeleteJob(&ctx, req, &resp); }, "coordinator");
 }
 
 v1::JobInfo JobClient::Cancel(const std::string& job_id) {

@@ -40,13 +40,17 @@ class JobClient {
   /// Submits; throws ClientError.
   v1::JobInfo Submit(const ProblemTexts& texts, uint64_t seed, int priority);
   /// Watches until the job finishes; on_progress gets periodic statistics and on_solution every
-  /// solution. Re-attaches (up to reconnect_seconds of failures) when the stream breaks.
+  /// solution. Re-attaches (up to reconnect_seconds of failures) when the stream breaks. With
+  /// from_solution = k the first k solutions are not fetched (the caller already has them).
   WatchedJob Watch(const std::string& job_id, const std::function<void(const v1::JobStatistics&)>& on_progress,
-                   const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds = 60);
+                   const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds = 60,
+                   uint64_t from_solution = 0);
   /// The job, optionally with its problem texts.
   v1::JobInfo Get(const std::string& job_id, bool include_problem);
-  /// All jobs.
-  std::vector<v1::JobInfo> List(bool include_finished);
+  /// All jobs, and the workers the coordinator has seen.
+  v1::ListJobsResponse List(bool include_finished);
+  /// Removes a finished job and its results from the coordinator.
+  void Delete(const std::string& job_id);
   /// Cancels.
   v1::JobInfo Cancel(const std::string& job_id);
 

@@ -83,7 +83,8 @@ int RunJobs(const RemoteOptions& o) {
   JobClient client(Connect(o.server), o.server.token);
   std::cout << fmt::format("{:<15} {:<10} {:>9} {:>12} {:>10} {:>9} {:>8}  {}\n", "JOB", "STATE", "SOLUTIONS",
                            "BOXES", "PENDING", "BOXES/S", "WALL S", "FILE");
-  for (const v1::JobInfo& j : client.List(o.all)) {
+  const v1::ListJobsResponse list = client.List(o.all);
+  for (const v1::JobInfo& j : list.jobs()) {
     const v1::JobStatistics& st = j.statistics();
     const double rate = st.wall_seconds() > 0 ? st.boxes_processed() / st.wall_seconds() : 0;
     std::cout << fmt::format("{:<15} {:<10} {:>9} {:>12} {:>10} {:>9.0f} {:>8.1f}  {}\n", j.job_id(), StateName(j.state()),
@@ -94,6 +95,21 @@ int RunJobs(const RemoteOptions& o) {
                                st.leased_boxes(), st.leases_expired(), st.duplicate_completions(), st.lps_solved(),
                                100 * st.remaining_fraction());
   }
+  if (o.stats) {
+    std::cout << fmt::format("\n{:<24} {:>7} {:>9} {:>9} {:>8} {:>12} {:>9} {:>8} {:>9}\n", "WORKER", "THREADS", "LEASED",
+                             "DONE", "EXPIRED", "BOXES", "BOXES/S", "REJECTED", "SEEN S AGO");
+    for (const v1::WorkerInfo& w : list.workers())
+      std::cout << fmt::format("{:<24} {:>3}/{:<3} {:>9} {:>9} {:>8} {:>12} {:>9.0f} {:>8} {:>9.1f}\n", w.worker_id(),
+                               w.busy_threads(), w.threads(), w.tasks_leased(), w.tasks_completed(), w.leases_expired(),
+                               w.boxes_processed(), w.boxes_per_second(), w.tasks_rejected(), w.seconds_since_seen());
+  }
+  return 0;
+}
+
+int RunDelete(const RemoteOptions& o) {
+  JobClient client(Connect(o.server), o.server.token);
+  client.Delete(o.job_id);
+  std::cerr << "job " << o.job_id << " deleted\n";
   return 0;
 }
 
@@ -138,6 +154,11 @@ void RegisterRemoteCommands(CLI::App& app, int* exit_code) {
   cancel->add_option("job", o->job_id, "Job id")->required();
   AddServerOptions(*cancel, o->server, true);
   cancel->callback([o, exit_code] { *exit_code = RunCancel(*o); });
+
+  CLI::App* del = app.add_subcommand("delete", "Remove a finished job and its results from the coordinator");
+  del->add_option("job", o->job_id, "Job id")->required();
+  AddServerOptions(*del, o->server, true);
+  del->callback([o, exit_code] { *exit_code = RunDelete(*o); });
 }
 
 }  // namespace cuik

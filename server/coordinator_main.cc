@@ -45,7 +45,15 @@ std::string RenderMetrics(cuik::JobManager& manager) {
     rate += fmt::format("cuik_job_boxes_per_second{{job=\"{}\"}} {}\n", j.job_id(),
                         st.wall_seconds() > 0 ? st.boxes_processed() / st.wall_seconds() : 0.0);
   }
-  return out + pending + rate;
+  std::string workers = "# HELP cuik_worker_boxes_processed Boxes processed per worker.\n# TYPE cuik_worker_boxes_processed counter\n";
+  std::string expired = "# HELP cuik_worker_leases_expired Leases of a worker that timed out.\n# TYPE cuik_worker_leases_expired counter\n";
+  std::string wrate = "# HELP cuik_worker_boxes_per_second Throughput per worker.\n# TYPE cuik_worker_boxes_per_second gauge\n";
+  for (const auto& w : manager.Workers()) {
+    workers += fmt::format("cuik_worker_boxes_processed{{worker=\"{}\"}} {}\n", w.worker_id(), w.boxes_processed());
+    expired += fmt::format("cuik_worker_leases_expired{{worker=\"{}\"}} {}\n", w.worker_id(), w.leases_expired());
+    wrate += fmt::format("cuik_worker_boxes_per_second{{worker=\"{}\"}} {}\n", w.worker_id(), w.boxes_per_second());
+  }
+  return out + pending + rate + workers + expired + wrate;
 }
 
 }  // namespace

@@ -115,6 +115,7 @@ void JobManager::RestoreJobs() {
       job->search = std::make_unique<JobSearch>(job->ready->prepared.system.search, CriterionOf(*job->ready),
                                                 job->ready->params.n_solutions);
       job->search->RestoreStatistics(FromProto(stats));
+      job->search->RestoreLeaseCounters(stats.leases_expired(), stats.duplicate_completions());
       for (SolutionBox& s : c.solutions) job->search->RestoreSolution(std::move(s));
       if (!job->Done())
         for (SearchNode& n : c.pending) job->search->AddPending(std::move(n));
@@ -243,7 +244,7 @@ void JobManager::SetState(Job& job, v1::JobState state, const std::string& messa
 }
 
 void JobManager::Fail(Job& job, const std::string& message) {
-  for (uint64_t id : job.search->Clear()) lease_owner_job_.erase(id);
+  for (uint64_t id : job.search->Clear()) ForgetLease(id);
   store_.DropPending(job.id);
   SetState(job, v1::JOB_STATE_FAILED, message);
 }
@@ -251,7 +252,7 @@ void JobManager::Fail(Job& job, const std::string& message) {
 void JobManager::FinishIfDone(Job& job) {
   if (job.Done() || !job.search || !job.search->Finished()) return;
   const bool early = job.search->pending() > 0 || job.search->leased() > 0;
-  for (uint64_t id : job.search->Clear()) lease_owner_job_.erase(id);
+  for (uint64_t id : job.search->Clear()) ForgetLease(id);
   if (early) store_.DropPending(job.id);
   SolveStatistics st = job.search->statistics();
   st.stopped_early = early;
@@ -265,7 +266,7 @@ v1::JobInfo JobManager::Cancel(const std::string& id, const std::string& caller,
   Job& job = FindJob(id);
   if (!admin && job.owner != caller) throw ServiceError(Code::kPermissionDenied, "job '" + id + "' belongs to another client");
   if (!job.Done()) {
-    for (uint64_t lease : job.search ? job.search->Clear() : std::vector<uint64_t>{}) lease_owner_job_.erase(lease);
+    for (uint64_t lease : job.search ? job.search->Clear() : std::vector<uint64_t>{}) ForgetLease(lease);
     store_.DropPending(job.id);
     SetState(job, v1::JOB_STATE_CANCELLED, "cancelled by " + (caller.empty() ? std::string("client") : caller));
     changed_.notify_all();
@@ -317,6 +318,10 @@ std::vector<v1::Task> JobManager::Lease(const std::string& worker, uint32_t max_
       if (!lease) break;
       if (job->state == v1::JOB_STATE_QUEUED) job->state = v1::JOB_STATE_RUNNING;
       lease_owner_job_[lease_id] = job->id;
+      lease_worker_[lease_id] = worker;
+      WorkerStats& w = workers_[worker];
+      ++w.tasks_leased;
+      w.last_seen = LeaseClock::now();
       v1::Task& t = tasks.emplace_back();
       t.set_lease_id(lease_id);
       t.set_job_id(job->id);
@@ -352,6 +357,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     if (!lease || job->id != r.job_id()) {
       ++counters_.duplicates;
       if (job && job->search && !lease) job->search->Complete(r.lease_id(), {});  // counts it
+      ++workers_[worker].tasks_rejected;
       accepted.push_back(false);
       continue;
     }
@@ -378,13 +384,19 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     const std::string root_path = lease->node.path;
     const uint64_t first_sequence = job->search->solutions().size();
     job->search->Complete(r.lease_id(), o);
-    lease_owner_job_.erase(r.lease_id());
+    ForgetLease(r.lease_id());
     v1::JobStatistics st = ToProto(job->search->statistics());
     st.set_wall_seconds(job->Wall());
+    st.set_leases_expired(job->search->leases_expired());
+    st.set_duplicate_completions(job->search->duplicate_completions());
     batch.push_back({job->id, root_path, &o.unfinished, &o.solutions, first_sequence, st.SerializeAsString()});
     touched.push_back(job);
     accepted.push_back(true);
     ++counters_.tasks_completed;
+    WorkerStats& w = workers_[worker];
+    ++w.tasks_completed;
+    w.boxes += o.counters.boxes_processed;
+    w.last_seen = LeaseClock::now();
     if (job->search->pending() > options_.max_pending_boxes) overflowing.push_back(job);
   }
   if (!batch.empty()) {
@@ -405,8 +417,13 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
   return accepted;
 }
 
-std::vector<uint64_t> JobManager::Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases) {
+std::vector<uint64_t> JobManager::Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases,
+                                            uint32_t threads, uint32_t busy_threads) {
   std::lock_guard lock(mutex_);
+  WorkerStats& w = workers_[worker];
+  w.threads = threads;
+  w.busy_threads = busy_threads;
+  w.last_seen = LeaseClock::now();
   std::vector<uint64_t> abandon;
   const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
                                                 std::chrono::duration<double>(options_.lease_seconds));
@@ -416,7 +433,6 @@ std::vector<uint64_t> JobManager::Heartbeat(const std::string& worker, const std
     if (job == jobs_.end() || !job->second->search || !job->second->search->Extend(id, deadline))
       abandon.push_back(id);
   }
-  (void)worker;
   return abandon;
 }
 
@@ -436,7 +452,9 @@ void JobManager::ExpiryLoop() {
     for (auto& [id, job] : jobs_) {
       if (job->Done() || !job->search) continue;
       for (uint64_t lease : job->search->ExpireLeases(now)) {
-        lease_owner_job_.erase(lease);
+        auto holder = lease_worker_.find(lease);
+        if (holder != lease_worker_.end()) ++workers_[holder->second].leases_expired;
+        ForgetLease(lease);
         ++counters_.leases_expired;
         any = true;
       }
@@ -480,6 +498,32 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
     }
     collect();
   }
+}
+
+void JobManager::ForgetLease(uint64_t lease_id) {
+  lease_owner_job_.erase(lease_id);
+  lease_worker_.erase(lease_id);
+}
+
+std::vector<v1::WorkerInfo> JobManager::Workers() {
+  std::lock_guard lock(mutex_);
+  std::vector<v1::WorkerInfo> out;
+  const auto now = LeaseClock::now();
+  for (const auto& [id, w] : workers_) {
+    v1::WorkerInfo& info = out.emplace_back();
+    info.set_worker_id(id);
+    info.set_tasks_leased(w.tasks_leased);
+    info.set_tasks_completed(w.tasks_completed);
+    info.set_tasks_rejected(w.tasks_rejected);
+    info.set_leases_expired(w.leases_expired);
+    info.set_boxes_processed(w.boxes);
+    const double alive = std::chrono::duration<double>(w.last_seen - w.first_seen).count();
+    info.set_boxes_per_second(alive > 0 ? w.boxes / alive : 0.0);
+    info.set_seconds_since_seen(std::chrono::duration<double>(now - w.last_seen).count());
+    info.set_threads(w.threads);
+    info.set_busy_threads(w.busy_threads);
+  }
+  return out;
 }
 
 ManagerCounters JobManager::counters() {

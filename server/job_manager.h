@@ -89,7 +89,8 @@ class JobManager {
   /// Applies results in one store transaction; per result, whether it was accepted.
   std::vector<bool> Complete(const std::string& worker, const google::protobuf::RepeatedPtrField<v1::TaskResult>& results);
   /// Extends leases; returns those the worker should abandon.
-  std::vector<uint64_t> Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases);
+  std::vector<uint64_t> Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases,
+                                  uint32_t threads = 0, uint32_t busy_threads = 0);
   /// The problem behind a content hash; throws kNotFound.
   v1::Problem ProblemByHash(const std::string& hash);
 
@@ -99,6 +100,8 @@ class JobManager {
   /// Wakes all waiters and makes them return (server shutdown).
   void Shutdown();
 
+  /// Counters of every worker seen since start-up.
+  std::vector<v1::WorkerInfo> Workers();
   /// Coordinator-wide counters.
   ManagerCounters counters();
   /// Jobs not finished.
@@ -108,6 +111,7 @@ class JobManager {
   struct Job;
 
   Job& FindJob(const std::string& id);
+  void ForgetLease(uint64_t lease_id);
   int active_jobs_locked() const;
   v1::JobInfo InfoOf(const Job& job, bool include_problem) const;
   void RestoreJobs();
@@ -126,6 +130,14 @@ class JobManager {
   std::map<std::string, std::unique_ptr<Job>> jobs_;
   std::map<std::string, std::string> problem_by_hash_;  // hash -> job id holding it
   std::map<uint64_t, std::string> lease_owner_job_;     // lease id -> job id
+  std::map<uint64_t, std::string> lease_worker_;        // lease id -> worker holding it
+  // Per-worker counters, for `cuik jobs --stats` and the metrics.
+  struct WorkerStats {
+    uint64_t tasks_leased = 0, tasks_completed = 0, tasks_rejected = 0, leases_expired = 0, boxes = 0;
+    uint32_t threads = 0, busy_threads = 0;
+    LeaseClock::time_point first_seen = LeaseClock::now(), last_seen = LeaseClock::now();
+  };
+  std::map<std::string, WorkerStats> workers_;
   uint64_t next_lease_id_ = 1;
   ManagerCounters counters_;
   bool shutting_down_ = false;

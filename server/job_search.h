@@ -45,6 +45,11 @@ class JobSearch {
   void RestoreSolution(SolutionBox solution);
   /// Restores the counters saved in the store.
   void RestoreStatistics(const SolveStatistics& statistics) { statistics_ = statistics; }
+  /// Restores the lease counters saved in the store.
+  void RestoreLeaseCounters(uint64_t expired, uint64_t duplicates) {
+    leases_expired_ = expired;
+    duplicate_completions_ = duplicates;
+  }
   /// Leases the first pending box in search order to worker until deadline; nullopt if none.
   std::optional<Lease> LeaseNext(uint64_t lease_id, const std::string& worker, LeaseClock::time_point deadline);
   /// Applies a completion. False (and no change) when lease_id is not an active lease: a late or

@@ -65,6 +65,7 @@ grpc::Status JobServiceImpl::ListJobs(grpc::ServerContext* ctx, const v1::ListJo
   if (!auth_.Check(ctx, Role::kClient, &caller, &denied)) return denied;
   return Guarded("ListJobs", [&] {
     for (v1::JobInfo& j : manager_.List(req->include_finished())) *resp->add_jobs() = std::move(j);
+    for (v1::WorkerInfo& w : manager_.Workers()) *resp->add_workers() = std::move(w);
   });
 }
 
@@ -112,7 +113,8 @@ grpc::Status WorkServiceImpl::Heartbeat(grpc::ServerContext* ctx, const v1::Hear
   if (!auth_.Check(ctx, Role::kWorker, &caller, &denied)) return denied;
   return Guarded("Heartbeat", [&] {
     std::vector<uint64_t> leases(req->lease_ids().begin(), req->lease_ids().end());
-    for (uint64_t id : manager_.Heartbeat(req->worker_id(), leases)) resp->add_cancelled_lease_ids(id);
+    for (uint64_t id : manager_.Heartbeat(req->worker_id(), leases, req->threads(), req->busy_threads()))
+      resp->add_cancelled_lease_ids(id);
   });
 }
 

@@ -158,9 +158,11 @@ TEST_F(EmbeddedServiceTest, CancelEndsTheWatch) {
   const WatchedJob watched = client.Watch(job.job_id(), nullptr, nullptr);
   EXPECT_EQ(watched.final_info.state(), v1::JOB_STATE_CANCELLED);
   bool listed = false;
-  for (const v1::JobInfo& j : client.List(true)) listed |= j.job_id() == job.job_id();
+  const v1::ListJobsResponse all = client.List(true);
+  for (const v1::JobInfo& j : all.jobs()) listed |= j.job_id() == job.job_id();
   EXPECT_TRUE(listed);
-  for (const v1::JobInfo& j : client.List(false)) EXPECT_NE(j.job_id(), job.job_id());
+  const v1::ListJobsResponse running = client.List(false);
+  for (const v1::JobInfo& j : running.jobs()) EXPECT_NE(j.job_id(), job.job_id());
 }
 
 }  // namespace
