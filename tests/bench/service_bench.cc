@@ -1,0 +1,647 @@
+// Service benchmark: what the distributed path costs against the plain threaded driver.
+//   throughput  welding2D (SIGMA=0.1): SolveLocally, the embedded service, and real
+//               cuik-coordinator + cuik-worker processes on 127.0.0.1 (1, 2, 4 workers)
+//   overhead    coordinator cost per task with synthetic completions (each task returns two
+//               child boxes until a depth limit): JobManager in process (memory and disk store),
+//               gRPC over the in-process channel, and TCP loopback to a real coordinator process
+//   scale       N simulated workers (threads, each with its own channel and TCP connection)
+//               against one coordinator process: its CPU time per task and tasks/s as N grows
+// Every process started is killed at the end, on failure, on SIGINT/SIGTERM, and (through
+// PR_SET_PDEATHSIG) when this program itself dies.
+//
+//   cuik_service_bench [--part all|throughput|overhead|scale] [--workers 1,2,4] [--scale-n ...]
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <grpcpp/grpcpp.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "client/embedded_service.h"
+#include "client/job_client.h"
+#include "io/file_text.h"
+#include "proto/convert.h"
+#include "server/job_manager.h"
+#include "server/services.h"
+#include "solve/local_driver.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// ---- child processes ----------------------------------------------------------------------------
+
+// Live children, in slots a signal handler can read without locking.
+constexpr int kMaxChildren = 512;
+std::atomic<pid_t> g_children[kMaxChildren];
+
+void KillAllChildren() {
+  for (auto& slot : g_children)
+    if (const pid_t p = slot.load(); p > 0) kill(p, SIGKILL);
+}
+
+void OnFatalSignal(int sig) {
+  KillAllChildren();
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+/// A child process running a program, its output appended to a log; killed when destroyed.
+class Child {
+ public:
+  Child(const std::vector<std::string>& argv, const std::string& log) {
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error("cannot open " + log);
+    const pid_t parent = getpid();
+    pid_ = fork();  // only async-signal-safe calls in the child until exec
+    if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the benchmark
+      if (getppid() != parent) _exit(1);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+    close(fd);
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    for (auto& slot : g_children) {
+      pid_t empty = 0;
+      if (slot.compare_exchange_strong(empty, pid_)) break;
+    }
+  }
+  ~Child() { Kill(); }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  /// The process id.
+  pid_t pid() const { return pid_; }
+  /// True while the process runs.
+  bool Alive() {
+    if (pid_ <= 0) return false;
+    int status;
+    if (waitpid(pid_, &status, WNOHANG) == 0) return true;
+    Forget();
+    return false;
+  }
+  /// SIGKILL and reap.
+  void Kill() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    Forget();
+  }
+
+ private:
+  void Forget() {
+    for (auto& slot : g_children) {
+      pid_t p = pid_;
+      slot.compare_exchange_strong(p, 0);
+    }
+    pid_ = -1;
+  }
+  pid_t pid_ = -1;
+};
+
+/// user + system CPU seconds of a process, all threads (/proc/PID/stat; 10 ms resolution).
+double ProcessCpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), {});
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string f;
+  double ticks = 0;
+  for (int i = 3; i <= 15 && fields >> f; ++i)
+    if (i >= 14) ticks += std::stod(f);
+  return ticks / sysconf(_SC_CLK_TCK);
+}
+
+/// CPU seconds of this process (all threads).
+double SelfCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+int FreeTcpPort() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+  close(s);
+  return ntohs(a.sin_port);
+}
+
+/// A counter from the coordinator's Prometheus text (-1 when unavailable).
+double ScrapeMetric(int port, const std::string& name) {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(port);
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::string text;
+  if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+    const std::string req = "GET /metrics HTTP/1.0\r\n\r\n";
+    send(s, req.data(), req.size(), MSG_NOSIGNAL);
+    char buf[4096];
+    for (ssize_t n; (n = recv(s, buf, sizeof buf, 0)) > 0;) text.append(buf, n);
+  }
+  close(s);
+  const size_t at = text.find("\n" + name + " ");
+  return at == std::string::npos ? -1 : std::stod(text.substr(at + name.size() + 2));
+}
+
+/// A scratch directory, removed when destroyed.
+struct TempDir {
+  TempDir() {
+    char tmpl[] = "/tmp/cuik-svcbench-XXXXXX";
+    if (!mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
+    path = tmpl;
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string path;
+};
+
+/// Task settings of a coordinator.
+struct TaskSettings {
+  uint32_t boxes = 512;  ///< --task-boxes
+  uint32_t ms = 100;     ///< --task-ms
+};
+
+/// A cuik-coordinator process on 127.0.0.1 with its job store under dir (or in memory).
+class Coordinator {
+ public:
+  Coordinator(const std::string& dir, bool durable, TaskSettings task) : metrics_port_(FreeTcpPort()) {
+    const std::string port_file = dir + "/port";
+    fs::remove(port_file);
+    child_ = std::make_unique<Child>(
+        std::vector<std::string>{CUIK_BINARY_DIR "/server/cuik-coordinator", "--listen", "127.0.0.1:0", "--data",
+                                 durable ? dir + "/data" : "", "--port-file", port_file, "--task-boxes",
+                                 std::to_string(task.boxes), "--task-ms", std::to_string(task.ms),
+                                 "--metrics-listen", "127.0.0.1:" + std::to_string(metrics_port_), "--log-level",
+                                 "warn"},
+        dir + "/coordinator.log");
+    for (int i = 0; i < 200 && !fs::exists(port_file); ++i) {
+      if (!child_->Alive()) throw std::runtime_error("cuik-coordinator exited; see " + dir + "/coordinator.log");
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the port file is written atomically
+    address_ = "127.0.0.1:" + std::to_string(std::stoi(cuik::ReadTextFile(port_file, 64)));
+  }
+  /// host:port of the gRPC services.
+  const std::string& address() const { return address_; }
+  /// Its CPU seconds so far.
+  double CpuSeconds() const { return ProcessCpuSeconds(child_->pid()); }
+  /// A metric from its /metrics endpoint.
+  double Metric(const std::string& name) const { return ScrapeMetric(metrics_port_, name); }
+  /// A new channel with its own TCP connection.
+  std::shared_ptr<grpc::Channel> Connect(int tag = 0) const {
+    grpc::ChannelArguments args;
+    args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+    args.SetInt("cuik.bench.channel", tag);
+    args.SetMaxReceiveMessageSize(256 << 20);
+    auto channel = grpc::CreateCustomChannel(address_, grpc::InsecureChannelCredentials(), args);
+    if (!channel->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(10)))
+      throw std::runtime_error("cannot connect to the coordinator at " + address_);
+    return channel;
+  }
+
+ private:
+  int metrics_port_;
+  std::unique_ptr<Child> child_;
+  std::string address_;
+};
+
+// ---- problems -----------------------------------------------------------------------------------
+
+cuik::ProblemTexts LoadTexts(const std::string& base, const std::vector<std::string>& overrides) {
+  cuik::ProblemTexts t;
+  t.cuik_file = fs::path(base).filename().string() + ".cuik";
+  t.cuik_text = cuik::ReadTextFile(base + ".cuik", 16 << 20);
+  if (fs::exists(base + ".param")) {
+    t.param_file = fs::path(base).filename().string() + ".param";
+    t.param_text = cuik::ReadTextFile(base + ".param", 16 << 20);
+  }
+  t.overrides = overrides;
+  return t;
+}
+
+/// The synthetic job's problem: a small real system, so that submission validates as usual.
+cuik::v1::SubmitJobRequest SyntheticRequest() {
+  cuik::v1::SubmitJobRequest req;
+  req.set_kind(cuik::v1::JOB_KIND_SOLVE);
+  *req.mutable_problem() = cuik::ToProto(LoadTexts(CUIK_SOURCE_DIR "/examples/planar2r/planar2r", {}), 1);
+  return req;
+}
+
+/// A synthetic completion: no pruning; the task's box is bisected at the midpoint of variable
+/// (depth mod n) and both halves come back unfinished until depth_limit, where the box is a leaf.
+cuik::v1::TaskResult SyntheticResult(const cuik::v1::Task& task, int depth_limit) {
+  cuik::v1::TaskResult r;
+  r.set_lease_id(task.lease_id());
+  r.set_job_id(task.job_id());
+  cuik::v1::JobStatistics* c = r.mutable_counters();
+  c->set_boxes_processed(1);
+  const cuik::v1::BoxNode& root = task.root();
+  const int depth = static_cast<int>(root.path().size());
+  c->set_max_depth(depth);
+  if (depth >= depth_limit) {
+    c->set_empty_boxes(1);
+    return r;
+  }
+  c->set_bisections(1);
+  const int var = depth % (root.bounds_size() / 2);
+  const double mid = 0.5 * (root.bounds(2 * var) + root.bounds(2 * var + 1));
+  for (int half = 0; half < 2; ++half) {
+    cuik::v1::BoxNode* child = r.add_unfinished();
+    *child = root;
+    child->set_path(root.path() + static_cast<char>('0' + half));
+    child->set_bounds(2 * var + 1 - half, mid);
+  }
+  return r;
+}
+
+// ---- part 1: throughput -------------------------------------------------------------------------
+
+struct RunRow {
+  std::string what;
+  double wall = 0;
+  uint64_t boxes = 0, solutions = 0;
+  double coordinator_cpu = -1;  // seconds, coordinator process only
+  double tasks = -1;
+  std::string note;
+};
+
+RunRow RunLocal(const cuik::ReadyProblem& ready, int threads) {
+  cuik::LocalDriverOptions o;
+  o.threads = threads;
+  o.seed = 1;
+  o.criterion = cuik::CriterionOf(ready);
+  const auto t0 = Clock::now();
+  const cuik::SolveResult r = cuik::SolveLocally(ready.prepared.system, ready.params, o);
+  return {"SolveLocally, " + std::to_string(threads) + " thread(s)", Since(t0), r.statistics.boxes_processed,
+          r.solutions.size()};
+}
+
+RunRow Watched(cuik::JobClient& client, const cuik::ProblemTexts& texts, std::string what) {
+  const auto t0 = Clock::now();
+  const cuik::v1::JobInfo job = client.Submit(texts, 1, 0);
+  const cuik::WatchedJob w = client.Watch(job.job_id(), nullptr, nullptr);
+  RunRow row{std::move(what), Since(t0), w.final_info.statistics().boxes_processed(), w.solutions.size()};
+  if (w.final_info.state() != cuik::v1::JOB_STATE_SUCCEEDED) row.note = "job did not succeed: " + w.final_info.message();
+  return row;
+}
+
+RunRow RunEmbedded(const cuik::ProblemTexts& texts, int threads, TaskSettings task) {
+  cuik::ManagerOptions m;
+  m.task_boxes = task.boxes;
+  m.task_ms = task.ms;
+  cuik::EmbeddedService service(threads, m);
+  cuik::JobClient client(service.channel(), "");
+  RunRow row = Watched(client, texts, "EmbeddedService, " + std::to_string(threads) + " thread(s)");
+  row.note = "in-process channel, memory store";
+  return row;
+}
+
+RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings task, const std::string& dir) {
+  Coordinator coordinator(dir, true, task);
+  std::vector<std::unique_ptr<Child>> pool;
+  for (int i = 0; i < workers; ++i)
+    pool.push_back(std::make_unique<Child>(
+        std::vector<std::string>{CUIK_BINARY_DIR "/worker/cuik-worker", "--coordinator", coordinator.address(),
+                                 "--threads", "1", "--id", "w" + std::to_string(i), "--log-level", "warn"},
+        dir + "/worker" + std::to_string(i) + ".log"));
+  cuik::JobClient client(coordinator.Connect(), "");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers dial in
+  const double cpu0 = coordinator.CpuSeconds();
+  RunRow row = Watched(client, texts, "processes, " + std::to_string(workers) + " worker(s) x 1 thread");
+  row.coordinator_cpu = coordinator.CpuSeconds() - cpu0;
+  row.tasks = coordinator.Metric("cuik_tasks_completed_total");
+  for (auto& w : pool)
+    if (!w->Alive()) row.note += "a worker died; ";
+  if (workers > static_cast<int>(std::thread::hardware_concurrency()))
+    row.note += "more workers than the " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+  return row;
+}
+
+void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, int repeat) {
+  const cuik::ProblemTexts texts = LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
+  const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
+  std::printf("\n== 1. Throughput: welding2D --set SIGMA=0.1, seed 1; tasks of %u boxes / %u ms; "
+              "wall from submit to finished; best of %d ==\n",
+              task.boxes, task.ms, repeat);
+  std::vector<std::function<RunRow()>> runs = {
+      [&] { return RunLocal(ready, 1); }, [&] { return RunLocal(ready, 2); },
+      [&] { return RunEmbedded(texts, 1, task); }, [&] { return RunEmbedded(texts, 2, task); }};
+  for (int w : worker_counts)
+    runs.push_back([&texts, w, task] {
+      TempDir dir;
+      return RunProcesses(texts, w, task, dir.path);
+    });
+  std::printf("%-40s %8s %8s %5s %9s %7s %8s %7s %9s  %s\n", "run", "wall s", "boxes", "sols", "boxes/s", "ratio",
+              "coord s", "tasks", "us/task", "note");
+  double base_rate = 0;
+  for (auto& run : runs) {
+    RunRow best;
+    for (int r = 0; r < repeat; ++r) {
+      RunRow row = run();
+      if (r == 0 || row.wall < best.wall) best = row;
+    }
+    const double rate = best.boxes / best.wall;
+    if (base_rate == 0) base_rate = rate;
+    std::printf("%-40s %8.3f %8llu %5llu %9.0f %7.2f", best.what.c_str(), best.wall,
+                static_cast<unsigned long long>(best.boxes), static_cast<unsigned long long>(best.solutions), rate,
+                rate / base_rate);
+    if (best.coordinator_cpu >= 0)
+      std::printf(" %8.2f %7.0f %9.1f", best.coordinator_cpu, best.tasks, 1e6 * best.coordinator_cpu / best.tasks);
+    else
+      std::printf(" %8s %7s %9s", "-", "-", "-");
+    std::printf("  %s\n", best.note.c_str());
+    std::fflush(stdout);
+  }
+}
+
+// ---- part 2: overhead per task ------------------------------------------------------------------
+
+struct DriveFigures {
+  uint64_t tasks = 0;
+  double wall = 0, lease_s = 0, complete_s = 0;
+};
+
+/// Runs the synthetic job to the end through lease(batch) and complete(results) callables.
+template <typename LeaseFn, typename CompleteFn>
+DriveFigures DriveSynthetic(int depth_limit, int batch, LeaseFn lease, CompleteFn complete) {
+  DriveFigures f;
+  google::protobuf::RepeatedPtrField<cuik::v1::TaskResult> results;
+  const auto t0 = Clock::now();
+  while (true) {
+    auto t = Clock::now();
+    const std::vector<cuik::v1::Task> tasks = lease(batch);
+    f.lease_s += Since(t);
+    if (tasks.empty()) break;  // one driver, depth first: nothing pending means the job is over
+    results.Clear();
+    for (const cuik::v1::Task& task : tasks) *results.Add() = SyntheticResult(task, depth_limit);
+    t = Clock::now();
+    complete(results);
+    f.complete_s += Since(t);
+    f.tasks += tasks.size();
+  }
+  f.wall = Since(t0);
+  return f;
+}
+
+void PrintOverheadRow(const std::string& what, int batch, const DriveFigures& f, double cpu, const char* cpu_of) {
+  const double n = static_cast<double>(f.tasks);
+  std::printf("%-46s %5d %7llu %9.1f %9.1f %9.1f %9.1f %11.0f  %s\n", what.c_str(), batch,
+              static_cast<unsigned long long>(f.tasks), 1e6 * f.wall / n, 1e6 * f.lease_s / n, 1e6 * f.complete_s / n,
+              1e6 * cpu / n, n / cpu, cpu_of);
+  std::fflush(stdout);
+}
+
+DriveFigures DriveManager(cuik::JobManager& m, int depth, int batch) {
+  m.Submit(SyntheticRequest(), "bench");
+  return DriveSynthetic(
+      depth, batch, [&](int b) { return m.Lease("bench", b, 0); },
+      [&](const auto& results) { m.Complete("bench", results); });
+}
+
+DriveFigures DriveStub(cuik::v1::WorkService::Stub& stub, cuik::v1::JobService::Stub& jobs, int depth, int batch) {
+  grpc::ClientContext submit_ctx;
+  cuik::v1::SubmitJobResponse submitted;
+  if (!jobs.SubmitJob(&submit_ctx, SyntheticRequest(), &submitted).ok()) throw std::runtime_error("SubmitJob failed");
+  return DriveSynthetic(
+      depth, batch,
+      [&](int b) {
+        grpc::ClientContext ctx;
+        cuik::v1::LeaseTasksRequest req;
+        req.set_worker_id("bench");
+        req.set_max_tasks(b);
+        cuik::v1::LeaseTasksResponse resp;
+        if (!stub.LeaseTasks(&ctx, req, &resp).ok()) throw std::runtime_error("LeaseTasks failed");
+        return std::vector<cuik::v1::Task>(resp.tasks().begin(), resp.tasks().end());
+      },
+      [&](const auto& results) {
+        grpc::ClientContext ctx;
+        cuik::v1::CompleteTasksRequest req;
+        req.set_worker_id("bench");
+        *req.mutable_results() = results;
+        cuik::v1::CompleteTasksResponse resp;
+        if (!stub.CompleteTasks(&ctx, req, &resp).ok()) throw std::runtime_error("CompleteTasks failed");
+      });
+}
+
+void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs) {
+  std::printf("\n== 2. Overhead per task: synthetic job (planar2r boxes, 2 children per task down to depth %d, "
+              "%d tasks), one driver thread ==\n",
+              depth, (2 << depth) - 1);
+  std::printf("%-46s %5s %7s %9s %9s %9s %9s %11s  %s\n", "path", "batch", "tasks", "wall us", "lease us",
+              "compl us", "cpu us", "tasks/s/core", "cpu measured on");
+  for (const bool durable : {false, true}) {
+    for (int batch : batches) {
+      TempDir dir;
+      cuik::ManagerOptions o;
+      if (durable) o.data_dir = dir.path + "/data";
+      cuik::JobManager m(o);
+      const double cpu0 = SelfCpuSeconds();
+      const DriveFigures f = DriveManager(m, depth, batch);
+      PrintOverheadRow(std::string("JobManager in process, ") + (durable ? "disk store" : "memory store"), batch, f,
+                       SelfCpuSeconds() - cpu0, "this process (manager + expiry thread)");
+    }
+  }
+  if (finished_jobs > 0) {  // every lease scans every job, finished ones included
+    cuik::JobManager m({});
+    for (int i = 0; i < finished_jobs; ++i) DriveManager(m, 0, 1);
+    const double cpu0 = SelfCpuSeconds();
+    const DriveFigures f = DriveManager(m, depth, 1);
+    PrintOverheadRow("JobManager, memory, " + std::to_string(finished_jobs) + " finished jobs kept", 1, f,
+                     SelfCpuSeconds() - cpu0, "this process");
+  }
+  {
+    cuik::Authenticator auth;
+    cuik::JobManager m({});
+    cuik::JobServiceImpl jobs(m, auth);
+    cuik::WorkServiceImpl work(m, auth);
+    grpc::ServerBuilder builder;
+    builder.RegisterService(&jobs);
+    builder.RegisterService(&work);
+    auto server = builder.BuildAndStart();
+    auto channel = server->InProcessChannel(grpc::ChannelArguments());
+    auto work_stub = cuik::v1::WorkService::NewStub(channel);
+    auto job_stub = cuik::v1::JobService::NewStub(channel);
+    for (int batch : batches) {
+      const double cpu0 = SelfCpuSeconds();
+      const DriveFigures f = DriveStub(*work_stub, *job_stub, depth, batch);
+      PrintOverheadRow("gRPC in-process channel, memory store", batch, f, SelfCpuSeconds() - cpu0,
+                       "this process (client + server)");
+    }
+    server->Shutdown(std::chrono::system_clock::now());
+  }
+  for (const bool durable : {false, true}) {
+    for (int batch : batches) {
+      TempDir dir;
+      Coordinator coordinator(dir.path, durable, {});
+      auto channel = coordinator.Connect();
+      auto work_stub = cuik::v1::WorkService::NewStub(channel);
+      auto job_stub = cuik::v1::JobService::NewStub(channel);
+      const double cpu0 = coordinator.CpuSeconds();
+      const DriveFigures f = DriveStub(*work_stub, *job_stub, depth, batch);
+      PrintOverheadRow(std::string("gRPC TCP loopback, coordinator, ") + (durable ? "disk" : "memory"), batch, f,
+                       coordinator.CpuSeconds() - cpu0, "coordinator process");
+    }
+  }
+}
+
+// ---- part 3: scale ------------------------------------------------------------------------------
+
+struct ScaleFigures {
+  double tasks_per_s = 0, coord_cpu_us = 0, coord_util = 0, bench_util = 0, empty_leases_per_s = 0;
+};
+
+/// n simulated workers, each a thread with its own channel: lease 1 task, "work" task_ms (a sleep:
+/// the compute happens elsewhere), complete. Measured over window_s after warmup_s.
+ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double warmup_s, double window_s) {
+  TempDir dir;
+  Coordinator coordinator(dir.path, durable, {});
+  std::vector<std::shared_ptr<grpc::Channel>> channels;
+  for (int i = 0; i < n; ++i) channels.push_back(coordinator.Connect(i + 1));
+  {
+    auto jobs = cuik::v1::JobService::NewStub(channels[0]);
+    grpc::ClientContext ctx;
+    cuik::v1::SubmitJobResponse resp;
+    if (!jobs->SubmitJob(&ctx, SyntheticRequest(), &resp).ok()) throw std::runtime_error("SubmitJob failed");
+  }
+  std::atomic<bool> stop{false};
+  std::atomic<uint64_t> completed{0}, empty{0};
+  std::vector<std::thread> threads;
+  for (int i = 0; i < n; ++i)
+    threads.emplace_back([&, i] {
+      auto stub = cuik::v1::WorkService::NewStub(channels[i]);
+      const std::string id = "sim" + std::to_string(i);
+      while (!stop.load()) {
+        grpc::ClientContext lctx;
+        cuik::v1::LeaseTasksRequest lreq;
+        lreq.set_worker_id(id);
+        lreq.set_max_tasks(1);
+        lreq.set_wait_ms(100);
+        cuik::v1::LeaseTasksResponse lresp;
+        if (!stub->LeaseTasks(&lctx, lreq, &lresp).ok()) return;
+        if (lresp.tasks_size() == 0) {
+          ++empty;
+          continue;
+        }
+        if (task_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(task_ms));
+        grpc::ClientContext cctx;
+        cuik::v1::CompleteTasksRequest creq;
+        creq.set_worker_id(id);
+        *creq.add_results() = SyntheticResult(lresp.tasks(0), depth);
+        cuik::v1::CompleteTasksResponse cresp;
+        if (!stub->CompleteTasks(&cctx, creq, &cresp).ok()) return;
+        ++completed;
+      }
+    });
+  std::this_thread::sleep_for(std::chrono::duration<double>(warmup_s));
+  const uint64_t done0 = completed, empty0 = empty;
+  const double cpu0 = coordinator.CpuSeconds(), self0 = SelfCpuSeconds();
+  const auto t0 = Clock::now();
+  std::this_thread::sleep_for(std::chrono::duration<double>(window_s));
+  const double wall = Since(t0);
+  const double done = static_cast<double>(completed - done0), cpu = coordinator.CpuSeconds() - cpu0;
+  ScaleFigures f{done / wall, 1e6 * cpu / done, cpu / wall, (SelfCpuSeconds() - self0) / wall,
+                 (empty - empty0) / wall};
+  stop = true;
+  for (auto& t : threads) t.join();
+  return f;
+}
+
+void PartScale(const std::vector<int>& ns, const std::vector<double>& task_ms, int depth, bool durable,
+               double window_s) {
+  std::printf("\n== 3. Scale: N simulated workers = threads of this process, each with its own channel and TCP "
+              "connection, 1 task per lease, against one cuik-coordinator (%s store); synthetic job "
+              "(2 children per task down to depth %d, no pruning); %.1f s window after 0.5 s warm-up; %u cores shared by all ==\n",
+              durable ? "disk" : "memory", depth, window_s, std::thread::hardware_concurrency());
+  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s\n", "N", "task ms", "tasks/s", "coord cpu us", "coord cores",
+              "bench cores", "ideal tasks/s", "empty leases/s");
+  for (double ms : task_ms)
+    for (int n : ns) {
+      const ScaleFigures f = RunScale(n, ms, depth, durable, 0.5, window_s);
+      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f\n", n, ms, f.tasks_per_s, f.coord_cpu_us,
+                  f.coord_util, f.bench_util, ms > 0 ? std::to_string(static_cast<int>(n * 1000 / ms)).c_str() : "-",
+                  f.empty_leases_per_s);
+      std::fflush(stdout);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmark of the Cuik service: throughput, per-task overhead, coordinator scaling"};
+  std::string part = "all";
+  std::vector<int> workers = {1, 2, 4}, batches = {1, 16}, scale_n = {1, 4, 16, 64};
+  std::vector<double> scale_task_ms = {0, 5};
+  TaskSettings task;
+  int repeat = 1, depth = 14, scale_depth = 30, finished_jobs = 1000;
+  double window = 3;
+  bool scale_memory = false;
+  app.add_option("--part", part, "all, throughput, overhead or scale")
+      ->check(CLI::IsMember({"all", "throughput", "overhead", "scale"}))
+      ->capture_default_str();
+  app.add_option("--workers", workers, "Worker process counts for part 1")->capture_default_str();
+  app.add_option("--task-boxes", task.boxes, "Part 1: boxes per task")->capture_default_str();
+  app.add_option("--task-ms", task.ms, "Part 1: milliseconds per task")->capture_default_str();
+  app.add_option("--repeat", repeat, "Part 1: runs per row (the fastest is shown)")->capture_default_str();
+  app.add_option("--depth", depth, "Part 2: depth limit of the synthetic tree (2^(d+1)-1 tasks)")
+      ->capture_default_str();
+  app.add_option("--batches", batches, "Part 2: tasks per Lease/Complete call")->capture_default_str();
+  app.add_option("--finished-jobs", finished_jobs, "Part 2: finished jobs kept for the job-scan row (0: skip)")
+      ->capture_default_str();
+  app.add_option("--scale-n", scale_n, "Part 3: simulated worker counts")->capture_default_str();
+  app.add_option("--scale-task-ms", scale_task_ms, "Part 3: simulated compute per task (sleep)")
+      ->capture_default_str();
+  app.add_option("--scale-depth", scale_depth, "Part 3: depth limit of the synthetic tree")->capture_default_str();
+  app.add_option("--window", window, "Part 3: measuring window in seconds")->capture_default_str();
+  app.add_flag("--scale-memory", scale_memory, "Part 3: in-memory job store instead of disk");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::warn);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGSEGV, SIGABRT}) signal(sig, OnFatalSignal);
+
+  double load[3] = {0, 0, 0};
+  getloadavg(load, 3);
+  std::printf("cuik_service_bench: %u cores, load average %.2f at start\n", std::thread::hardware_concurrency(),
+              load[0]);
+  int status = 0;
+  try {
+    if (part == "all" || part == "throughput") PartThroughput(workers, task, repeat);
+    if (part == "all" || part == "overhead") PartOverhead(depth, batches, finished_jobs);
+    if (part == "all" || part == "scale") PartScale(scale_n, scale_task_ms, scale_depth, !scale_memory, window);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cuik_service_bench: %s\n", e.what());
+    status = 1;
+  }
+  KillAllChildren();
+  return status;
+}
