@@ -260,8 +260,9 @@ cuik::v1::SubmitJobRequest SyntheticRequest() {
 }
 
 /// A synthetic completion: no pruning; the task's box is bisected at the midpoint of variable
-/// (depth mod n) and both halves come back unfinished until depth_limit, where the box is a leaf.
-cuik::v1::TaskResult SyntheticResult(const cuik::v1::Task& task, int depth_limit) {
+/// (depth mod n) and both halves come back unfinished until depth_limit, where the box is a leaf
+/// (empty, or a solution when leaf_solutions).
+cuik::v1::TaskResult SyntheticResult(const cuik::v1::Task& task, int depth_limit, bool leaf_solutions = false) {
   cuik::v1::TaskResult r;
   r.set_lease_id(task.lease_id());
   r.set_job_id(task.job_id());
@@ -271,7 +272,12 @@ cuik::v1::TaskResult SyntheticResult(const cuik::v1::Task& task, int depth_limit
   const int depth = static_cast<int>(root.path().size());
   c->set_max_depth(depth);
   if (depth >= depth_limit) {
-    c->set_empty_boxes(1);
+    if (!leaf_solutions) {
+      c->set_empty_boxes(1);
+      return r;
+    }
+    c->set_solutions(1);
+    *r.add_solutions()->mutable_box() = root;
     return r;
   }
   c->set_bisections(1);
@@ -292,7 +298,8 @@ struct RunRow {
   std::string what;
   double wall = 0;
   uint64_t boxes = 0, solutions = 0;
-  double coordinator_cpu = -1;  // seconds, coordinator process only
+  double coordinator_cpu = -1;  // seconds, coordinator process only, submit to finished
+  double submit_cpu = -1;       // of which in SubmitJob (parse and prepare)
   double tasks = -1;
   std::string note;
 };
@@ -304,15 +311,25 @@ RunRow RunLocal(const cuik::ReadyProblem& ready, int threads) {
   o.criterion = cuik::CriterionOf(ready);
   const auto t0 = Clock::now();
   const cuik::SolveResult r = cuik::SolveLocally(ready.prepared.system, ready.params, o);
-  return {"SolveLocally, " + std::to_string(threads) + " thread(s)", Since(t0), r.statistics.boxes_processed,
-          r.solutions.size()};
+  RunRow row;
+  row.what = "SolveLocally, " + std::to_string(threads) + " thread(s)";
+  row.wall = Since(t0);
+  row.boxes = r.statistics.boxes_processed;
+  row.solutions = r.solutions.size();
+  return row;
 }
 
-RunRow Watched(cuik::JobClient& client, const cuik::ProblemTexts& texts, std::string what) {
+RunRow Watched(cuik::JobClient& client, const cuik::ProblemTexts& texts, std::string what,
+              const std::function<void()>& submitted = nullptr) {
   const auto t0 = Clock::now();
   const cuik::v1::JobInfo job = client.Submit(texts, 1, 0);
+  if (submitted) submitted();
   const cuik::WatchedJob w = client.Watch(job.job_id(), nullptr, nullptr);
-  RunRow row{std::move(what), Since(t0), w.final_info.statistics().boxes_processed(), w.solutions.size()};
+  RunRow row;
+  row.what = std::move(what);
+  row.wall = Since(t0);
+  row.boxes = w.final_info.statistics().boxes_processed();
+  row.solutions = w.solutions.size();
   if (w.final_info.state() != cuik::v1::JOB_STATE_SUCCEEDED) row.note = "job did not succeed: " + w.final_info.message();
   return row;
 }
@@ -339,8 +356,11 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   cuik::JobClient client(coordinator.Connect(), "");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers dial in
   const double cpu0 = coordinator.CpuSeconds();
-  RunRow row = Watched(client, texts, "processes, " + std::to_string(workers) + " worker(s) x 1 thread");
+  double cpu_submitted = 0;
+  RunRow row = Watched(client, texts, "processes, " + std::to_string(workers) + " worker(s) x 1 thread",
+                       [&] { cpu_submitted = coordinator.CpuSeconds(); });
   row.coordinator_cpu = coordinator.CpuSeconds() - cpu0;
+  row.submit_cpu = cpu_submitted - cpu0;
   row.tasks = coordinator.Metric("cuik_tasks_completed_total");
   for (auto& w : pool)
     if (!w->Alive()) row.note += "a worker died; ";
@@ -351,10 +371,14 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
 
 void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, int repeat) {
   const cuik::ProblemTexts texts = LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
+  const auto t0 = Clock::now();
   const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
+  const double prepare_s = Since(t0);
   std::printf("\n== 1. Throughput: welding2D --set SIGMA=0.1, seed 1; tasks of %u boxes / %u ms; "
               "wall from submit to finished; best of %d ==\n",
               task.boxes, task.ms, repeat);
+  std::printf("parse + prepare in this process: %.3f s (the coordinator and every worker do it once per job)\n",
+              prepare_s);
   std::vector<std::function<RunRow()>> runs = {
       [&] { return RunLocal(ready, 1); }, [&] { return RunLocal(ready, 2); },
       [&] { return RunEmbedded(texts, 1, task); }, [&] { return RunEmbedded(texts, 2, task); }};
@@ -363,8 +387,10 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
       TempDir dir;
       return RunProcesses(texts, w, task, dir.path);
     });
-  std::printf("%-40s %8s %8s %5s %9s %7s %8s %7s %9s  %s\n", "run", "wall s", "boxes", "sols", "boxes/s", "ratio",
-              "coord s", "tasks", "us/task", "note");
+  std::printf("coord s: coordinator CPU from submit to finished; submit s: of which in SubmitJob (parse, prepare);\n"
+              "us/task: the rest per completed task (includes storing and streaming the solutions)\n");
+  std::printf("%-40s %8s %8s %5s %9s %7s %8s %8s %7s %9s  %s\n", "run", "wall s", "boxes", "sols", "boxes/s",
+              "ratio", "coord s", "submit s", "tasks", "us/task", "note");
   double base_rate = 0;
   for (auto& run : runs) {
     RunRow best;
@@ -378,9 +404,10 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
                 static_cast<unsigned long long>(best.boxes), static_cast<unsigned long long>(best.solutions), rate,
                 rate / base_rate);
     if (best.coordinator_cpu >= 0)
-      std::printf(" %8.2f %7.0f %9.1f", best.coordinator_cpu, best.tasks, 1e6 * best.coordinator_cpu / best.tasks);
+      std::printf(" %8.2f %8.2f %7.0f %9.1f", best.coordinator_cpu, best.submit_cpu, best.tasks,
+                  1e6 * (best.coordinator_cpu - best.submit_cpu) / best.tasks);
     else
-      std::printf(" %8s %7s %9s", "-", "-", "-");
+      std::printf(" %8s %8s %7s %9s", "-", "-", "-", "-");
     std::printf("  %s\n", best.note.c_str());
     std::fflush(stdout);
   }
@@ -395,7 +422,7 @@ struct DriveFigures {
 
 /// Runs the synthetic job to the end through lease(batch) and complete(results) callables.
 template <typename LeaseFn, typename CompleteFn>
-DriveFigures DriveSynthetic(int depth_limit, int batch, LeaseFn lease, CompleteFn complete) {
+DriveFigures DriveSynthetic(int depth_limit, int batch, bool leaf_solutions, LeaseFn lease, CompleteFn complete) {
   DriveFigures f;
   google::protobuf::RepeatedPtrField<cuik::v1::TaskResult> results;
   const auto t0 = Clock::now();
@@ -405,7 +432,7 @@ DriveFigures DriveSynthetic(int depth_limit, int batch, LeaseFn lease, CompleteF
     f.lease_s += Since(t);
     if (tasks.empty()) break;  // one driver, depth first: nothing pending means the job is over
     results.Clear();
-    for (const cuik::v1::Task& task : tasks) *results.Add() = SyntheticResult(task, depth_limit);
+    for (const cuik::v1::Task& task : tasks) *results.Add() = SyntheticResult(task, depth_limit, leaf_solutions);
     t = Clock::now();
     complete(results);
     f.complete_s += Since(t);
@@ -426,23 +453,35 @@ void PrintOverheadRow(const std::string& what, int batch, const DriveFigures& f,
 DriveFigures DriveManager(cuik::JobManager& m, int depth, int batch) {
   m.Submit(SyntheticRequest(), "bench");
   return DriveSynthetic(
-      depth, batch, [&](int b) { return m.Lease("bench", b, 0); },
+      depth, batch, false, [&](int b) { return m.Lease("bench", b, 0); },
       [&](const auto& results) { m.Complete("bench", results); });
 }
 
-DriveFigures DriveStub(cuik::v1::WorkService::Stub& stub, cuik::v1::JobService::Stub& jobs, int depth, int batch) {
+/// Drives the synthetic job over gRPC; with leaf_solutions, leaves are solutions and a client
+/// watches the job (receiving every solution) until it finishes.
+DriveFigures DriveStub(const std::shared_ptr<grpc::Channel>& channel, int depth, int batch,
+                       bool leaf_solutions = false) {
+  auto stub = cuik::v1::WorkService::NewStub(channel);
+  auto jobs = cuik::v1::JobService::NewStub(channel);
   grpc::ClientContext submit_ctx;
   cuik::v1::SubmitJobResponse submitted;
-  if (!jobs.SubmitJob(&submit_ctx, SyntheticRequest(), &submitted).ok()) throw std::runtime_error("SubmitJob failed");
-  return DriveSynthetic(
-      depth, batch,
+  if (!jobs->SubmitJob(&submit_ctx, SyntheticRequest(), &submitted).ok()) throw std::runtime_error("SubmitJob failed");
+  std::thread watcher;
+  size_t watched = 0;
+  if (leaf_solutions)
+    watcher = std::thread([&] {
+      cuik::JobClient client(channel, "");
+      watched = client.Watch(submitted.job().job_id(), nullptr, nullptr).solutions.size();
+    });
+  DriveFigures f = DriveSynthetic(
+      depth, batch, leaf_solutions,
       [&](int b) {
         grpc::ClientContext ctx;
         cuik::v1::LeaseTasksRequest req;
         req.set_worker_id("bench");
         req.set_max_tasks(b);
         cuik::v1::LeaseTasksResponse resp;
-        if (!stub.LeaseTasks(&ctx, req, &resp).ok()) throw std::runtime_error("LeaseTasks failed");
+        if (!stub->LeaseTasks(&ctx, req, &resp).ok()) throw std::runtime_error("LeaseTasks failed");
         return std::vector<cuik::v1::Task>(resp.tasks().begin(), resp.tasks().end());
       },
       [&](const auto& results) {
@@ -451,8 +490,30 @@ DriveFigures DriveStub(cuik::v1::WorkService::Stub& stub, cuik::v1::JobService::
         req.set_worker_id("bench");
         *req.mutable_results() = results;
         cuik::v1::CompleteTasksResponse resp;
-        if (!stub.CompleteTasks(&ctx, req, &resp).ok()) throw std::runtime_error("CompleteTasks failed");
+        if (!stub->CompleteTasks(&ctx, req, &resp).ok()) throw std::runtime_error("CompleteTasks failed");
       });
+  if (watcher.joinable()) watcher.join();
+  if (leaf_solutions && watched != (size_t{1} << depth)) throw std::runtime_error("the watcher missed solutions");
+  return f;
+}
+
+/// The gRPC floor: calls of an RPC that does no work (Heartbeat with no leases); wall seconds.
+double TimeEmptyRpcs(cuik::v1::WorkService::Stub& stub, int calls) {
+  const auto t0 = Clock::now();
+  for (int i = 0; i < calls; ++i) {
+    grpc::ClientContext ctx;
+    cuik::v1::HeartbeatRequest req;
+    req.set_worker_id("bench");
+    cuik::v1::HeartbeatResponse resp;
+    if (!stub.Heartbeat(&ctx, req, &resp).ok()) throw std::runtime_error("Heartbeat failed");
+  }
+  return Since(t0);
+}
+
+void PrintFloorRow(const std::string& what, int calls, double wall, double cpu, const char* cpu_of) {
+  std::printf("%-46s %5s %7d %9.1f %9s %9s %9.1f %11.0f  %s (per call, not per task)\n", what.c_str(), "-", calls,
+              1e6 * wall / calls, "-", "-", 1e6 * cpu / calls, calls / cpu, cpu_of);
+  std::fflush(stdout);
 }
 
 void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs) {
@@ -492,27 +553,47 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
     auto server = builder.BuildAndStart();
     auto channel = server->InProcessChannel(grpc::ChannelArguments());
     auto work_stub = cuik::v1::WorkService::NewStub(channel);
-    auto job_stub = cuik::v1::JobService::NewStub(channel);
+    const int calls = 4000;
+    double cpu0 = SelfCpuSeconds();
+    const double wall = TimeEmptyRpcs(*work_stub, calls);
+    PrintFloorRow("gRPC in-process channel, empty Heartbeat", calls, wall, SelfCpuSeconds() - cpu0,
+                  "this process (client + server)");
     for (int batch : batches) {
-      const double cpu0 = SelfCpuSeconds();
-      const DriveFigures f = DriveStub(*work_stub, *job_stub, depth, batch);
+      cpu0 = SelfCpuSeconds();
+      const DriveFigures f = DriveStub(channel, depth, batch);
       PrintOverheadRow("gRPC in-process channel, memory store", batch, f, SelfCpuSeconds() - cpu0,
                        "this process (client + server)");
     }
     server->Shutdown(std::chrono::system_clock::now());
+  }
+  {
+    TempDir dir;
+    Coordinator coordinator(dir.path, false, {});
+    auto stub = cuik::v1::WorkService::NewStub(coordinator.Connect());
+    const int calls = 4000;
+    const double cpu0 = coordinator.CpuSeconds();
+    const double wall = TimeEmptyRpcs(*stub, calls);
+    PrintFloorRow("gRPC TCP loopback, coordinator, empty Heartbeat", calls, wall, coordinator.CpuSeconds() - cpu0,
+                  "coordinator process");
   }
   for (const bool durable : {false, true}) {
     for (int batch : batches) {
       TempDir dir;
       Coordinator coordinator(dir.path, durable, {});
       auto channel = coordinator.Connect();
-      auto work_stub = cuik::v1::WorkService::NewStub(channel);
-      auto job_stub = cuik::v1::JobService::NewStub(channel);
       const double cpu0 = coordinator.CpuSeconds();
-      const DriveFigures f = DriveStub(*work_stub, *job_stub, depth, batch);
+      const DriveFigures f = DriveStub(channel, depth, batch);
       PrintOverheadRow(std::string("gRPC TCP loopback, coordinator, ") + (durable ? "disk" : "memory"), batch, f,
                        coordinator.CpuSeconds() - cpu0, "coordinator process");
     }
+  }
+  for (int batch : batches) {  // solutions cost: stored, then streamed to a watching client
+    TempDir dir;
+    Coordinator coordinator(dir.path, true, {});
+    const double cpu0 = coordinator.CpuSeconds();
+    const DriveFigures f = DriveStub(coordinator.Connect(), depth, batch, true);
+    PrintOverheadRow("TCP, disk, leaves are solutions, 1 watcher", batch, f, coordinator.CpuSeconds() - cpu0,
+                     "coordinator process");
   }
 }
 
@@ -604,9 +685,9 @@ int main(int argc, char** argv) {
   std::vector<int> workers = {1, 2, 4}, batches = {1, 16}, scale_n = {1, 4, 16, 64};
   std::vector<double> scale_task_ms = {0, 5};
   TaskSettings task;
-  int repeat = 1, depth = 14, scale_depth = 30, finished_jobs = 1000;
-  double window = 3;
-  bool scale_memory = false;
+  int repeat = 2, depth = 14, scale_depth = 30, finished_jobs = 1000;
+  double window = 2;
+  std::vector<std::string> scale_stores = {"disk", "memory"};
   app.add_option("--part", part, "all, throughput, overhead or scale")
       ->check(CLI::IsMember({"all", "throughput", "overhead", "scale"}))
       ->capture_default_str();
@@ -624,7 +705,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--scale-depth", scale_depth, "Part 3: depth limit of the synthetic tree")->capture_default_str();
   app.add_option("--window", window, "Part 3: measuring window in seconds")->capture_default_str();
-  app.add_flag("--scale-memory", scale_memory, "Part 3: in-memory job store instead of disk");
+  app.add_option("--scale-stores", scale_stores, "Part 3: coordinator job stores (disk, memory)")
+      ->check(CLI::IsMember({"disk", "memory"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);
   for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGSEGV, SIGABRT}) signal(sig, OnFatalSignal);
@@ -637,7 +720,8 @@ int main(int argc, char** argv) {
   try {
     if (part == "all" || part == "throughput") PartThroughput(workers, task, repeat);
     if (part == "all" || part == "overhead") PartOverhead(depth, batches, finished_jobs);
-    if (part == "all" || part == "scale") PartScale(scale_n, scale_task_ms, scale_depth, !scale_memory, window);
+    if (part == "all" || part == "scale")
+      for (const std::string& store : scale_stores) PartScale(scale_n, scale_task_ms, scale_depth, store == "disk", window);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cuik_service_bench: %s\n", e.what());
     status = 1;
