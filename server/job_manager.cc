@@ -429,7 +429,10 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
       *out->emplace_back().mutable_accepted() = InfoOf(job, false);
       cursor.accepted_sent = true;
     }
-    const auto& sols = job.search ? job.search->solutions() : std::vector<SolutionBox>{};
+    // Not `search ? search->solutions() : std::vector<SolutionBox>{}`: that conditional is a
+    // prvalue, a copy of every solution on each wake-up (quadratic in solutions, under the lock).
+    static const std::vector<SolutionBox> kNone;
+    const std::vector<SolutionBox>& sols = job.search ? job.search->solutions() : kNone;
     while (cursor.next_solution < sols.size() && out->size() < kMaxSolutionsPerCall) {
       *out->emplace_back().mutable_solution() = ToProto(sols[cursor.next_solution], cursor.next_solution);
       ++cursor.next_solution;

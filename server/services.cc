@@ -44,8 +44,11 @@ grpc::Status JobServiceImpl::WatchJob(grpc::ServerContext* ctx, const v1::WatchJ
     while (!cursor.finished_sent && !ctx->IsCancelled()) {
       events.clear();
       manager_.NextEvents(req->job_id(), cursor, period, &events);
-      for (const v1::JobEvent& e : events)
-        if (!writer->Write(e)) return;  // the client went away; it can re-attach
+      for (size_t i = 0; i < events.size(); ++i) {
+        grpc::WriteOptions options;  // let gRPC coalesce a batch; the last event flushes it
+        if (i + 1 < events.size()) options.set_buffer_hint();
+        if (!writer->Write(events[i], options)) return;  // the client went away; it can re-attach
+      }
       if (events.empty()) return;       // shutting down
     }
   });
