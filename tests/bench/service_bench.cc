@@ -15,13 +15,12 @@
 #include <grpcpp/grpcpp.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -48,7 +47,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
-double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // ---- child processes ----------------------------------------------------------------------------
 
@@ -196,21 +197,24 @@ struct TaskSettings {
 /// A cuik-coordinator process on 127.0.0.1 with its job store under dir (or in memory).
 class Coordinator {
  public:
-  Coordinator(const std::string& dir, bool durable, TaskSettings task) : metrics_port_(FreeTcpPort()) {
+  Coordinator(const std::string& dir, bool durable, TaskSettings task)
+      : metrics_port_(FreeTcpPort()) {
     const std::string port_file = dir + "/port";
     fs::remove(port_file);
     child_ = std::make_unique<Child>(
-        std::vector<std::string>{CUIK_BINARY_DIR "/server/cuik-coordinator", "--listen", "127.0.0.1:0", "--data",
-                                 durable ? dir + "/data" : "", "--port-file", port_file, "--task-boxes",
-                                 std::to_string(task.boxes), "--task-ms", std::to_string(task.ms),
-                                 "--metrics-listen", "127.0.0.1:" + std::to_string(metrics_port_), "--log-level",
-                                 "warn"},
+        std::vector<std::string>{
+            CUIK_BINARY_DIR "/server/cuik-coordinator", "--listen", "127.0.0.1:0", "--data",
+            durable ? dir + "/data" : "", "--port-file", port_file, "--task-boxes",
+            std::to_string(task.boxes), "--task-ms", std::to_string(task.ms), "--metrics-listen",
+            "127.0.0.1:" + std::to_string(metrics_port_), "--log-level", "warn"},
         dir + "/coordinator.log");
     for (int i = 0; i < 200 && !fs::exists(port_file); ++i) {
-      if (!child_->Alive()) throw std::runtime_error("cuik-coordinator exited; see " + dir + "/coordinator.log");
+      if (!child_->Alive())
+        throw std::runtime_error("cuik-coordinator exited; see " + dir + "/coordinator.log");
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the port file is written atomically
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(20));  // the port file is written atomically
     address_ = "127.0.0.1:" + std::to_string(std::stoi(cuik::ReadTextFile(port_file, 64)));
   }
   /// host:port of the gRPC services.
@@ -255,14 +259,16 @@ cuik::ProblemTexts LoadTexts(const std::string& base, const std::vector<std::str
 cuik::v1::SubmitJobRequest SyntheticRequest() {
   cuik::v1::SubmitJobRequest req;
   req.set_kind(cuik::v1::JOB_KIND_SOLVE);
-  *req.mutable_problem() = cuik::ToProto(LoadTexts(CUIK_SOURCE_DIR "/examples/planar2r/planar2r", {}), 1);
+  *req.mutable_problem() =
+      cuik::ToProto(LoadTexts(CUIK_SOURCE_DIR "/examples/planar2r/planar2r", {}), 1);
   return req;
 }
 
 /// A synthetic completion: no pruning; the task's box is bisected at the midpoint of variable
 /// (depth mod n) and both halves come back unfinished until depth_limit, where the box is a leaf
 /// (empty, or a solution when leaf_solutions).
-cuik::v1::TaskResult SyntheticResult(const cuik::v1::Task& task, int depth_limit, bool leaf_solutions = false) {
+cuik::v1::TaskResult SyntheticResult(const cuik::v1::Task& task, int depth_limit,
+                                     bool leaf_solutions = false) {
   cuik::v1::TaskResult r;
   r.set_lease_id(task.lease_id());
   r.set_job_id(task.job_id());
@@ -320,7 +326,7 @@ RunRow RunLocal(const cuik::ReadyProblem& ready, int threads) {
 }
 
 RunRow Watched(cuik::JobClient& client, const cuik::ProblemTexts& texts, std::string what,
-              const std::function<void()>& submitted = nullptr) {
+               const std::function<void()>& submitted = nullptr) {
   const auto t0 = Clock::now();
   const cuik::v1::JobInfo job = client.Submit(texts, 1, 0);
   if (submitted) submitted();
@@ -330,7 +336,8 @@ RunRow Watched(cuik::JobClient& client, const cuik::ProblemTexts& texts, std::st
   row.wall = Since(t0);
   row.boxes = w.final_info.statistics().boxes_processed();
   row.solutions = w.solutions.size();
-  if (w.final_info.state() != cuik::v1::JOB_STATE_SUCCEEDED) row.note = "job did not succeed: " + w.final_info.message();
+  if (w.final_info.state() != cuik::v1::JOB_STATE_SUCCEEDED)
+    row.note = "job did not succeed: " + w.final_info.message();
   return row;
 }
 
@@ -345,40 +352,48 @@ RunRow RunEmbedded(const cuik::ProblemTexts& texts, int threads, TaskSettings ta
   return row;
 }
 
-RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings task, const std::string& dir) {
+RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings task,
+                    const std::string& dir) {
   Coordinator coordinator(dir, true, task);
   std::vector<std::unique_ptr<Child>> pool;
   for (int i = 0; i < workers; ++i)
     pool.push_back(std::make_unique<Child>(
-        std::vector<std::string>{CUIK_BINARY_DIR "/worker/cuik-worker", "--coordinator", coordinator.address(),
-                                 "--threads", "1", "--id", "w" + std::to_string(i), "--log-level", "warn"},
+        std::vector<std::string>{CUIK_BINARY_DIR "/worker/cuik-worker", "--coordinator",
+                                 coordinator.address(), "--threads", "1", "--id",
+                                 "w" + std::to_string(i), "--log-level", "warn"},
         dir + "/worker" + std::to_string(i) + ".log"));
   cuik::JobClient client(coordinator.Connect(), "");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers dial in
   const double cpu0 = coordinator.CpuSeconds();
   double cpu_submitted = 0;
-  RunRow row = Watched(client, texts, "processes, " + std::to_string(workers) + " worker(s) x 1 thread",
-                       [&] { cpu_submitted = coordinator.CpuSeconds(); });
+  RunRow row =
+      Watched(client, texts, "processes, " + std::to_string(workers) + " worker(s) x 1 thread",
+              [&] { cpu_submitted = coordinator.CpuSeconds(); });
   row.coordinator_cpu = coordinator.CpuSeconds() - cpu0;
   row.submit_cpu = cpu_submitted - cpu0;
   row.tasks = coordinator.Metric("cuik_tasks_completed_total");
   for (auto& w : pool)
     if (!w->Alive()) row.note += "a worker died; ";
   if (workers > static_cast<int>(std::thread::hardware_concurrency()))
-    row.note += "more workers than the " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+    row.note +=
+        "more workers than the " + std::to_string(std::thread::hardware_concurrency()) + " cores";
   return row;
 }
 
 void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, int repeat) {
-  const cuik::ProblemTexts texts = LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
+  const cuik::ProblemTexts texts =
+      LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
   const auto t0 = Clock::now();
   const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
   const double prepare_s = Since(t0);
-  std::printf("\n== 1. Throughput: welding2D --set SIGMA=0.1, seed 1; tasks of %u boxes / %u ms; "
-              "wall from submit to finished; best of %d ==\n",
-              task.boxes, task.ms, repeat);
-  std::printf("parse + prepare in this process: %.3f s (the coordinator and every worker do it once per job)\n",
-              prepare_s);
+  std::printf(
+      "\n== 1. Throughput: welding2D --set SIGMA=0.1, seed 1; tasks of %u boxes / %u ms; "
+      "wall from submit to finished; best of %d ==\n",
+      task.boxes, task.ms, repeat);
+  std::printf(
+      "parse + prepare in this process: %.3f s (the coordinator and every worker do it once per "
+      "job)\n",
+      prepare_s);
   std::vector<std::function<RunRow()>> runs = {
       [&] { return RunLocal(ready, 1); }, [&] { return RunLocal(ready, 2); },
       [&] { return RunEmbedded(texts, 1, task); }, [&] { return RunEmbedded(texts, 2, task); }};
@@ -387,10 +402,12 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
       TempDir dir;
       return RunProcesses(texts, w, task, dir.path);
     });
-  std::printf("coord s: coordinator CPU from submit to finished; submit s: of which in SubmitJob (parse, prepare);\n"
-              "us/task: the rest per completed task (includes storing and streaming the solutions)\n");
-  std::printf("%-40s %8s %8s %5s %9s %7s %8s %8s %7s %9s  %s\n", "run", "wall s", "boxes", "sols", "boxes/s",
-              "ratio", "coord s", "submit s", "tasks", "us/task", "note");
+  std::printf(
+      "coord s: coordinator CPU from submit to finished; submit s: of which in SubmitJob (parse, "
+      "prepare);\n"
+      "us/task: the rest per completed task (includes storing and streaming the solutions)\n");
+  std::printf("%-40s %8s %8s %5s %9s %7s %8s %8s %7s %9s  %s\n", "run", "wall s", "boxes", "sols",
+              "boxes/s", "ratio", "coord s", "submit s", "tasks", "us/task", "note");
   double base_rate = 0;
   for (auto& run : runs) {
     RunRow best;
@@ -401,8 +418,8 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
     const double rate = best.boxes / best.wall;
     if (base_rate == 0) base_rate = rate;
     std::printf("%-40s %8.3f %8llu %5llu %9.0f %7.2f", best.what.c_str(), best.wall,
-                static_cast<unsigned long long>(best.boxes), static_cast<unsigned long long>(best.solutions), rate,
-                rate / base_rate);
+                static_cast<unsigned long long>(best.boxes),
+                static_cast<unsigned long long>(best.solutions), rate, rate / base_rate);
     if (best.coordinator_cpu >= 0)
       std::printf(" %8.2f %8.2f %7.0f %9.1f", best.coordinator_cpu, best.submit_cpu, best.tasks,
                   1e6 * (best.coordinator_cpu - best.submit_cpu) / best.tasks);
@@ -422,7 +439,8 @@ struct DriveFigures {
 
 /// Runs the synthetic job to the end through lease(batch) and complete(results) callables.
 template <typename LeaseFn, typename CompleteFn>
-DriveFigures DriveSynthetic(int depth_limit, int batch, bool leaf_solutions, LeaseFn lease, CompleteFn complete) {
+DriveFigures DriveSynthetic(int depth_limit, int batch, bool leaf_solutions, LeaseFn lease,
+                            CompleteFn complete) {
   DriveFigures f;
   google::protobuf::RepeatedPtrField<cuik::v1::TaskResult> results;
   const auto t0 = Clock::now();
@@ -432,7 +450,8 @@ DriveFigures DriveSynthetic(int depth_limit, int batch, bool leaf_solutions, Lea
     f.lease_s += Since(t);
     if (tasks.empty()) break;  // one driver, depth first: nothing pending means the job is over
     results.Clear();
-    for (const cuik::v1::Task& task : tasks) *results.Add() = SyntheticResult(task, depth_limit, leaf_solutions);
+    for (const cuik::v1::Task& task : tasks)
+      *results.Add() = SyntheticResult(task, depth_limit, leaf_solutions);
     t = Clock::now();
     complete(results);
     f.complete_s += Since(t);
@@ -442,11 +461,12 @@ DriveFigures DriveSynthetic(int depth_limit, int batch, bool leaf_solutions, Lea
   return f;
 }
 
-void PrintOverheadRow(const std::string& what, int batch, const DriveFigures& f, double cpu, const char* cpu_of) {
+void PrintOverheadRow(const std::string& what, int batch, const DriveFigures& f, double cpu,
+                      const char* cpu_of) {
   const double n = static_cast<double>(f.tasks);
   std::printf("%-46s %5d %7llu %9.1f %9.1f %9.1f %9.1f %11.0f  %s\n", what.c_str(), batch,
-              static_cast<unsigned long long>(f.tasks), 1e6 * f.wall / n, 1e6 * f.lease_s / n, 1e6 * f.complete_s / n,
-              1e6 * cpu / n, n / cpu, cpu_of);
+              static_cast<unsigned long long>(f.tasks), 1e6 * f.wall / n, 1e6 * f.lease_s / n,
+              1e6 * f.complete_s / n, 1e6 * cpu / n, n / cpu, cpu_of);
   std::fflush(stdout);
 }
 
@@ -465,7 +485,8 @@ DriveFigures DriveStub(const std::shared_ptr<grpc::Channel>& channel, int depth,
   auto jobs = cuik::v1::JobService::NewStub(channel);
   grpc::ClientContext submit_ctx;
   cuik::v1::SubmitJobResponse submitted;
-  if (!jobs->SubmitJob(&submit_ctx, SyntheticRequest(), &submitted).ok()) throw std::runtime_error("SubmitJob failed");
+  if (!jobs->SubmitJob(&submit_ctx, SyntheticRequest(), &submitted).ok())
+    throw std::runtime_error("SubmitJob failed");
   std::thread watcher;
   size_t watched = 0;
   if (leaf_solutions)
@@ -490,10 +511,12 @@ DriveFigures DriveStub(const std::shared_ptr<grpc::Channel>& channel, int depth,
         req.set_worker_id("bench");
         *req.mutable_results() = results;
         cuik::v1::CompleteTasksResponse resp;
-        if (!stub->CompleteTasks(&ctx, req, &resp).ok()) throw std::runtime_error("CompleteTasks failed");
+        if (!stub->CompleteTasks(&ctx, req, &resp).ok())
+          throw std::runtime_error("CompleteTasks failed");
       });
   if (watcher.joinable()) watcher.join();
-  if (leaf_solutions && watched != (size_t{1} << depth)) throw std::runtime_error("the watcher missed solutions");
+  if (leaf_solutions && watched != (size_t{1} << depth))
+    throw std::runtime_error("the watcher missed solutions");
   return f;
 }
 
@@ -510,18 +533,22 @@ double TimeEmptyRpcs(cuik::v1::WorkService::Stub& stub, int calls) {
   return Since(t0);
 }
 
-void PrintFloorRow(const std::string& what, int calls, double wall, double cpu, const char* cpu_of) {
-  std::printf("%-46s %5s %7d %9.1f %9s %9s %9.1f %11.0f  %s (per call, not per task)\n", what.c_str(), "-", calls,
-              1e6 * wall / calls, "-", "-", 1e6 * cpu / calls, calls / cpu, cpu_of);
+void PrintFloorRow(const std::string& what, int calls, double wall, double cpu,
+                   const char* cpu_of) {
+  std::printf("%-46s %5s %7d %9.1f %9s %9s %9.1f %11.0f  %s (per call, not per task)\n",
+              what.c_str(), "-", calls, 1e6 * wall / calls, "-", "-", 1e6 * cpu / calls,
+              calls / cpu, cpu_of);
   std::fflush(stdout);
 }
 
 void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs) {
-  std::printf("\n== 2. Overhead per task: synthetic job (planar2r boxes, 2 children per task down to depth %d, "
-              "%d tasks), one driver thread ==\n",
-              depth, (2 << depth) - 1);
-  std::printf("%-46s %5s %7s %9s %9s %9s %9s %11s  %s\n", "path", "batch", "tasks", "wall us", "lease us",
-              "compl us", "cpu us", "tasks/s/core", "cpu measured on");
+  std::printf(
+      "\n== 2. Overhead per task: synthetic job (planar2r boxes, 2 children per task down to depth "
+      "%d, "
+      "%d tasks), one driver thread ==\n",
+      depth, (2 << depth) - 1);
+  std::printf("%-46s %5s %7s %9s %9s %9s %9s %11s  %s\n", "path", "batch", "tasks", "wall us",
+              "lease us", "compl us", "cpu us", "tasks/s/core", "cpu measured on");
   for (const bool durable : {false, true}) {
     for (int batch : batches) {
       TempDir dir;
@@ -530,8 +557,9 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
       cuik::JobManager m(o);
       const double cpu0 = SelfCpuSeconds();
       const DriveFigures f = DriveManager(m, depth, batch);
-      PrintOverheadRow(std::string("JobManager in process, ") + (durable ? "disk store" : "memory store"), batch, f,
-                       SelfCpuSeconds() - cpu0, "this process (manager + expiry thread)");
+      PrintOverheadRow(
+          std::string("JobManager in process, ") + (durable ? "disk store" : "memory store"), batch,
+          f, SelfCpuSeconds() - cpu0, "this process (manager + expiry thread)");
     }
   }
   if (finished_jobs > 0) {  // every lease scans every job, finished ones included
@@ -539,8 +567,8 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
     for (int i = 0; i < finished_jobs; ++i) DriveManager(m, 0, 1);
     const double cpu0 = SelfCpuSeconds();
     const DriveFigures f = DriveManager(m, depth, 1);
-    PrintOverheadRow("JobManager, memory, " + std::to_string(finished_jobs) + " finished jobs kept", 1, f,
-                     SelfCpuSeconds() - cpu0, "this process");
+    PrintOverheadRow("JobManager, memory, " + std::to_string(finished_jobs) + " finished jobs kept",
+                     1, f, SelfCpuSeconds() - cpu0, "this process");
   }
   {
     cuik::Authenticator auth;
@@ -573,8 +601,8 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
     const int calls = 4000;
     const double cpu0 = coordinator.CpuSeconds();
     const double wall = TimeEmptyRpcs(*stub, calls);
-    PrintFloorRow("gRPC TCP loopback, coordinator, empty Heartbeat", calls, wall, coordinator.CpuSeconds() - cpu0,
-                  "coordinator process");
+    PrintFloorRow("gRPC TCP loopback, coordinator, empty Heartbeat", calls, wall,
+                  coordinator.CpuSeconds() - cpu0, "coordinator process");
   }
   for (const bool durable : {false, true}) {
     for (int batch : batches) {
@@ -583,8 +611,9 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
       auto channel = coordinator.Connect();
       const double cpu0 = coordinator.CpuSeconds();
       const DriveFigures f = DriveStub(channel, depth, batch);
-      PrintOverheadRow(std::string("gRPC TCP loopback, coordinator, ") + (durable ? "disk" : "memory"), batch, f,
-                       coordinator.CpuSeconds() - cpu0, "coordinator process");
+      PrintOverheadRow(
+          std::string("gRPC TCP loopback, coordinator, ") + (durable ? "disk" : "memory"), batch, f,
+          coordinator.CpuSeconds() - cpu0, "coordinator process");
     }
   }
   for (int batch : batches) {  // solutions cost: stored, then streamed to a watching client
@@ -592,8 +621,8 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
     Coordinator coordinator(dir.path, true, {});
     const double cpu0 = coordinator.CpuSeconds();
     const DriveFigures f = DriveStub(coordinator.Connect(), depth, batch, true);
-    PrintOverheadRow("TCP, disk, leaves are solutions, 1 watcher", batch, f, coordinator.CpuSeconds() - cpu0,
-                     "coordinator process");
+    PrintOverheadRow("TCP, disk, leaves are solutions, 1 watcher", batch, f,
+                     coordinator.CpuSeconds() - cpu0, "coordinator process");
   }
 }
 
@@ -605,7 +634,8 @@ struct ScaleFigures {
 
 /// n simulated workers, each a thread with its own channel: lease 1 task, "work" task_ms (a sleep:
 /// the compute happens elsewhere), complete. Measured over window_s after warmup_s.
-ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double warmup_s, double window_s) {
+ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double warmup_s,
+                      double window_s) {
   TempDir dir;
   Coordinator coordinator(dir.path, durable, {});
   std::vector<std::shared_ptr<grpc::Channel>> channels;
@@ -614,7 +644,8 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
     auto jobs = cuik::v1::JobService::NewStub(channels[0]);
     grpc::ClientContext ctx;
     cuik::v1::SubmitJobResponse resp;
-    if (!jobs->SubmitJob(&ctx, SyntheticRequest(), &resp).ok()) throw std::runtime_error("SubmitJob failed");
+    if (!jobs->SubmitJob(&ctx, SyntheticRequest(), &resp).ok())
+      throw std::runtime_error("SubmitJob failed");
   }
   std::atomic<bool> stop{false};
   std::atomic<uint64_t> completed{0}, empty{0};
@@ -635,7 +666,8 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
           ++empty;
           continue;
         }
-        if (task_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(task_ms));
+        if (task_ms > 0)
+          std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(task_ms));
         grpc::ClientContext cctx;
         cuik::v1::CompleteTasksRequest creq;
         creq.set_worker_id(id);
@@ -659,19 +691,23 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
   return f;
 }
 
-void PartScale(const std::vector<int>& ns, const std::vector<double>& task_ms, int depth, bool durable,
-               double window_s) {
-  std::printf("\n== 3. Scale: N simulated workers = threads of this process, each with its own channel and TCP "
-              "connection, 1 task per lease, against one cuik-coordinator (%s store); synthetic job "
-              "(2 children per task down to depth %d, no pruning); %.1f s window after 0.5 s warm-up; %u cores shared by all ==\n",
-              durable ? "disk" : "memory", depth, window_s, std::thread::hardware_concurrency());
-  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s\n", "N", "task ms", "tasks/s", "coord cpu us", "coord cores",
-              "bench cores", "ideal tasks/s", "empty leases/s");
+void PartScale(const std::vector<int>& ns, const std::vector<double>& task_ms, int depth,
+               bool durable, double window_s) {
+  std::printf(
+      "\n== 3. Scale: N simulated workers = threads of this process, each with its own channel and "
+      "TCP "
+      "connection, 1 task per lease, against one cuik-coordinator (%s store); synthetic job "
+      "(2 children per task down to depth %d, no pruning); %.1f s window after 0.5 s warm-up; %u "
+      "cores shared by all ==\n",
+      durable ? "disk" : "memory", depth, window_s, std::thread::hardware_concurrency());
+  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s\n", "N", "task ms", "tasks/s", "coord cpu us",
+              "coord cores", "bench cores", "ideal tasks/s", "empty leases/s");
   for (double ms : task_ms)
     for (int n : ns) {
       const ScaleFigures f = RunScale(n, ms, depth, durable, 0.5, window_s);
-      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f\n", n, ms, f.tasks_per_s, f.coord_cpu_us,
-                  f.coord_util, f.bench_util, ms > 0 ? std::to_string(static_cast<int>(n * 1000 / ms)).c_str() : "-",
+      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f\n", n, ms, f.tasks_per_s,
+                  f.coord_cpu_us, f.coord_util, f.bench_util,
+                  ms > 0 ? std::to_string(static_cast<int>(n * 1000 / ms)).c_str() : "-",
                   f.empty_leases_per_s);
       std::fflush(stdout);
     }
@@ -694,16 +730,20 @@ int main(int argc, char** argv) {
   app.add_option("--workers", workers, "Worker process counts for part 1")->capture_default_str();
   app.add_option("--task-boxes", task.boxes, "Part 1: boxes per task")->capture_default_str();
   app.add_option("--task-ms", task.ms, "Part 1: milliseconds per task")->capture_default_str();
-  app.add_option("--repeat", repeat, "Part 1: runs per row (the fastest is shown)")->capture_default_str();
+  app.add_option("--repeat", repeat, "Part 1: runs per row (the fastest is shown)")
+      ->capture_default_str();
   app.add_option("--depth", depth, "Part 2: depth limit of the synthetic tree (2^(d+1)-1 tasks)")
       ->capture_default_str();
-  app.add_option("--batches", batches, "Part 2: tasks per Lease/Complete call")->capture_default_str();
-  app.add_option("--finished-jobs", finished_jobs, "Part 2: finished jobs kept for the job-scan row (0: skip)")
+  app.add_option("--batches", batches, "Part 2: tasks per Lease/Complete call")
+      ->capture_default_str();
+  app.add_option("--finished-jobs", finished_jobs,
+                 "Part 2: finished jobs kept for the job-scan row (0: skip)")
       ->capture_default_str();
   app.add_option("--scale-n", scale_n, "Part 3: simulated worker counts")->capture_default_str();
   app.add_option("--scale-task-ms", scale_task_ms, "Part 3: simulated compute per task (sleep)")
       ->capture_default_str();
-  app.add_option("--scale-depth", scale_depth, "Part 3: depth limit of the synthetic tree")->capture_default_str();
+  app.add_option("--scale-depth", scale_depth, "Part 3: depth limit of the synthetic tree")
+      ->capture_default_str();
   app.add_option("--window", window, "Part 3: measuring window in seconds")->capture_default_str();
   app.add_option("--scale-stores", scale_stores, "Part 3: coordinator job stores (disk, memory)")
       ->check(CLI::IsMember({"disk", "memory"}))
@@ -714,14 +754,15 @@ int main(int argc, char** argv) {
 
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
-  std::printf("cuik_service_bench: %u cores, load average %.2f at start\n", std::thread::hardware_concurrency(),
-              load[0]);
+  std::printf("cuik_service_bench: %u cores, load average %.2f at start\n",
+              std::thread::hardware_concurrency(), load[0]);
   int status = 0;
   try {
     if (part == "all" || part == "throughput") PartThroughput(workers, task, repeat);
     if (part == "all" || part == "overhead") PartOverhead(depth, batches, finished_jobs);
     if (part == "all" || part == "scale")
-      for (const std::string& store : scale_stores) PartScale(scale_n, scale_task_ms, scale_depth, store == "disk", window);
+      for (const std::string& store : scale_stores)
+        PartScale(scale_n, scale_task_ms, scale_depth, store == "disk", window);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cuik_service_bench: %s\n", e.what());
     status = 1;
