@@ -727,7 +727,9 @@ int main(int argc, char** argv) {
   app.add_option("--part", part, "all, throughput, overhead or scale")
       ->check(CLI::IsMember({"all", "throughput", "overhead", "scale"}))
       ->capture_default_str();
-  app.add_option("--workers", workers, "Worker process counts for part 1")->capture_default_str();
+  app.add_option("--workers", workers, "Worker process counts for part 1")
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--task-boxes", task.boxes, "Part 1: boxes per task")->capture_default_str();
   app.add_option("--task-ms", task.ms, "Part 1: milliseconds per task")->capture_default_str();
   app.add_option("--repeat", repeat, "Part 1: runs per row (the fastest is shown)")
@@ -735,17 +737,22 @@ int main(int argc, char** argv) {
   app.add_option("--depth", depth, "Part 2: depth limit of the synthetic tree (2^(d+1)-1 tasks)")
       ->capture_default_str();
   app.add_option("--batches", batches, "Part 2: tasks per Lease/Complete call")
+      ->delimiter(',')
       ->capture_default_str();
   app.add_option("--finished-jobs", finished_jobs,
                  "Part 2: finished jobs kept for the job-scan row (0: skip)")
       ->capture_default_str();
-  app.add_option("--scale-n", scale_n, "Part 3: simulated worker counts")->capture_default_str();
+  app.add_option("--scale-n", scale_n, "Part 3: simulated worker counts")
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--scale-task-ms", scale_task_ms, "Part 3: simulated compute per task (sleep)")
+      ->delimiter(',')
       ->capture_default_str();
   app.add_option("--scale-depth", scale_depth, "Part 3: depth limit of the synthetic tree")
       ->capture_default_str();
   app.add_option("--window", window, "Part 3: measuring window in seconds")->capture_default_str();
   app.add_option("--scale-stores", scale_stores, "Part 3: coordinator job stores (disk, memory)")
+      ->delimiter(',')
       ->check(CLI::IsMember({"disk", "memory"}))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
