@@ -2,7 +2,7 @@
 // solutions, LPs solved, wall time, boxes per second and peak memory. Each problem runs in a
 // child process so that its peak resident memory is its own.
 //
-//   cuik_solve_bench [--threads N] [--repeat R] [problem ...]
+//   cuik_solve_bench [--threads N] [--repeat R] [--set KEY=VALUE] [problem ...]
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,9 +30,15 @@ struct Figures {
   double seconds = 0;
 };
 
+std::vector<std::string> g_overrides;  // --set KEY=VALUE, applied after the problem's .param
+
 Figures Solve(const std::string& base, int threads) {
   cuik::Params params;
   if (access((base + ".param").c_str(), R_OK) == 0) params = cuik::ReadParams(base + ".param");
+  for (const std::string& o : g_overrides) {
+    const auto eq = o.find('=');
+    params = cuik::ParseParams(o.substr(0, eq) + " = " + o.substr(eq + 1) + "\n", "--set", params);
+  }
   const cuik::System original = cuik::ReadCuikFile(base + ".cuik", params);
   const cuik::PreparedSystem prepared = cuik::Prepare(original, params);
   cuik::LocalDriverOptions options;
@@ -78,6 +84,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> problems;
   app.add_option("-j,--threads", threads, "Threads per solve")->capture_default_str();
   app.add_option("--repeat", repeat, "Runs per problem (the fastest is reported)")->capture_default_str();
+  app.add_option("--set", g_overrides, "Override a parameter of every problem, e.g. --set SIGMA=0.1")
+      ->allow_extra_args(false);
   app.add_option("problems", problems, "Problem base names (default: the examples)");
   CLI11_PARSE(app, argc, argv);
   if (problems.empty())
