@@ -44,11 +44,10 @@ grpc::Status JobServiceImpl::WatchJob(grpc::ServerContext* ctx, const v1::WatchJ
     while (!cursor.finished_sent && !ctx->IsCancelled()) {
       events.clear();
       manager_.NextEvents(req->job_id(), cursor, period, &events);
-      for (size_t i = 0; i < events.size(); ++i) {
-        grpc::WriteOptions options;  // let gRPC coalesce a batch; the last event flushes it
-        if (i + 1 < events.size()) options.set_buffer_hint();
-        if (!writer->Write(events[i], options)) return;  // the client went away; it can re-attach
-      }
+      // Plain writes: with buffer hints, a sync writer can block on a full flow-control window
+      // while the unflushed events never reach the client (seen: the smoke test hung).
+      for (const v1::JobEvent& e : events)
+        if (!writer->Write(e)) return;  // the client went away; it can re-attach
       if (events.empty()) return;       // shutting down
     }
   });
@@ -106,6 +105,9 @@ grpc::Status WorkServiceImpl::CompleteTasks(grpc::ServerContext* ctx, const v1::
   if (!auth_.Check(ctx, Role::kWorker, &caller, &denied)) return denied;
   return Guarded("CompleteTasks", [&] {
     for (bool ok : manager_.Complete(req->worker_id(), req->results())) resp->add_accepted(ok);
+    const uint32_t more = std::min<uint32_t>(req->lease_tasks(), 256);
+    if (more > 0)
+      for (v1::Task& t : manager_.Lease(req->worker_id(), more, 0)) *resp->add_tasks() = std::move(t);
   });
 }
 

@@ -77,11 +77,20 @@ void Worker::TaskLoop(const std::atomic<bool>& stop) {
     }
     if (failures > 0) spdlog::info("worker {}: reconnected", options_.worker_id);
     failures = 0;
-    for (const v1::Task& task : resp.tasks()) RunTask(task, stop, steps);
+    // While tasks keep coming back with completions, no separate LeaseTasks call is needed.
+    std::vector<v1::Task> tasks(resp.tasks().begin(), resp.tasks().end());
+    while (!tasks.empty()) {
+      std::vector<v1::Task> next;
+      for (const v1::Task& task : tasks) {
+        std::vector<v1::Task> more = RunTask(task, stop, steps);
+        next.insert(next.end(), more.begin(), more.end());
+      }
+      tasks = std::move(next);
+    }
   }
 }
 
-void Worker::RunTask(const v1::Task& task, const std::atomic<bool>& stop, StepCache& steps) {
+std::vector<v1::Task> Worker::RunTask(const v1::Task& task, const std::atomic<bool>& stop, StepCache& steps) {
   auto abandon = std::make_shared<std::atomic<bool>>(false);
   {
     std::lock_guard lock(leases_mutex_);
@@ -115,14 +124,17 @@ void Worker::RunTask(const v1::Task& task, const std::atomic<bool>& stop, StepCa
     spdlog::warn("worker {}: task {} of job {} not completed: {}", options_.worker_id, task.lease_id(), task.job_id(), e.what());
     std::lock_guard lock(leases_mutex_);
     active_.erase(task.lease_id());
-    return;  // the lease expires and the box goes back to the frontier
+    return {};  // the lease expires and the box goes back to the frontier
   }
-  CompleteWithRetry(result, stop);
+  std::vector<v1::Task> next;
+  CompleteWithRetry(result, stop, &next);
   std::lock_guard lock(leases_mutex_);
   active_.erase(task.lease_id());
+  return next;
 }
 
-bool Worker::CompleteWithRetry(const v1::TaskResult& result, const std::atomic<bool>& stop) {
+bool Worker::CompleteWithRetry(const v1::TaskResult& result, const std::atomic<bool>& stop,
+                               std::vector<v1::Task>* next) {
   for (int attempt = 0; attempt < 20; ++attempt) {
     grpc::ClientContext ctx;
     Authorize(ctx);
@@ -130,9 +142,11 @@ bool Worker::CompleteWithRetry(const v1::TaskResult& result, const std::atomic<b
     v1::CompleteTasksRequest req;
     req.set_worker_id(options_.worker_id);
     *req.add_results() = result;
+    req.set_lease_tasks(stop.load() ? 0 : 1);  // draining: take no new work
     v1::CompleteTasksResponse resp;
     const grpc::Status s = stub_->CompleteTasks(&ctx, req, &resp);
     if (s.ok()) {
+      next->assign(resp.tasks().begin(), resp.tasks().end());
       const bool ok = resp.accepted_size() == 1 && resp.accepted(0);
       ++(ok ? counters_.tasks : counters_.rejected);
       return ok;
@@ -142,7 +156,7 @@ bool Worker::CompleteWithRetry(const v1::TaskResult& result, const std::atomic<b
       spdlog::warn("worker {}: CompleteTasks refused: {}", options_.worker_id, s.error_message());
       return false;
     }
-    (void)stop;  // keep retrying while draining: the result is worth delivering
+    // Keep retrying while draining: the result is worth delivering.
     std::atomic<bool> never{false};
     Backoff(attempt, never);
   }

@@ -55,8 +55,9 @@ class Worker {
 
   void TaskLoop(const std::atomic<bool>& stop);
   void HeartbeatLoop(const std::atomic<bool>& stop);
-  void RunTask(const v1::Task& task, const std::atomic<bool>& stop, StepCache& steps);
-  bool CompleteWithRetry(const v1::TaskResult& result, const std::atomic<bool>& stop);
+  // Runs the task and completes it; returns the tasks leased along with the completion.
+  std::vector<v1::Task> RunTask(const v1::Task& task, const std::atomic<bool>& stop, StepCache& steps);
+  bool CompleteWithRetry(const v1::TaskResult& result, const std::atomic<bool>& stop, std::vector<v1::Task>* next);
   void Authorize(grpc::ClientContext& ctx) const;
   void Backoff(int attempt, const std::atomic<bool>& stop) const;
 

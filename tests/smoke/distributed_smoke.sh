@@ -25,6 +25,7 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
+trap "exit 1" INT TERM
 deadline=$((SECONDS + 240))
 
 # Network namespaces: cns (coordinator and CLI) and one per worker, linked by veth pairs.
