@@ -79,6 +79,7 @@ void JobManager::Shutdown() {
   std::lock_guard lock(mutex_);
   shutting_down_ = true;
   changed_.notify_all();
+  expiry_wake_.notify_all();
 }
 
 std::string JobManager::NewJobId() {
@@ -124,6 +125,7 @@ void JobManager::RestoreJobs() {
     problem_by_hash_[job->hash] = job->id;
     Job& ref = *job;
     jobs_[job->id] = std::move(job);
+    if (!ref.Done()) unfinished_[ref.id] = &ref;
     // The last completion may have been committed without the state change that follows it.
     FinishIfDone(ref);
   }
@@ -172,6 +174,7 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
   Job& ref = *job;
   problem_by_hash_[job->hash] = job->id;
   jobs_[job->id] = std::move(job);
+  unfinished_[ref.id] = &ref;
   ++counters_.jobs_submitted;
   FinishIfDone(ref);
   changed_.notify_all();
@@ -181,7 +184,7 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
 
 int JobManager::active_jobs_locked() const {
   int n = 0;
-  for (const auto& [id, job] : jobs_) n += !job->Done();
+  for (const auto& [id, job] : unfinished_) n += !job->Done();
   return n;
 }
 
@@ -238,6 +241,7 @@ std::vector<v1::JobInfo> JobManager::List(bool include_finished) {
 void JobManager::SetState(Job& job, v1::JobState state, const std::string& message) {
   if (state >= v1::JOB_STATE_SUCCEEDED) job.wall_offset = job.Wall();
   job.state = state;
+  if (job.Done()) unfinished_.erase(job.id);
   if (!message.empty()) job.message = message;
   v1::JobStatistics st = InfoOf(job, false).statistics();
   store_.UpdateJobState(job.id, state, job.message, st.SerializeAsString());
@@ -281,6 +285,7 @@ void JobManager::Delete(const std::string& id, const std::string& caller, bool a
   if (!job.Done()) throw ServiceError(Code::kFailedPrecondition, "job '" + id + "' is still running: cancel it first");
   store_.DeleteJob(id);
   const std::string hash = job.hash;
+  unfinished_.erase(id);
   jobs_.erase(id);
   // Another job of the same problem still needs it to be fetchable by hash.
   problem_by_hash_.erase(hash);
@@ -294,11 +299,11 @@ void JobManager::Delete(const std::string& id, const std::string& caller, bool a
 
 JobManager::Job* JobManager::PickJobForLease() {
   Job* best = nullptr;
-  for (auto& [id, job] : jobs_) {
+  for (auto& [id, job] : unfinished_) {
     if (job->Done() || !job->search || job->search->pending() == 0) continue;
     if (!best || job->priority > best->priority ||
         (job->priority == best->priority && job->search->leased() < best->search->leased()))
-      best = job.get();
+      best = job;
   }
   return best;
 }
@@ -446,10 +451,12 @@ v1::Problem JobManager::ProblemByHash(const std::string& hash) {
 void JobManager::ExpiryLoop() {
   std::unique_lock lock(mutex_);
   while (!shutting_down_) {
-    changed_.wait_for(lock, std::chrono::milliseconds(200));
+    // Its own wake-up: woken by every completion, it would scan every lease per completion.
+    expiry_wake_.wait_for(lock, std::chrono::milliseconds(200));
     const auto now = LeaseClock::now();
     bool any = false;
-    for (auto& [id, job] : jobs_) {
+    std::vector<Job*> over_time;  // failed after the loop: failing erases from unfinished_
+    for (auto& [id, job] : unfinished_) {
       if (job->Done() || !job->search) continue;
       for (uint64_t lease : job->search->ExpireLeases(now)) {
         auto holder = lease_worker_.find(lease);
@@ -458,12 +465,10 @@ void JobManager::ExpiryLoop() {
         ++counters_.leases_expired;
         any = true;
       }
-      if (options_.max_job_seconds > 0 && job->Wall() > options_.max_job_seconds) {
-        Fail(*job, "wall-time limit reached");
-        any = true;
-      }
+      if (options_.max_job_seconds > 0 && job->Wall() > options_.max_job_seconds) over_time.push_back(job);
     }
-    if (any) changed_.notify_all();
+    for (Job* job : over_time) Fail(*job, "wall-time limit reached");
+    if (any || !over_time.empty()) changed_.notify_all();
   }
 }
 

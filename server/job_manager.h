@@ -128,6 +128,8 @@ class JobManager {
   std::mutex mutex_;
   std::condition_variable changed_;     // any job changed, or work appeared
   std::map<std::string, std::unique_ptr<Job>> jobs_;
+  std::map<std::string, Job*> unfinished_;  // jobs not Done(), in id order (leasing, expiry)
+  std::condition_variable expiry_wake_;     // wakes the expiry thread at shutdown
   std::map<std::string, std::string> problem_by_hash_;  // hash -> job id holding it
   std::map<uint64_t, std::string> lease_owner_job_;     // lease id -> job id
   std::map<uint64_t, std::string> lease_worker_;        // lease id -> worker holding it
