@@ -476,6 +476,8 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
                             std::vector<v1::JobEvent>* out) {
   constexpr size_t kMaxSolutionsPerCall = 2000;
   std::unique_lock lock(mutex_);
+  const auto period = std::chrono::duration_cast<LeaseClock::duration>(std::chrono::duration<double>(timeout_s));
+  auto now_due = [&] { return LeaseClock::now() - cursor.last_progress >= period; };
   auto collect = [&]() {
     Job& job = FindJob(id);
     if (!cursor.accepted_sent) {
@@ -493,6 +495,10 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
     if (job.Done() && cursor.next_solution >= sols.size() && !cursor.finished_sent) {
       *out->emplace_back().mutable_finished() = InfoOf(job, false);
       cursor.finished_sent = true;
+    } else if (!out->empty() && now_due()) {
+      // A job that keeps finding solutions still owes its watchers periodic progress.
+      *out->emplace_back().mutable_progress() = InfoOf(job, false).statistics();
+      cursor.last_progress = LeaseClock::now();
     }
   };
   const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
@@ -501,6 +507,7 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
   while (out->empty() && !shutting_down_) {
     if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) {
       *out->emplace_back().mutable_progress() = InfoOf(FindJob(id), false).statistics();
+      cursor.last_progress = LeaseClock::now();
       return;
     }
     collect();

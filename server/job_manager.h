@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <memory>
@@ -53,6 +54,7 @@ struct WatchCursor {
   uint64_t next_solution = 0;        ///< first solution sequence not yet sent
   bool accepted_sent = false;        ///< the `accepted` event went out
   bool finished_sent = false;        ///< the `finished` event went out (stream over)
+  std::chrono::steady_clock::time_point last_progress{};  ///< when the last `progress` went out
 };
 
 /// Per-coordinator counters (for metrics).

@@ -167,3 +167,30 @@ TEST_F(EmbeddedServiceTest, CancelEndsTheWatch) {
 
 }  // namespace
 }  // namespace cuik
+
+namespace cuik {
+namespace {
+
+// A job that finds solutions all the time still sends periodic progress (0.5 s by default), so
+// progress bars move: before, progress went out only when no solution arrived for a whole period.
+TEST_F(EmbeddedServiceTest, ProgressFlowsWhileSolutionsStream) {
+  JobClient client(service_->channel(), "");
+  ProblemTexts texts = ExampleTexts("welding2D/welding2D");
+  texts.overrides = {"SIGMA=0.1"};  // about 15,000 solutions over a few seconds
+  const v1::JobInfo job = client.Submit(texts, 1, 0);
+  int progress = 0;
+  uint64_t last_processed = 0;
+  bool monotone = true;
+  const WatchedJob watched = client.Watch(job.job_id(), [&](const v1::JobStatistics& st) {
+    ++progress;
+    monotone = monotone && st.boxes_processed() >= last_processed;
+    last_processed = st.boxes_processed();
+  }, nullptr);
+  EXPECT_EQ(watched.final_info.state(), v1::JOB_STATE_SUCCEEDED);
+  EXPECT_EQ(watched.solutions.size(), 15456u);
+  EXPECT_GE(progress, 1) << "wall " << watched.final_info.statistics().wall_seconds() << " s";
+  EXPECT_TRUE(monotone);
+}
+
+}  // namespace
+}  // namespace cuik
