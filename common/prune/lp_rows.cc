@@ -38,19 +38,6 @@ void InsertSorted(std::vector<int>& v, int x) {
   if (it == v.end() || *it != x) v.insert(it, x);
 }
 
-// The set an equation's left-hand side must lie in.
-Interval Target(const Equation& eq) {
-  switch (eq.cmp) {
-    case Comparison::kEqual:
-      return Interval(eq.rhs);
-    case Comparison::kLessEqual:
-      return {-kInf, eq.rhs};
-    case Comparison::kGreaterEqual:
-      return {eq.rhs, kInf};
-  }
-  return Interval::Entire();
-}
-
 }  // namespace
 
 bool UsedByRelaxation(EquationRole role) {
@@ -197,7 +184,7 @@ bool LpRelaxationRows::BuildEquationRow(const EquationPlan& plan, const Box& box
     if (!plan.other_terms.empty())
       AddTaylor(*plan.eq, false, plan.other_terms, plan.other_vars, box);
   }
-  return Finish(plan.columns, Target(*plan.eq), row);
+  return Finish(plan.columns, AllowedRange(*plan.eq), row);
 }
 
 namespace {

@@ -12,18 +12,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool UsedByPropagation(const Equation& eq) { return eq.role != EquationRole::kVelocity; }
 
-Interval RelationRange(const Equation& eq) {
-  switch (eq.cmp) {
-    case Comparison::kEqual:
-      return Interval(eq.rhs);
-    case Comparison::kLessEqual:
-      return {-kInf, eq.rhs};
-    case Comparison::kGreaterEqual:
-      return {eq.rhs, kInf};
-  }
-  return Interval::Entire();
-}
-
 // A NaN bound (e.g. from inf - inf deep inside an unbounded box) says nothing: widen it to the
 // infinite bound so that no NaN is ever mistaken for an empty interval.
 Interval Safe(Interval x) {
@@ -128,7 +116,7 @@ PropagationContractor::PropagationContractor(const System& system, PropagationOp
   for (const Equation& eq : system.equations) {
     if (!UsedByPropagation(eq)) continue;
     const int e = static_cast<int>(eq_relation_.size());
-    eq_relation_.push_back(RelationRange(eq));
+    eq_relation_.push_back(AllowedRange(eq));
     longest = std::max(longest, eq.terms.size());
     for (const Monomial& m : eq.terms) {
       term_coefficient_.push_back(m.coefficient);

@@ -200,6 +200,16 @@ double EvaluateLhs(const Equation& eq, const std::vector<double>& point) {
   return r;
 }
 
+Interval AllowedRange(const Equation& eq) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  switch (eq.cmp) {
+    case Comparison::kEqual: return Interval(eq.rhs);
+    case Comparison::kLessEqual: return {-kInf, eq.rhs};
+    case Comparison::kGreaterEqual: return {eq.rhs, kInf};
+  }
+  return Interval::Entire();
+}
+
 double Residual(const Equation& eq, const std::vector<double>& point) {
   const double d = EvaluateLhs(eq, point) - eq.rhs;
   switch (eq.cmp) {

@@ -146,6 +146,8 @@ Interval Evaluate(const Monomial& m, const std::vector<Interval>& box);
 Interval EvaluateLhs(const Equation& eq, const std::vector<Interval>& box);
 /// Point value of an equation's left-hand side (plain floating point).
 double EvaluateLhs(const Equation& eq, const std::vector<double>& point);
+/// The set the left-hand side must lie in: [rhs, rhs], [-inf, rhs] or [rhs, +inf].
+Interval AllowedRange(const Equation& eq);
 /// Residual lhs - rhs at a point (for inequalities, the amount of violation, 0 when satisfied).
 double Residual(const Equation& eq, const std::vector<double>& point);
 
