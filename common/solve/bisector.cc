@@ -62,12 +62,10 @@ int Bisector::ChooseVariable(const Box& box, NodeRandom& random) const {
   return ties[random.Next() % ties.size()];
 }
 
-std::pair<SearchNode, SearchNode> Bisector::Split(const SearchNode& node, const Box& reduced,
+std::pair<SearchNode, SearchNode> Bisector::Split(const SearchNode& node, const Box& reduced, int v,
                                                   NodeRandom& random) const {
-  const int v = ChooseVariable(reduced, random);
   SearchNode lower{reduced, node.path + '0'};
   SearchNode upper{reduced, node.path + '1'};
-  if (v < 0) return {lower, upper};  // caller checks ChooseVariable first
   const Interval side = reduced[v];
   const double t = 0.45 + 0.1 * random.Uniform();
   double cut = side.lo + t * (side.hi - side.lo);

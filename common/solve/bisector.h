@@ -24,8 +24,9 @@ class Bisector {
   Bisector(const System& system, std::vector<bool> candidates, SplitRule rule, double epsilon);
   /// The variable to split, or -1 when no candidate is wider than 10*epsilon.
   int ChooseVariable(const Box& box, NodeRandom& random) const;
-  /// The two halves of node, cut at a point uniform in [0.45, 0.55] of the chosen side.
-  std::pair<SearchNode, SearchNode> Split(const SearchNode& node, const Box& reduced,
+  /// The two halves of node (reduced to `reduced`), cut across variable var (from
+  /// ChooseVariable) at a point uniform in [0.45, 0.55] of its side.
+  std::pair<SearchNode, SearchNode> Split(const SearchNode& node, const Box& reduced, int var,
                                           NodeRandom& random) const;
 
  private:

@@ -73,7 +73,8 @@ StepResult BranchAndPruneStep::Process(const SearchNode& node) {
 
   NodeRandom random(seed_, node.path);
   const bool small = IsSolutionSized(result.box);
-  if (small || bisector_->ChooseVariable(result.box, random) < 0) {
+  const int split_var = small ? -1 : bisector_->ChooseVariable(result.box, random);
+  if (split_var < 0) {
     // A solution box: try to certify it (the certifier may also prove it empty).
     if (certifier_->Contract(result.box) == ContractResult::kEmpty) {
       result.outcome = StepOutcome::kEmpty;
@@ -83,8 +84,7 @@ StepResult BranchAndPruneStep::Process(const SearchNode& node) {
     result.outcome = StepOutcome::kSolution;
     return result;
   }
-  NodeRandom split_random(seed_, node.path);
-  auto [lower, upper] = bisector_->Split(node, result.box, split_random);
+  auto [lower, upper] = bisector_->Split(node, result.box, split_var, random);
   result.children = {std::move(lower), std::move(upper)};
   result.outcome = StepOutcome::kSplit;
   return result;

@@ -21,7 +21,7 @@ TEST(BisectorTest, LargestSideSplitsWidestVariableNearTheMiddle) {
   Bisector b(s, {true, true}, SplitRule::kLargestSide, 1e-6);
   SearchNode root{{{-1, 1}, {-4, 4}}, ""};
   NodeRandom r(1, root.path);
-  auto [lo, hi] = b.Split(root, root.box, r);
+  auto [lo, hi] = b.Split(root, root.box, b.ChooseVariable(root.box, r), r);
   EXPECT_EQ(lo.path, "0");
   EXPECT_EQ(hi.path, "1");
   EXPECT_EQ(lo.box[0], root.box[0]);
@@ -51,8 +51,8 @@ TEST(BisectorTest, ChoicesDependOnlyOnSeedAndPath) {
   Bisector b(s, {true, true}, SplitRule::kRandom, 1e-6);
   SearchNode node{{{-1, 1}, {-4, 4}}, "0110"};
   NodeRandom r1(7, node.path), r2(7, node.path);
-  auto a = b.Split(node, node.box, r1);
-  auto c = b.Split(node, node.box, r2);
+  auto a = b.Split(node, node.box, b.ChooseVariable(node.box, r1), r1);
+  auto c = b.Split(node, node.box, b.ChooseVariable(node.box, r2), r2);
   EXPECT_EQ(a.first.box, c.first.box);
   EXPECT_EQ(a.second.box, c.second.box);
 }
