@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/system_builder.h"
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -20,16 +22,7 @@ void AddVar(System& s, double lo, double hi, bool circular = false) {
   s.variables.push_back(v);
 }
 
-void AddEq(System& s, std::vector<Monomial> terms, Comparison cmp, double rhs,
-           EquationRole role = EquationRole::kSystem) {
-  Equation eq;
-  eq.terms = std::move(terms);
-  eq.cmp = cmp;
-  eq.rhs = rhs;
-  eq.role = role;
-  eq.Normalize();
-  s.equations.push_back(eq);
-}
+using test::AddEq;
 
 // x^2 + y^2 = 1, x - y = 0 on [-2, 2]^2: roots ±(r, r), r = 1/sqrt 2.
 System CircleLine(double lo = -2, double hi = 2) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/system_builder.h"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -21,16 +23,7 @@ void AddVar(System& s, const std::string& name, double lo, double hi) {
   s.variables.push_back(v);
 }
 
-void AddEq(System& s, std::vector<Monomial> terms, Comparison cmp, double rhs,
-           EquationRole role = EquationRole::kSystem) {
-  Equation eq;
-  eq.terms = std::move(terms);
-  eq.cmp = cmp;
-  eq.rhs = rhs;
-  eq.role = role;
-  eq.Normalize();
-  s.equations.push_back(eq);
-}
+using test::AddEq;
 
 Box Ranges(const System& s) {
   Box b;
