@@ -8,7 +8,7 @@ packages=(
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   libeigen3-dev libglpk-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev
-  libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev
+  libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
   iproute2 openssl
 )
 
