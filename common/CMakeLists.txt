@@ -27,7 +27,7 @@ cuik_library(cuik_prune   FOLDERS prune                DEPS cuik_numeric cuik_co
 cuik_library(cuik_solve   FOLDERS solve                DEPS cuik_prune cuik_prepare cuik_core spdlog::spdlog)
 cuik_library(cuik_io      FOLDERS io problem           DEPS cuik_solve cuik_input nlohmann_json::nlohmann_json)
 cuik_library(cuik_world   FOLDERS world                DEPS cuik_input cuik_core Eigen3::Eigen)
-cuik_library(cuik_kinematics FOLDERS kinematics        DEPS cuik_world cuik_numeric cuik_core Eigen3::Eigen)
+cuik_library(cuik_kinematics FOLDERS kinematics        DEPS cuik_world cuik_io cuik_numeric cuik_core Eigen3::Eigen)
 cuik_library(cuik_collide FOLDERS collide              DEPS cuik_world fcl Eigen3::Eigen)
 
 # Everything the core offers, for the CLI and the tests.

@@ -42,6 +42,9 @@ class CuikParseContext {
   void AddVariable(Variable v, const Token& at);
   /// Defines a constant.
   void AddConstant(const Token& name, double value);
+  /// Starts from base's variables and equations and the given constants (an `[EQUATIONS]`
+  /// file extends a generated system).
+  void Seed(const System& base, const std::vector<std::pair<std::string, double>>& constants);
   /// Value of a constant (must exist).
   double ConstantValue(std::string_view name) const;
   /// Throws when token starts an old-style `T(` transform.

@@ -85,6 +85,14 @@ void CuikParseContext::AddConstant(const Token& name, double value) {
   constants_.emplace(std::string(name.text), value);
 }
 
+void CuikParseContext::Seed(const System& base,
+                            const std::vector<std::pair<std::string, double>>& constants) {
+  system = base;
+  for (size_t i = 0; i < system.variables.size(); ++i)
+    variables_.emplace(system.variables[i].name, static_cast<int>(i));
+  for (const auto& [name, value] : constants) constants_.emplace(name, value);
+}
+
 void CuikParseContext::RejectOldTransform(const Token& token) {
   if (token.kind == TokenKind::kIdentifier && (token.text == "T" || token.text == "t") &&
       tokens.Peek().Is("("))
@@ -278,12 +286,7 @@ void ParseEquationStatement(CuikParseContext& ctx, Section section, bool* matrix
   ctx.system.equations.push_back(ParseScalarEquation(ctx, RoleOf(section)));
 }
 
-}  // namespace
-
-System ParseCuik(std::string_view text, const std::string& file_name, const Params& params) {
-  if (text.size() > kMaxCuikFileBytes)
-    throw InputError({file_name, 0, 0}, "input larger than 64 MiB");
-  CuikParseContext ctx(text, file_name, params);
+void ParseSections(CuikParseContext& ctx) {
   Section current = Section::kNone;
   SectionHeader header;
   bool matrix_seen = false;
@@ -325,8 +328,28 @@ System ParseCuik(std::string_view text, const std::string& file_name, const Para
         break;
     }
   }
+}
+
+}  // namespace
+
+System ParseCuik(std::string_view text, const std::string& file_name, const Params& params) {
+  if (text.size() > kMaxCuikFileBytes)
+    throw InputError({file_name, 0, 0}, "input larger than 64 MiB");
+  CuikParseContext ctx(text, file_name, params);
+  ParseSections(ctx);
   ctx.system.source_file = file_name;
   ctx.system.source_text = std::string(text);
+  return std::move(ctx.system);
+}
+
+System ParseCuikExtension(std::string_view text, const std::string& file_name,
+                          const Params& params, const System& base,
+                          const std::vector<std::pair<std::string, double>>& constants) {
+  if (text.size() > kMaxCuikFileBytes)
+    throw InputError({file_name, 0, 0}, "input larger than 64 MiB");
+  CuikParseContext ctx(text, file_name, params);
+  ctx.Seed(base, constants);
+  ParseSections(ctx);
   return std::move(ctx.system);
 }
 

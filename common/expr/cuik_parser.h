@@ -3,6 +3,8 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "param/params.h"
 #include "system/system.h"
@@ -23,6 +25,13 @@ namespace cuik {
 /// * the scale of a velocity product (`2*diff(q)*Rz(q)*...`) is kept in its first factor.
 /// Identifiers may also start with '_' (names generated from worlds), an extension of §1.1.
 System ParseCuik(std::string_view text, const std::string& file_name, const Params& params);
+
+/// Parses `.cuik` text that extends base: base's variables are known by name and the given
+/// constants are defined (as world constants are for a world's `[EQUATIONS]` file). Returns base
+/// plus what the text declares; a `[SEARCH]` in the text replaces base's criterion.
+System ParseCuikExtension(std::string_view text, const std::string& file_name,
+                          const Params& params, const System& base,
+                          const std::vector<std::pair<std::string, double>>& constants);
 
 /// Reads and parses a file (error if missing/unreadable or larger than the size limit).
 System ReadCuikFile(const std::string& path, const Params& params);
