@@ -32,7 +32,8 @@ std::string Describe(const Token& token) {
   return "'" + std::string(token.text) + "'";
 }
 
-Lexer::Lexer(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+Lexer::Lexer(std::string_view text, std::string file, LexerDialect dialect)
+    : text_(text), file_(std::move(file)), dialect_(dialect) {}
 
 void Lexer::Fail(int line, int column, const std::string& message) const {
   throw InputError({file_, line, column}, message);
@@ -75,7 +76,21 @@ Token Lexer::Next() {
   const char c = text_[pos_];
   if (IsDigit(c) || (c == '.' && IsDigit(At(1)))) return LexNumber();
   if (IsIdentifierStart(c)) return LexIdentifier();
+  if (c == '"' && dialect_ == LexerDialect::kWorld) return LexString();
   return LexSymbol();
+}
+
+Token Lexer::LexString() {
+  Token t{TokenKind::kString, {}, 0.0, line_, column_};
+  Advance();  // the opening quote
+  const size_t start = pos_;
+  while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n') Advance();
+  if (pos_ >= text_.size() || text_[pos_] != '"')
+    Fail(t.line, t.column, "unterminated string (a closing '\"' is missing on this line)");
+  t.text = text_.substr(start, pos_ - start);
+  Advance();  // the closing quote
+  if (t.text.empty()) Fail(t.line, t.column, "empty string");
+  return t;
 }
 
 Token Lexer::LexNumber() {
@@ -118,12 +133,13 @@ Token Lexer::LexIdentifier() {
 Token Lexer::LexSymbol() {
   Token t{TokenKind::kSymbol, {}, 0.0, line_, column_};
   const char c = text_[pos_];
-  if (c == '{')
+  if (c == '{' && dialect_ == LexerDialect::kCuik)
     Fail(t.line, t.column, "the character '{' is not allowed (it delimits boxes in .sol files)");
   size_t length = 0;
   const char c1 = At(1);
-  if ((c == ':' && c1 == '=') || (c == '=' && c1 == '=') || (c == '!' && c1 == '=') ||
-      (c == '<' && c1 == '=') || (c == '>' && c1 == '=')) {
+  const bool world_scope = c == ':' && c1 == ':' && dialect_ == LexerDialect::kWorld;
+  if (world_scope || (c == ':' && c1 == '=') || (c == '=' && c1 == '=') ||
+      (c == '!' && c1 == '=') || (c == '<' && c1 == '=') || (c == '>' && c1 == '=')) {
     length = 2;
   } else if (c == '^' && c1 == '-' && At(2) == '1' && !IsIdentifierChar(At(3)) && At(3) != '.') {
     length = 3;  // the matrix inverse `^-1` (also -1 as a power in constant expressions)

@@ -1,6 +1,7 @@
-// Tokens of the `.cuik` and `.param` languages, with their 1-based line and column. The lexer is
-// streaming (a 64 MiB input is never turned into one big token vector) and shared by both readers:
-// they differ only in which identifiers they reserve, which is decided by the parsers.
+// Tokens of the `.cuik`, `.param` and `.world` languages, with their 1-based line and column. The
+// lexer is streaming (a 64 MiB input is never turned into one big token vector) and shared by the
+// readers: `.cuik` and `.param` differ only in which identifiers they reserve, which is decided by
+// the parsers; `.world` adds "quoted strings" and the `::` of extended identifiers.
 #pragma once
 
 #include <cstddef>
@@ -16,7 +17,11 @@ namespace cuik {
 inline constexpr size_t kMaxIdentifierLength = 100;
 
 /// What a token is.
-enum class TokenKind { kNumber, kIdentifier, kSymbol, kEnd };
+enum class TokenKind { kNumber, kIdentifier, kSymbol, kEnd, kString };
+
+/// Which language is lexed. kWorld adds "quoted strings" (kString tokens whose text is the content
+/// between the quotes) and the symbol `::`; `{` is then an ordinary unexpected character.
+enum class LexerDialect { kCuik, kWorld };
 
 /// One token. `text` views the lexer's input, which must outlive the token.
 struct Token {
@@ -41,7 +46,7 @@ std::string ToUpper(std::string_view s);
 class Lexer {
  public:
   /// Lexes text (not copied: it must outlive the lexer); file names error locations.
-  Lexer(std::string_view text, std::string file);
+  Lexer(std::string_view text, std::string file, LexerDialect dialect = LexerDialect::kCuik);
   /// The next token (kEnd forever once the input is exhausted).
   Token Next();
   /// Location of a token in this lexer's file.
@@ -58,10 +63,12 @@ class Lexer {
   Token LexNumber();
   Token LexIdentifier();
   Token LexSymbol();
+  Token LexString();
   [[noreturn]] void Fail(int line, int column, const std::string& message) const;
 
   std::string_view text_;
   std::string file_;
+  LexerDialect dialect_ = LexerDialect::kCuik;
   size_t pos_ = 0;
   int line_ = 1;
   int column_ = 1;
@@ -71,7 +78,8 @@ class Lexer {
 class TokenStream {
  public:
   /// Streams tokens of text (not copied).
-  TokenStream(std::string_view text, std::string file) : lexer_(text, std::move(file)) {}
+  TokenStream(std::string_view text, std::string file, LexerDialect dialect = LexerDialect::kCuik)
+      : lexer_(text, std::move(file), dialect) {}
   /// The token `ahead` positions after the current one (0 = current).
   const Token& Peek(size_t ahead = 0);
   /// Consumes and returns the current token.

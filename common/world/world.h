@@ -33,7 +33,8 @@ struct Mesh {
 
 /// The geometric primitive of a shape.
 enum class ShapeKind {
-  kMesh,      ///< `body "file"`: a mesh read from an OFF/COFF/STL file (or a primitive it names)
+  kMesh,      ///< `body "file"`: a mesh read from an OFF/COFF/STL file (a file that names a
+              ///< CYLINDER/SPHERE/LINE/SEGMENTS gives that kind instead, mesh_file still set)
   kBox,       ///< `box (p1) (p2)`: axis-aligned box between opposite corners points[0], points[1]
   kPrism,     ///< `prism (p1) (p2) (p3) h`: triangle points[0..2] extruded by height along +normal
   kSphere,    ///< `sphere r (c)`: centre points[0], radius
@@ -59,7 +60,7 @@ struct Shape {
   double radius = 0.0;                          ///< sphere and cylinder radius
   double height = 0.0;                          ///< prism height
   std::shared_ptr<const Mesh> mesh;             ///< kMesh: the loaded mesh (shared, immutable)
-  std::string mesh_file;                        ///< kMesh: path as resolved (relative to the world)
+  std::string mesh_file;                        ///< `body`: the file read, as resolved
   SourceLocation where;                         ///< where the shape is declared
 
   /// True when the shape takes part in collision checks.
@@ -77,7 +78,16 @@ enum class LinkKind {
   kConnection,  ///< c_cable / c_spring / c_leg: drawn and collision-checked, imposes nothing
 };
 
+/// Which connector a kConnection link is (`c_cable`, `c_spring`, `c_leg`).
+enum class ConnectionKind { kNone, kCable, kSpring, kLeg };
+
 /// A rigid body of the mechanism. links[0] of a World is the ground.
+///
+/// Bar links (kAxisX, kDeformX, kConnection) are created by the leg joints of FORMATS.md §2.3 and
+/// lie along +X of their own frame. On kAxisX links coordinates are plain lengths (the far end is
+/// at (length, 0, 0)). On kDeformX and kConnection links X coordinates are fractions of the current
+/// length l: the point (x, y, z) of the bar frame is at (x * l, y, z), so (1, 0, 0) is always the
+/// far end; the shapes of such links keep their radii (only their defining points are mapped).
 struct Link {
   std::string name;                      ///< identifier (with `prefix__` when included)
   LinkKind kind = LinkKind::kRigid;      ///< how its pose is parametrised
@@ -91,6 +101,12 @@ struct Link {
   double mass = 0.0;                     ///< `mass m` (accepted, unused by kinematics)
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< `inertia matrix` (accepted)
   Eigen::Isometry3d inertial_frame = Eigen::Isometry3d::Identity();  ///< `inertial frame`
+  ConnectionKind connection = ConnectionKind::kNone;  ///< kConnection: which connector
+  std::array<int, 2> connected = {-1, -1};  ///< kConnection: the links whose points it joins
+  std::array<Eigen::Vector3d, 2> connection_points = {Eigen::Vector3d::Zero(),
+                                                      Eigen::Vector3d::Zero()};
+                                         ///< kConnection: its end points, each in the frame of
+                                         ///< connected[i] (the bar runs from [0] to [1])
   SourceLocation where;                  ///< declaration
 };
 
@@ -119,9 +135,25 @@ struct JointDynamics {
 
 /// A joint between links link_a and link_b (indices into World::links).
 ///
-/// Points are in the frame of the link they follow in the file: for a revolute
-/// `A (P1) (Q1) B (P2) (Q2)`, points = {P1, Q1, P2, Q2}, with `+(d)` offsets already resolved
-/// against the previous point and vertex references resolved against the link's mesh.
+/// Points are in the frame of the link they follow in the file, with `+(d)` offsets already
+/// resolved against the previous point and vertex references (`N`, `B:N`) resolved against the
+/// link's shapes. Layout of `points` per kind:
+///  * kFix: empty (see transform);
+///  * kRevolute, kCRevolute, kPrismatic `A (P1) (Q1) B (P2) (Q2)`: {P1, Q1, P2, Q2};
+///  * kSpherical `A (P) B (P')`: {P, P'};
+///  * kUniversal `A (Q1) (P1) B (Q2) (R2)`: {Q1, P1, Q2, R2} (axes Q1->P1 on A, Q2->R2 on B);
+///  * kInPatch `A (P) (N) B (p0) (p1) (p2) (p3)`: {P, N, p0, p1, p2, p3};
+///  * kFree: empty.
+/// The end joints a leg creates (FORMATS.md §2.3) follow the same layouts: `sph_sph L : A (P)
+/// B (P')` gives spherical {P, (0,0,0)} between A and L and spherical {(end,0,0), P'} between L
+/// and B, where end is L's length for kAxisX links and 1 (the far end) for kDeformX ones;
+/// `xyspring` gives revolute joints about +Z: {P, P+(0,0,1), (0,0,0), (0,0,1)} and
+/// {(1,0,0), (1,0,1), P', P'+(0,0,1)}.
+///
+/// `reference` holds the reference vectors as read (not normalised, never zero), each relative to
+/// the joint's anchor on its own link: revolute/crevolute `R1 - P1` (on A) and `R2 - P2` (on B),
+/// both perpendicular to their link's axis; spherical `R1 - P` and `R2 - P'`; universal `S1 - Q1`
+/// (on A, perpendicular to Q1->P1) and `T2 - Q2` (on B, perpendicular to Q2->R2).
 struct Joint {
   JointKind kind = JointKind::kFix;       ///< type
   int link_a = 0;                         ///< first link
@@ -137,7 +169,7 @@ struct Joint {
                                           ///< reference points R1 (on A) and R2 (on B); as
                                           ///< vectors from the joint's anchor on each link
   int coupled_to = -1;                    ///< kCRevolute: index of the master joint
-  bool avoid_limits = false;              ///< `avoid limits [w]`
+  bool avoid_limits = false;              ///< `avoid limits [w]` (off when a range is a point)
   double avoid_weight = 1.0;              ///< weight of that term
   JointDynamics dynamics;                 ///< dynamic options
   SourceLocation where;                   ///< declaration
@@ -166,9 +198,12 @@ struct World {
   std::vector<Link> links;            ///< links[0] is the ground
   std::vector<Joint> joints;          ///< in declaration order, then automatic free joints
   std::vector<Obstacle> obstacles;    ///< in declaration order
-  std::vector<CollisionPair> collisions;  ///< pairs to check, sorted, without duplicates
+  std::vector<CollisionPair> collisions;  ///< pairs to check, without duplicates, sorted by
+                                          ///< (with_obstacle, link, other); link < other for
+                                          ///< link-link pairs
   std::vector<std::pair<std::string, double>> constants;  ///< `[CONSTANTS]`, in order
   std::string equations_file;         ///< `[EQUATIONS]` file, resolved path ("" when none)
+  SourceLocation equations_where;     ///< where `[EQUATIONS]` names that file
   std::string source_file;            ///< path of the `.world` read
   std::string source_text;            ///< its text
 
