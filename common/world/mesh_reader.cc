@@ -45,9 +45,12 @@ class OffScanner {
     auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
     if (w.empty() || ec != std::errc() || end != w.data() + w.size())
       Fail(std::string("expected ") + what + ", found " + Shown(w));
-    if (v < lo || v > hi)
-      Fail(std::string(what) + " " + std::to_string(v) + " out of range [" + std::to_string(lo) +
-           ", " + std::to_string(hi) + "]");
+    if (v < lo || v > hi) {
+      std::string noun = what;  // "a vertex index" -> "vertex index"
+      noun = noun.substr(noun.find(' ') + 1);
+      Fail(noun + " " + std::to_string(v) + " out of range [" + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
+    }
     return v;
   }
   Eigen::Vector3d Point(const char* what) {

@@ -93,14 +93,14 @@ std::function<Eigen::Matrix3d(double)> FileParser::ParseInertia() {
     const Token shape = tokens_.Next();
     if (shape.IsWord("SPHERE")) {
       const double r = args(1)[0];
-      return [r](double m) { return Diagonal(1, 1, 1) * (0.4 * m * r * r); };
+      return [r](double m) -> Eigen::Matrix3d { return Diagonal(1, 1, 1) * (0.4 * m * r * r); };
     }
     const std::string s = ToUpper(shape.text);
     if (s != "CYLINDER_X" && s != "CYLINDER_Y" && s != "CYLINDER_Z")
       Fail(shape, "expected SPHERE or CYLINDER_X/Y/Z after SOLID, found " + Describe(shape));
     const std::vector<double> v = args(2);  // r, L
     const int axis = AxisOf(shape);
-    return [v, axis](double m) {
+    return [v, axis](double m) -> Eigen::Matrix3d {
       Eigen::Vector3d d = Eigen::Vector3d::Constant(m * (3 * v[0] * v[0] + v[1] * v[1]) / 12);
       d[axis] = m * v[0] * v[0] / 2;
       return Eigen::Matrix3d(d.asDiagonal());
@@ -110,7 +110,7 @@ std::function<Eigen::Matrix3d(double)> FileParser::ParseInertia() {
     tokens_.Next();
     const double l = args(1)[0];
     const int axis = AxisOf(t);
-    return [l, axis](double m) {
+    return [l, axis](double m) -> Eigen::Matrix3d {
       Eigen::Vector3d d = Eigen::Vector3d::Constant(m * l * l / 12);
       d[axis] = 0;
       return Eigen::Matrix3d(d.asDiagonal());
@@ -121,7 +121,7 @@ std::function<Eigen::Matrix3d(double)> FileParser::ParseInertia() {
     const std::vector<double> v = args(3);  // inner radius, outer radius, length
     if (v[0] >= v[1]) Fail(t, "the inner radius of a hollow cylinder must be below the outer one");
     const int axis = AxisOf(t);
-    return [v, axis](double m) {
+    return [v, axis](double m) -> Eigen::Matrix3d {
       const double rr = v[0] * v[0] + v[1] * v[1];
       Eigen::Vector3d d = Eigen::Vector3d::Constant(m * (3 * rr + v[2] * v[2]) / 12);
       d[axis] = m * rr / 2;
@@ -131,13 +131,13 @@ std::function<Eigen::Matrix3d(double)> FileParser::ParseInertia() {
   if (word == "SPHERE") {
     tokens_.Next();
     const double r = args(1)[0];
-    return [r](double m) { return Diagonal(1, 1, 1) * (2.0 / 3.0 * m * r * r); };
+    return [r](double m) -> Eigen::Matrix3d { return Diagonal(1, 1, 1) * (2.0 / 3.0 * m * r * r); };
   }
   if (word == "BOX" || word == "ELLIPSOID") {
     tokens_.Next();
     const std::vector<double> v = args(3);
     const double k = word == "BOX" ? 1.0 / 12 : 1.0 / 5;
-    return [v, k](double m) {
+    return [v, k](double m) -> Eigen::Matrix3d {
       return Diagonal(k * m * (v[1] * v[1] + v[2] * v[2]), k * m * (v[0] * v[0] + v[2] * v[2]),
                       k * m * (v[0] * v[0] + v[1] * v[1]));
     };
@@ -145,7 +145,7 @@ std::function<Eigen::Matrix3d(double)> FileParser::ParseInertia() {
   const std::vector<double> v = args(6);  // Ixx, Ixy, Ixz, Iyy, Iyz, Izz
   Eigen::Matrix3d i;
   i << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
-  return [i](double) { return i; };
+  return [i](double) -> Eigen::Matrix3d { return i; };
 }
 
 void FileParser::ParseObstacles() {
