@@ -44,6 +44,8 @@ void FileParser::ParseLink() {
     if (StartsColor()) link.color = ParseColor();
     while (StartsShape()) link.shapes.push_back(ParseShape(link.color));
     ParseLinkDynamics(link);
+    if (StartsShape())
+      Fail(tokens_.Peek(), "the shapes of a link must come before its mass and inertia");
   }
   AddLink(std::move(link), name);
 }

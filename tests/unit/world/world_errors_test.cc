@@ -49,6 +49,7 @@ TEST(WorldErrors, TableOfMalformedInputs) {
       {"[LINKS] a : @cylinder 1 (0,0,0) (0,0,0)\n", "zero length"},
       {"[LINKS] a : segments (0,0,0 @1,0,0)\n", "expected ')'"},
       {"[LINKS] a : mass 1 @mass 2\n", "given twice"},
+      {"[LINKS] a : mass 1 @sphere 1 (0,0,0)\n", "must come before its mass"},
       {"[LINKS] a : inertia matrix @cylinder_x 2,1,1\n", "inner radius"},
       // joints
       {kJ + "revolute: a (0,0,0) (0,0,1) @zz (0,0,0) (0,0,1)\n", "unknown link 'zz'"},
