@@ -13,6 +13,9 @@ void RegisterSimplifyCommand(CLI::App& app, int* exit_code);
 /// `cuik newton problem[.cuik]`: refines the centres of problem.sol's boxes with Newton.
 void RegisterNewtonCommand(CLI::App& app, int* exit_code);
 
+/// `cuik equations|fk|check`: commands on `.world` files.
+void RegisterWorldCommands(CLI::App& app, int* exit_code);
+
 /// `cuik submit|watch|result|jobs|cancel`: remote job commands.
 void RegisterRemoteCommands(CLI::App& app, int* exit_code);
 

@@ -4,7 +4,7 @@
 namespace cuik {
 
 void AddProblemOptions(CLI::App& command, ProblemRequest& request) {
-  command.add_option("problem", request.problem, "Problem file (name or name.cuik)")->required();
+  command.add_option("problem", request.problem, "Problem file (name, name.cuik or name.world)")->required();
   command.add_option("--param", request.param_file,
                      "Parameter file (default: name.param beside the problem, if present)");
   command.add_option("--set", request.overrides, "Override a parameter, e.g. --set SIGMA=0.05")

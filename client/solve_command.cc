@@ -15,6 +15,7 @@
 #include "client/progress_line.h"
 #include "client/solve_output.h"
 #include "diag/diagnostic.h"
+#include "io/file_text.h"
 #include "solve/local_driver.h"
 
 namespace cuik {
@@ -78,7 +79,10 @@ int RunSolve(const SolveOptions& o) {
   if (o.server.server.empty()) result.statistics.threads = threads;
   const std::string out_path = o.output.empty() ? p.base + ".sol" : o.output;
   WriteSolOutput(p, result, o.seed, out_path, o.json);
+  WriteJointsOutput(p, result, StripExtension(out_path, ".sol") + ".joints");
   if (!o.quiet && !o.json) PrintSummary(p, result, out_path);
+  if (p.world && !o.quiet && !o.json)
+    std::cerr << "joint values of the solutions -> " << StripExtension(out_path, ".sol") << ".joints\n";
   return 0;
 }
 
@@ -87,7 +91,8 @@ int RunSolve(const SolveOptions& o) {
 void RegisterSolveCommand(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<SolveOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "solve", "Isolate every solution (or cover the solution set) by branch-and-prune; writes NAME.sol");
+      "solve", "Isolate every solution (or cover the solution set) by branch-and-prune; writes NAME.sol "
+      "(and NAME.joints when NAME is a .world)");
   AddProblemOptions(*cmd, options->request);
   AddServerOptions(*cmd, options->server, /*required=*/false);
   cmd->add_option("-j,--threads", options->threads, "Threads of the embedded worker (default: all cores)")

@@ -9,6 +9,7 @@
 #include "client/json_report.h"
 #include "io/file_text.h"
 #include "io/sol_format.h"
+#include "kinematics/samples.h"
 #include "proto/convert.h"
 #include "solve/branch_step.h"
 #include "solve/local_driver.h"
@@ -55,6 +56,14 @@ void WriteSolOutput(const LoadedProblem& p, const SolveResult& result, uint64_t 
   WriteSolFile(report, sol);
   WriteTextFileAtomically(out_path, sol.str());
   if (json) std::cout << JsonReport(report).dump(2) << "\n";
+}
+
+void WriteJointsOutput(const LoadedProblem& p, const SolveResult& result, const std::string& path) {
+  if (!p.world) return;
+  std::vector<std::vector<double>> samples;
+  for (const SolutionBox& s : result.solutions)
+    samples.push_back(p.world->JointsOfPoint(p.ready.prepared.map.ToOriginal(Center(s.box))));
+  kinematics::WriteSamples(path, samples);
 }
 
 void PrintSummary(const LoadedProblem& p, const SolveResult& result, const std::string& out_path) {

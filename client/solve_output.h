@@ -17,6 +17,9 @@ SolveResult ResultOfJob(const ReadyProblem& problem, const WatchedJob& job);
 /// Writes the `.sol` to out_path (atomically) and, when json, the JSON report to stdout.
 void WriteSolOutput(const LoadedProblem& p, const SolveResult& result, uint64_t seed, const std::string& out_path,
                     bool json);
+/// For a problem read from a world: the joint values of every solution's centre, one line each
+/// (FORMATS.md §4.2), written to path. Does nothing for `.cuik` problems.
+void WriteJointsOutput(const LoadedProblem& p, const SolveResult& result, const std::string& path);
 /// `name.cuik: N solution boxes (V verified), ...` on stderr.
 void PrintSummary(const LoadedProblem& p, const SolveResult& result, const std::string& out_path);
 

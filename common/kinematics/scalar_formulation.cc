@@ -20,8 +20,15 @@ namespace {
 const char* const kAxisName[3] = {"x", "y", "z"};
 const char* const kFrameName[3] = {"u", "v", "w"};
 
-bool IsBar(const world::Link& link) {
-  return link.kind == LinkKind::kAxisX || link.kind == LinkKind::kDeformX;
+// A bar whose joints are all spherical needs only its direction u: its spin about its own axis
+// moves nothing. Bars with revolute ends (xyspring) keep a full frame.
+std::vector<bool> DirectorOnlyLinks(const world::World& w) {
+  std::vector<bool> director(w.links.size(), false);
+  for (size_t l = 0; l < w.links.size(); ++l)
+    director[l] = w.links[l].kind == LinkKind::kAxisX || w.links[l].kind == LinkKind::kDeformX;
+  for (const world::Joint& j : w.joints)
+    if (j.kind != JointKind::kSpherical) director[j.link_a] = director[j.link_b] = false;
+  return director;
 }
 
 bool HasLimit(const world::Joint& j) {
@@ -33,7 +40,8 @@ Vec3Poly Constant(const Vector3d& v) { return ConstantVector(v.x(), v.y(), v.z()
 // Builds the system of one mechanism; the public functions wrap it.
 class ScalarGenerator {
  public:
-  ScalarGenerator(const Mechanism& m, Representation rep) : m_(m), w_(m.world()) {
+  ScalarGenerator(const Mechanism& m, Representation rep)
+      : m_(m), w_(m.world()), director_only_(DirectorOnlyLinks(w_)) {
     out_.representation = rep;
     out_.links.resize(w_.links.size());
     out_.joints.resize(w_.joints.size());
@@ -94,10 +102,10 @@ class ScalarGenerator {
     const world::Link& link = w_.links[l];
     LinkVariables& lv = out_.links[l];
     const Interval unit(-1, 1);
-    const int frames = IsBar(link) ? 1 : (out_.representation == Representation::kFlinks ? 3 : 2);
+    const int frames = IsBar(l) ? 1 : (out_.representation == Representation::kFlinks ? 3 : 2);
     for (int f = 0; f < frames; ++f)
       lv.frame[f] = AddVector(link.name + "_" + kFrameName[f] + "_", "", VariableKind::kSystem, unit);
-    if (!IsBar(link) && out_.representation == Representation::kLinks) {
+    if (!IsBar(l) && out_.representation == Representation::kLinks) {
       lv.frame[2] = AddVector(link.name + "_w_", "", VariableKind::kDummy, unit);
       lv.wp = AddVector(link.name + "_wp_", "", VariableKind::kDummy, unit);
     }
@@ -191,7 +199,7 @@ class ScalarGenerator {
     if (link == 0) return Constant(p);
     const LinkVariables& lv = out_.links[link];
     if (scaled) return ScaledU(link);
-    if (IsBar(w_.links[link])) {
+    if (IsBar(link)) {
       if (std::abs(p.y()) > 1e-12 || std::abs(p.z()) > 1e-12)
         throw std::invalid_argument("a point of bar link '" + w_.links[link].name +
                                     "' is off its X axis");
@@ -250,7 +258,7 @@ class ScalarGenerator {
     const LinkVariables& lv = out_.links[l];
     const Vec3Poly u = VariableVector(lv.frame[0]);
     Add(Dot(u, u) - Polynomial::Constant(1));
-    if (IsBar(w_.links[l])) return;
+    if (IsBar(l)) return;
     const Vec3Poly v = VariableVector(lv.frame[1]);
     Add(Dot(v, v) - Polynomial::Constant(1));
     if (out_.representation == Representation::kFlinks) {
@@ -275,7 +283,7 @@ class ScalarGenerator {
   // Rotation of B fixed relative to A: R_B * e_i = R_A * C * e_i with C = B's axes seen in A.
   void AddFixedRotation(int j, const Matrix3d& c) {
     const world::Joint& joint = w_.joints[j];
-    if (IsBar(w_.links[joint.link_b]) || IsBar(w_.links[joint.link_a]))
+    if (IsBar(joint.link_b) || IsBar(joint.link_a))
       throw std::invalid_argument("fix and prismatic joints cannot attach bar links");
     for (int i = 0; i < 3; ++i)
       AddVectorEquation(Rotate(joint.link_b, Vector3d::Unit(i)) - Rotate(joint.link_a, c.col(i)));
@@ -410,8 +418,11 @@ class ScalarGenerator {
     AddPrismaticAvoidTerms();
   }
 
+  bool IsBar(int link) const { return director_only_[link]; }
+
   const Mechanism& m_;
   const world::World& w_;
+  std::vector<bool> director_only_;
   ScalarFormulation out_;
   double max_coord_ = 0.0;
   std::vector<int> open_branch_;
