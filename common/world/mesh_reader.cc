@@ -1,5 +1,6 @@
 #include "world/mesh_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -94,21 +95,25 @@ class OffScanner {
   size_t pos_ = 0;
 };
 
-MeshFile ReadPolygons(OffScanner& in, bool colored) {
+MeshFile ReadPolygons(OffScanner& in, bool colored, size_t text_size) {
   const int nv = static_cast<int>(in.Integer("a vertex count", 1, kMaxMeshElements));
   const int nf = static_cast<int>(in.Integer("a face count", 1, kMaxMeshElements));
   in.Integer("an edge count", 0, std::numeric_limits<long>::max());
+  // Counts are only trusted as far as the text can hold them (a vertex takes 6 bytes or more).
+  const size_t room = text_size / 6;
   auto mesh = std::make_shared<Mesh>();
-  mesh->vertices.reserve(nv);
+  mesh->vertices.reserve(std::min<size_t>(nv, room));
   for (int i = 0; i < nv; ++i) {
     mesh->vertices.push_back(in.Point("a vertex coordinate"));
     if (colored) in.SkipRestOfLine();
   }
-  mesh->faces.reserve(nf);
+  mesh->faces.reserve(std::min<size_t>(nf, room));
   for (int f = 0; f < nf; ++f) {
     const int n = static_cast<int>(in.Integer("a face size", 1, kMaxMeshElements));
-    std::vector<int> face(n);
-    for (int& v : face) v = static_cast<int>(in.Integer("a vertex index", 0, nv - 1));
+    std::vector<int> face;
+    face.reserve(std::min<size_t>(n, room));
+    for (int k = 0; k < n; ++k)
+      face.push_back(static_cast<int>(in.Integer("a vertex index", 0, nv - 1)));
     in.SkipRestOfLine();
     if (n >= 3) mesh->faces.push_back(std::move(face));
   }
@@ -189,7 +194,7 @@ MeshFile ParseOffText(std::string_view text, const std::string& name, const Sour
   const std::string header = ToUpper(in.Word());
   MeshFile out;
   if (header == "OFF" || header == "COFF") {
-    out = ReadPolygons(in, header == "COFF");
+    out = ReadPolygons(in, header == "COFF", text.size());
   } else if (header == "SPHERE" || header == "CYLINDER" || header == "LINE" ||
              header == "SEGMENTS") {
     out = ReadPrimitive(in, header);
@@ -237,7 +242,7 @@ MeshFile ParseBinaryStl(std::string_view bytes, const std::string& name,
 
 MeshFile ReadMeshFile(const std::string& path, const SourceLocation& where) {
   const std::string ext = Extension(path);
-  if (!ext.empty() && ext != ".OFF" && ext != ".STL")
+  if (!ext.empty() && ext != ".OFF" && ext != ".COFF" && ext != ".STL")
     throw InputError(where, "mesh file '" + path + "': unsupported format '" + ext +
                                 "' (Cuik reads extended OFF files and binary STL)");
   const std::string bytes = ReadFileLimited(path, kMaxMeshFileBytes, "mesh", where);

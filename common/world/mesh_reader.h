@@ -1,7 +1,8 @@
 // Readers of the geometry files a `.world` names with `body "file"` (FORMATS.md §2.2): the
 // extended OFF format of the original suite (`OFF`, `COFF`, or a primitive: `CYLINDER`, `SPHERE`,
 // `LINE`, `SEGMENTS`) and binary STL. The format is chosen like the original does: by the
-// extension (none or `.off`: extended OFF; `.stl`: binary STL; anything else is refused).
+// extension (none, `.off` or `.coff`: extended OFF; `.stl`: binary STL; anything else, which the
+// original handed to assimp, is refused).
 #pragma once
 
 #include <Eigen/Core>

@@ -119,10 +119,11 @@ TEST(MeshReader, WorldBodiesShareOneMeshPerFile) {
   dir.Write("m/cube.off", testing::CubeOff());
   dir.Write("m/tri.stl", Stl({{0, 0, 0, 1, 0, 0, 0, 1, 0}}));
   dir.Write("m/cyl", "CYLINDER 0.2 0 0 0 0 0 1\n");  // no extension: extended OFF
+  dir.Write("m/tri.coff", "COFF\n3 1 0\n0 0 0 1 0 0 1\n2 0 0 1 0 0 1\n0 2 0 1 0 0 1\n3 0 1 2\n");
   const std::string world = dir.Write(
       "w.world",
       "[LINKS] g : body \"m/cube.off\"\n a : body \"m/cube.off\" decoration body \"m/tri.stl\"\n"
-      "  body \"m/cyl\"\n"
+      "  body \"m/cyl\" body \"m/tri.coff\"\n"
       "[JOINTS] revolute: g 7 0 a 0:1 2:1\n");
   const World w = ReadWorldFile(world, Params{});
   const Shape& first = w.links[0].shapes[0];
@@ -134,6 +135,7 @@ TEST(MeshReader, WorldBodiesShareOneMeshPerFile) {
   EXPECT_EQ(cyl.kind, ShapeKind::kCylinder);
   EXPECT_DOUBLE_EQ(cyl.radius, 0.2);
   EXPECT_EQ(cyl.mesh_file, dir.Path("m/cyl"));
+  EXPECT_EQ(w.links[1].shapes[3].mesh->vertices[2], V(0, 2, 0));
   EXPECT_EQ(w.joints[0].points[0], V(1, 1, 1));  // cube vertex 7
   EXPECT_EQ(w.joints[0].points[2], V(1, 0, 0));  // body 0 vertex 1
   EXPECT_EQ(w.joints[0].points[3], V(0, 0, 1));  // body 2 (the cylinder) end 1
