@@ -97,6 +97,28 @@ TEST(PairCasesTest, CylinderRunsBetweenItsTwoPoints) {
   EXPECT_FALSE(pair.Collides(Translation(0.35, 1.5, 0)));  // within the axis' length, off radius
 }
 
+TEST(PairCasesTest, SlantedCylinderFollowsItsAxis) {
+  // Axis (0,0,0) -> (1,2,2), length 3, unit direction d; p is perpendicular to d.
+  const Vector3d d = Vector3d(1, 2, 2) / 3, p = Vector3d(2, -1, 0).normalized();
+  const TwoLinks pair(Cylinder(0.1, Vector3d::Zero(), Vector3d(1, 2, 2)),
+                      Sphere(0.05, Vector3d::Zero()));
+  auto at = [](const Vector3d& x) { return Translation(x.x(), x.y(), x.z()); };
+  for (double t : {0.3, 1.5, 2.7}) EXPECT_TRUE(pair.Collides(at(t * d))) << t;
+  EXPECT_NEAR(pair.Distance(at(3.2 * d)), 0.15, 1e-6);
+  EXPECT_NEAR(pair.Distance(at(1.5 * d + 0.3 * p)), 0.15, 1e-6);
+  EXPECT_NEAR(pair.Distance(at(1.5 * d + 0.3 * d.cross(p))), 0.15, 1e-6);
+}
+
+TEST(PairCasesTest, CylinderAlongMinusZ) {
+  // FCL's own axis reversed: the rotation onto it is a half turn about some perpendicular axis.
+  const TwoLinks pair(Cylinder(0.1, Vector3d(0, 0, 1), Vector3d(0, 0, -2)),
+                      Sphere(0.05, Vector3d::Zero()));
+  EXPECT_TRUE(pair.Collides(Translation(0, 0, -1.9)));
+  EXPECT_NEAR(pair.Distance(Translation(0, 0, -2.5)), 0.45, 1e-6);
+  EXPECT_NEAR(pair.Distance(Translation(0, 0, 1.5)), 0.45, 1e-6);
+  EXPECT_NEAR(pair.Distance(Translation(0.5, 0, 0)), 0.35, 1e-6);
+}
+
 TEST(PairCasesTest, CylinderAgainstBoxThroughGjk) {
   const TwoLinks pair(Cylinder(0.5, Vector3d(0, 0, -1), Vector3d(0, 0, 1)),
                       Box(Vector3d(0, -1, -1), Vector3d(1, 1, 1)));
