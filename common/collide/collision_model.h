@@ -34,7 +34,8 @@ class CollisionModel {
 
   /// Whether the world is collision free with link i at link_poses[i] (link frame -> world
   /// frame; one pose per link, the ground included). Stops at the first colliding pair.
-  /// Throws std::invalid_argument for a wrong number of poses or a non-finite pose.
+  /// Poses of links in no checked pair are not read. Throws std::invalid_argument for a wrong
+  /// number of poses or a non-finite pose of a checked link.
   QueryResult Check(const std::vector<Eigen::Isometry3d>& link_poses) const;
 
   /// As Check, and when collision free also the smallest distance over the checked pairs and

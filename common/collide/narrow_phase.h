@@ -4,7 +4,8 @@
 // What counts as a collision: the two closed solids share a point. Touching surfaces (distance 0)
 // collide; FCL decides them with its own arithmetic, exact up to rounding for sphere, box and
 // triangle pairs and up to its GJK tolerance (1e-6 in the world's length unit) for pairs that
-// go through GJK (cylinders, prisms). A body wholly inside a closed mesh collides with it.
+// go through GJK (cylinders, prisms). A body wholly inside a closed, outward-facing mesh
+// collides with it; open and inward-facing meshes are surfaces only (solid_mesh.h).
 #pragma once
 
 #include <Eigen/Geometry>

@@ -85,8 +85,9 @@ bool SolidMesh::Contains(const Eigen::Vector3d& p) const {
   double total = 0.0;
   for (const auto& t : triangles_)
     total += SolidAngle(vertices_[t[0]] - p, vertices_[t[1]] - p, vertices_[t[2]] - p);
-  // A closed surface subtends 4*pi*(winding number); either orientation counts as inside.
-  return std::abs(total) > 2.0 * M_PI;
+  // A closed surface subtends 4*pi*(winding number): 1 inside an outward-facing mesh, -1 inside
+  // an inward-facing one, whose solid side is outside and which is treated as a surface only.
+  return total > 2.0 * M_PI;
 }
 
 }  // namespace cuik::collide

@@ -24,8 +24,10 @@ class SolidMesh {
   /// consistently oriented (the inside test is meaningful).
   bool closed() const { return closed_; }
 
-  /// True when p lies inside the closed mesh (|winding number| > 1/2); always false for an open
-  /// mesh. Points on the surface may go either way. Cost: one solid angle per triangle.
+  /// True when p lies inside the closed mesh: winding number > 1/2 with faces counter-clockwise
+  /// seen from outside (world::Mesh's convention). An inward-facing mesh (winding -1 inside) and
+  /// an open mesh hold nothing, so a hollow enclosure can be written with its faces turned
+  /// inwards. Points on the surface may go either way. Cost: one solid angle per triangle.
   bool Contains(const Eigen::Vector3d& p) const;
 
   /// One vertex of each connected piece of the surface: if this mesh overlaps a solid and no

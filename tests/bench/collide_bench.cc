@@ -6,11 +6,13 @@
 //   world   50 links in a random chain (cylinders, spheres, boxes, 200-triangle meshes), three
 //           obstacles, every non-adjacent link pair and every link-obstacle pair checked
 //   threads the world queries from 1 and 2 threads at once (queries/s)
-// Figures are means over at least --seconds of repeated queries per line.
+// Figures are means over at least --seconds of CPU time of repeated queries per line, given as
+// CPU time per query (the cost, little affected by other load) and wall-clock time.
 //
 //   cuik_collide_bench [--part all|meshes|world|threads] [--seconds 0.5]
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -31,17 +33,32 @@ using Poses = std::vector<Eigen::Isometry3d>;
 
 double g_seconds = 0.5;
 
-// Mean microseconds per call of query over the pose sets, repeated for at least g_seconds.
-double MicrosPerQuery(const std::vector<Poses>& sets, const std::function<void(const Poses&)>& query) {
+double ThreadCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+// Microseconds per query: CPU time of this thread (what the query costs, little affected by
+// other load on the machine) and wall-clock time.
+struct Timing {
+  double cpu_us = 0;
+  double wall_us = 0;
+};
+
+// Mean time per call of query over the pose sets, repeated for at least g_seconds of CPU time.
+Timing TimePerQuery(const std::vector<Poses>& sets, const std::function<void(const Poses&)>& query) {
   long calls = 0;
   const Clock::time_point start = Clock::now();
-  double elapsed = 0;
+  const double cpu_start = ThreadCpuSeconds();
+  double cpu = 0;
   do {
     for (const Poses& p : sets) query(p);
     calls += static_cast<long>(sets.size());
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < g_seconds);
-  return elapsed / calls * 1e6;
+    cpu = ThreadCpuSeconds() - cpu_start;
+  } while (cpu < g_seconds);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  return {cpu / calls * 1e6, wall / calls * 1e6};
 }
 
 Eigen::Isometry3d RandomRotation(std::mt19937& rng) {
@@ -60,17 +77,20 @@ world::World MeshPair(std::shared_ptr<const world::Mesh> a, std::shared_ptr<cons
 
 void Line(const char* what, const CollisionModel& model, const std::vector<Poses>& sets) {
   int free_count = 0;
-  long calls = 0;
+  long calls = 0, distance_calls = 0;
   for (const Poses& p : sets) {
     const QueryResult r = model.Check(p);
     free_count += r.collision_free;
     calls += r.narrow_phase_calls;
+    distance_calls += model.Distance(p).narrow_phase_calls;
   }
-  const double check = MicrosPerQuery(sets, [&](const Poses& p) { model.Check(p); });
-  const double distance = MicrosPerQuery(sets, [&](const Poses& p) { model.Distance(p); });
-  std::printf("  %-44s %4zu poses  %3d%% free  %5.2f FCL calls  check %8.2f us  distance %8.2f us\n",
-              what, sets.size(), static_cast<int>(100.0 * free_count / sets.size()),
-              static_cast<double>(calls) / sets.size(), check, distance);
+  const Timing check = TimePerQuery(sets, [&](const Poses& p) { model.Check(p); });
+  const Timing distance = TimePerQuery(sets, [&](const Poses& p) { model.Distance(p); });
+  const double n = static_cast<double>(sets.size());
+  std::printf("  %-40s %4zu poses %3d%% free | check %7.2f us (wall %7.2f, %4.2f FCL calls) | "
+              "distance %7.2f us (wall %7.2f, %4.2f FCL calls)\n",
+              what, sets.size(), static_cast<int>(100.0 * free_count / n), check.cpu_us,
+              check.wall_us, calls / n, distance.cpu_us, distance.wall_us, distance_calls / n);
 }
 
 void SpherePairs() {
@@ -118,13 +138,14 @@ void TorusPairs() {
   Line("separated (mostly boxes overlapping)", model, separated);
 }
 
-// A chain of links: link i starts where link i-1 ends, turned at random.
-std::vector<Poses> ChainPoses(int links, int count, std::mt19937& rng) {
-  std::normal_distribution<double> n(0, 0.9);
+// A chain of links: link i starts where link i-1 ends, turned at random (normal angles of the
+// given spread about random axes).
+std::vector<Poses> ChainPoses(int links, int count, double spread, std::mt19937& rng) {
+  std::normal_distribution<double> n(0, spread);
   std::vector<Poses> sets;
   for (int k = 0; k < count; ++k) {
     Poses p = {Eigen::Isometry3d::Identity()};
-    Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d frame = RandomRotation(rng);  // the chain leaves the ground any way
     for (int l = 1; l < links; ++l) {
       frame = frame * Eigen::Translation3d(0.5, 0, 0) *
               Eigen::AngleAxisd(n(rng), Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized());
@@ -164,35 +185,41 @@ void World50() {
   std::mt19937 rng(3);
   std::printf("world: 50 links, 3 obstacles, %d pairs checked (model built in %.2f ms):\n",
               model.active_pair_count(), build_ms);
-  Line("random chain poses", model, ChainPoses(50, 200, rng));
+  Line("chain, joint angles sd 0.3 rad", model, ChainPoses(50, 200, 0.3, rng));
+  Line("chain, joint angles sd 0.9 rad (folded)", model, ChainPoses(50, 200, 0.9, rng));
 }
 
 void Threads() {
   const CollisionModel model(FiftyLinks());
   std::mt19937 rng(4);
-  const std::vector<Poses> sets = ChainPoses(50, 200, rng);
+  const std::vector<Poses> sets = ChainPoses(50, 200, 0.3, rng);
   std::printf("world queries (check + distance) from several threads on one model:\n");
   double single = 0;
   for (int threads : {1, 2}) {
-    long total = 0;
+    std::vector<long> counts(threads, 0);
+    std::vector<double> cpu(threads, 0);
     const Clock::time_point start = Clock::now();
     std::vector<std::thread> pool;
-    std::vector<long> counts(threads, 0);
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
-        const Clock::time_point mine = Clock::now();
-        while (std::chrono::duration<double>(Clock::now() - mine).count() < g_seconds)
+        const double cpu_start = ThreadCpuSeconds();
+        while (ThreadCpuSeconds() - cpu_start < g_seconds)
           for (const Poses& p : sets) {
             model.Check(p);
             model.Distance(p);
             counts[t] += 2;
           }
+        cpu[t] = ThreadCpuSeconds() - cpu_start;
       });
     for (auto& thread : pool) thread.join();
-    for (long c : counts) total += c;
-    const double rate = total / std::chrono::duration<double>(Clock::now() - start).count();
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    long total = 0;
+    double cpu_total = 0;
+    for (int t = 0; t < threads; ++t) total += counts[t], cpu_total += cpu[t];
+    const double rate = total / wall;
     if (threads == 1) single = rate;
-    std::printf("  %d thread(s): %9.0f queries/s  (x%.2f)\n", threads, rate, rate / single);
+    std::printf("  %d thread(s): %8.0f queries/s wall (x%.2f), %7.2f us CPU per query\n", threads,
+                rate, rate / single, cpu_total / total * 1e6);
   }
   std::printf("  (hardware threads: %u)\n", std::thread::hardware_concurrency());
 }

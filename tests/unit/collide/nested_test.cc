@@ -1,7 +1,10 @@
 // One body wholly inside another. FCL finds it for primitives (solid against solid) and for a
 // mesh inside a primitive (its triangles are solid), not for anything inside a closed mesh: the
-// model adds that (narrow_phase.h). Inside an open mesh there is no inside: such pairs are free.
+// model adds that (narrow_phase.h). Open meshes and inward-facing closed meshes have no inside:
+// a body within them is free.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "collide/collision_model.h"
 #include "world_fixtures.h"
@@ -109,6 +112,18 @@ TEST(NestedTest, InsideAnOpenMeshIsFree) {
   const Answers a = Nest(MeshShape(open), Sphere(0.2, Vector3d::Zero()), kAt);
   EXPECT_TRUE(a.free_by_check);
   EXPECT_GT(a.distance, 1.0);
+}
+
+// An inward-facing closed mesh is a hollow enclosure: what is inside is free until it reaches
+// the walls.
+TEST(NestedTest, InsideAnInwardFacingMeshIsFree) {
+  auto room = BoxMesh({-2, -2, -2}, {2, 2, 2});
+  for (auto& face : room->faces) std::reverse(face.begin(), face.end());
+  const Answers a = Nest(MeshShape(room), Sphere(0.2, Vector3d::Zero()), Translation(1, 0, 0));
+  EXPECT_TRUE(a.free_by_check);
+  EXPECT_NEAR(a.distance, 0.8, 1e-9);
+  EXPECT_FALSE(Nest(MeshShape(room), Sphere(0.2, Vector3d::Zero()), Translation(1.9, 0, 0))
+                   .free_by_check);
 }
 
 TEST(NestedTest, OutsideAClosedMeshButInsideItsBoxIsFree) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "world_fixtures.h"
 
 namespace cuik::collide {
@@ -48,12 +50,12 @@ TEST(SolidMeshTest, BoxContainsExactlyItsInterior) {
   EXPECT_FALSE(solid.Contains({-5, 1.0, 1.5}));
 }
 
-TEST(SolidMeshTest, InwardFacingMeshStillContains) {
+TEST(SolidMeshTest, InwardFacingMeshIsHollow) {
   auto mesh = BoxMesh({0, 0, 0}, {1, 1, 1});
   for (auto& face : mesh->faces) std::reverse(face.begin(), face.end());
   const SolidMesh solid = Solid(*mesh);
   EXPECT_TRUE(solid.closed());
-  EXPECT_TRUE(solid.Contains({0.5, 0.5, 0.5}));
+  EXPECT_FALSE(solid.Contains({0.5, 0.5, 0.5}));
   EXPECT_FALSE(solid.Contains({1.5, 0.5, 0.5}));
 }
 
