@@ -5,10 +5,12 @@
 // not collide (decorations, lines, segments) are left out when the model is built. A query first
 // rejects pairs whose world-space bounding boxes (per link, then per shape) are apart, and only
 // then calls FCL on the shapes' geometry at their poses (narrow_phase.h says what collides).
+// Shapes are rigid in their link's frame: the shapes of a kDeformX link are not stretched with
+// its length.
 //
-// Thread safety: a CollisionModel is immutable after construction; queries keep their state on
-// the caller's stack and take no lock, so one model serves many threads at once. Copies share the
-// geometry.
+// Thread safety: a CollisionModel is immutable after construction; a query keeps its state in
+// its own locals, calls FCL's free functions (no CollisionObject) and takes no lock, so one model
+// serves many threads at once. Copies share the geometry.
 #pragma once
 
 #include <memory>
