@@ -11,6 +11,7 @@
 #include "client/commands.h"
 #include "client/problem_loader.h"
 #include "client/world_problem.h"
+#include "collide/collision_model.h"
 #include "io/file_text.h"
 #include "kinematics/samples.h"
 #include "kinematics/scalar_formulation.h"
@@ -24,6 +25,7 @@ struct WorldCommandOptions {
   std::string output;       ///< equations: output path
   std::string representation;  ///< equations: links|flinks|joints (default: the parameter)
   double tolerance = 0;     ///< check: residual bound (default EPSILON)
+  bool distance = false;    ///< check: also report the smallest distance between checked pairs
 };
 
 Params ParamsOf(const ProblemRequest& request, std::string* base) {
@@ -140,21 +142,37 @@ double MaxResidual(const System& s, const std::vector<double>& x) {
   return worst;
 }
 
+std::string PairName(const world::World& w, const world::CollisionPair& pair) {
+  const std::string& other = pair.with_obstacle ? w.obstacles[pair.other].name : w.links[pair.other].name;
+  return w.links[pair.link].name + "," + other;
+}
+
+std::string CollisionText(const world::World& w, const collide::QueryResult& r, bool distance) {
+  if (!r.collision_free) return "collides (" + PairName(w, r.first_collision->pair) + ")";
+  if (!distance || !r.closest) return "collision-free";
+  return fmt::format("collision-free, distance {:.6g} ({})", r.min_distance,
+                     PairName(w, r.closest->pair));
+}
+
 int RunCheck(const WorldCommandOptions& o) {
   Params params;
   const auto p = LoadForSamples(o, &params);
   const double tolerance = o.tolerance > 0 ? o.tolerance : params.epsilon;
   const auto configurations = ReadConfigurations(*p, o.samples);
+  const collide::CollisionModel collisions(p->world);
   int failures = 0;
   for (size_t s = 0; s < configurations.size(); ++s) {
     const Configuration& c = configurations[s];
     const std::vector<double> x = kinematics::ScalarPoint(*p->generated.scalar, *p->mechanism,
                                                           c.poses, c.lengths, c.joints);
     const double residual = MaxResidual(p->generated.system, x);
-    const bool ok = residual <= tolerance;
+    const collide::QueryResult hit =
+        o.distance ? collisions.Distance(c.poses) : collisions.Check(c.poses);
+    const bool ok = residual <= tolerance && hit.collision_free;
     failures += !ok;
-    std::cout << fmt::format("sample {}: residual {:.3g} {}\n", s, residual,
-                             ok ? "ok" : "VIOLATES THE EQUATIONS");
+    std::cout << fmt::format("sample {}: residual {:.3g} {}; {}\n", s, residual,
+                             residual <= tolerance ? "ok" : "VIOLATES THE EQUATIONS",
+                             CollisionText(p->world, hit, o.distance));
   }
   std::cerr << fmt::format("{} samples, {} failing (tolerance {:g})\n", configurations.size(),
                            failures, tolerance);
@@ -190,10 +208,14 @@ void RegisterWorldCommands(CLI::App& app, int* exit_code) {
 
   auto check = std::make_shared<WorldCommandOptions>();
   cmd = app.add_subcommand(
-      "check", "Equation residuals of each sample; exit code 1 when a sample fails");
+      "check",
+      "Equation residuals and collisions ([COLLISIONS] pairs) of each sample; exit code 1 when a "
+      "sample violates the equations or collides");
   AddWorldOptions(*cmd, *check);
   cmd->add_option("samples", check->samples, "Samples: NAME.joints or NAME.links")->required();
   cmd->add_option("--tolerance", check->tolerance, "Largest residual accepted (default EPSILON)");
+  cmd->add_flag("--distance", check->distance,
+                "Also print the smallest distance over the checked pairs of each sample");
   cmd->callback([check, exit_code] { *exit_code = RunCheck(*check); });
 }
 
