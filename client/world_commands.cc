@@ -21,7 +21,8 @@ namespace {
 
 struct WorldCommandOptions {
   ProblemRequest request;   ///< the world and its parameters
-  std::string samples;      ///< fk/check: a .joints or .links file
+  std::string samples;      ///< fk/check/convert: a .joints or .links file
+  std::string converted;    ///< convert: the output samples file
   std::string output;       ///< equations: output path
   std::string representation;  ///< equations: links|flinks|joints (default: the parameter)
   double tolerance = 0;     ///< check: residual bound (default EPSILON)
@@ -179,6 +180,28 @@ int RunCheck(const WorldCommandOptions& o) {
   return failures == 0 ? 0 : 1;
 }
 
+// `.links` values of a configuration: the system variables of the scalar formulation.
+std::vector<double> LinksSample(const WorldProblem& p, const Configuration& c) {
+  const kinematics::ScalarFormulation& f = *p.generated.scalar;
+  const std::vector<double> x = kinematics::ScalarPoint(f, *p.mechanism, c.poses, c.lengths, c.joints);
+  std::vector<double> sample;
+  for (int v : SystemVariables(f)) sample.push_back(x[v]);
+  return sample;
+}
+
+int RunConvert(const WorldCommandOptions& o) {
+  Params params;
+  const auto p = LoadForSamples(o, &params);
+  if (IsLinksFile(o.samples) == IsLinksFile(o.converted))
+    throw InputError({}, "convert turns .joints into .links or back: give one of each");
+  std::vector<std::vector<double>> out;
+  for (const Configuration& c : ReadConfigurations(*p, o.samples))
+    out.push_back(IsLinksFile(o.converted) ? LinksSample(*p, c) : c.joints);
+  kinematics::WriteSamples(o.converted, out);
+  std::cerr << fmt::format("{} samples -> {}\n", out.size(), o.converted);
+  return 0;
+}
+
 void AddWorldOptions(CLI::App& cmd, WorldCommandOptions& o) {
   cmd.add_option("world", o.request.problem, "World file (name or name.world)")->required();
   cmd.add_option("--param", o.request.param_file,
@@ -205,6 +228,15 @@ void RegisterWorldCommands(CLI::App& app, int* exit_code) {
   AddWorldOptions(*cmd, *fk);
   cmd->add_option("samples", fk->samples, "Samples: NAME.joints (joint values) or NAME.links")->required();
   cmd->callback([fk, exit_code] { *exit_code = RunFk(*fk); });
+
+  auto convert = std::make_shared<WorldCommandOptions>();
+  cmd = app.add_subcommand("convert",
+                           "Convert samples between joint values (.joints) and link variables "
+                           "(.links, the system variables of the LINKS/FLINKS equations)");
+  AddWorldOptions(*cmd, *convert);
+  cmd->add_option("samples", convert->samples, "Input: NAME.joints or NAME.links")->required();
+  cmd->add_option("output", convert->converted, "Output: a .links or .joints file")->required();
+  cmd->callback([convert, exit_code] { *exit_code = RunConvert(*convert); });
 
   auto check = std::make_shared<WorldCommandOptions>();
   cmd = app.add_subcommand(

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "diag/diagnostic.h"
 #include "kinematics/scalar_formulation.h"
 
 namespace cuik::kinematics {
@@ -137,9 +138,13 @@ System FormulateJoints(const Mechanism& m) {
   auto factors_of = [&](const TreeStep& step) {
     const world::Joint& joint = w.joints[step.joint];
     const int owner = joint.kind == JointKind::kCRevolute ? joint.coupled_to : step.joint;
-    auto f = JointTransformFactors(m, step.joint, m.dofs().joint_offset[owner],
-                                   length_var[joint.link_a], length_var[joint.link_b]);
-    return step.forward ? f : Inverted(std::move(f));
+    try {
+      auto f = JointTransformFactors(m, step.joint, m.dofs().joint_offset[owner],
+                                     length_var[joint.link_a], length_var[joint.link_b]);
+      return step.forward ? f : Inverted(std::move(f));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(joint.where, e.what());
+    }
   };
   for (int j : m.tree().loop_joints) {
     std::vector<TreeStep> to_a, to_b;

@@ -1,5 +1,9 @@
 #include "kinematics/mechanism.h"
 
+#include <stdexcept>
+
+#include "diag/diagnostic.h"
+
 namespace cuik::kinematics {
 
 using Eigen::Isometry3d;
@@ -18,8 +22,13 @@ DofLayout MakeDofLayout(const world::World& world) {
 
 Mechanism::Mechanism(const world::World& world)
     : world_(world), tree_(BuildKinematicTree(world)), dofs_(MakeDofLayout(world)) {
-  for (const world::Joint& joint : world.joints)
-    geometry_.push_back(MakeJointGeometry(world, joint));
+  for (const world::Joint& joint : world.joints) {
+    try {
+      geometry_.push_back(MakeJointGeometry(world, joint));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(joint.where, e.what());
+    }
+  }
 }
 
 std::vector<double> Mechanism::LinkLengths(const std::vector<double>& q) const {

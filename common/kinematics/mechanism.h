@@ -29,8 +29,8 @@ using Poses = std::vector<Eigen::Isometry3d>;
 /// construction, so one instance may be shared by threads.
 class Mechanism {
  public:
-  /// Analyses world (tree, joint geometry, DOF layout). Throws std::invalid_argument when the
-  /// world is not a connected mechanism.
+  /// Analyses world (tree, joint geometry, DOF layout). Throws InputError at a joint with
+  /// degenerate geometry and std::invalid_argument when the world is not connected.
   explicit Mechanism(const world::World& world);
 
   /// The world described.

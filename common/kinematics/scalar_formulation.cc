@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "diag/diagnostic.h"
 #include "kinematics/polynomial.h"
 
 namespace cuik::kinematics {
@@ -53,16 +54,24 @@ class ScalarGenerator {
     for (size_t j = 0; j < w_.joints.size(); ++j) AddJointVariables(static_cast<int>(j));
     AddOpenBranchOrigins();
     for (size_t l = 1; l < w_.links.size(); ++l) AddRotationEquations(static_cast<int>(l));
-    for (size_t j = 0; j < w_.joints.size(); ++j) {
-      AddJointEquations(static_cast<int>(j));
-      AddLimitEquations(static_cast<int>(j));
-    }
-    for (int j : m_.tree().loop_joints) AddLoopEquations(j);
+    for (size_t j = 0; j < w_.joints.size(); ++j)
+      AtJoint(static_cast<int>(j), [&](int k) { AddJointEquations(k), AddLimitEquations(k); });
+    for (int j : m_.tree().loop_joints) AtJoint(j, [&](int k) { AddLoopEquations(k); });
     AddOriginEquations();
     return std::move(out_);
   }
 
  private:
+  // Runs f(j), reporting what the generator cannot model at the joint's declaration.
+  template <typename F>
+  void AtJoint(int j, F f) {
+    try {
+      f(j);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(w_.joints[j].where, e.what());
+    }
+  }
+
   int AddVariable(const std::string& name, VariableKind kind, Interval range,
                   bool circular = false) {
     Variable v;

@@ -9,51 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_support.h"
 #include "expr/cuik_parser.h"
 #include "io/sol_format.h"
 
 namespace cuik {
 namespace {
-
-namespace fs = std::filesystem;
-const std::string kCuik = std::string(CUIK_BINARY_DIR) + "/client/cuik";
-
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandRun Cuik(const std::string& args) {
-  CommandRun r;
-  FILE* p = popen((kCuik + " " + args + " 2>&1").c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cuik_cli_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string CopyExample(const std::string& name) {
-    for (const char* ext : {".cuik", ".param"})
-      fs::copy_file(std::string(CUIK_SOURCE_DIR) + "/examples/" + name + "/" + name + ext, dir_ / (name + ext));
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
-};
 
 TEST_F(CliTest, MalformedInputGivesLocatedErrorAndExitCode2) {
   const std::string f = Write("bad.cuik", "[SYSTEM VARS]\n x : [0, 1]\n[SYSTEM EQS]\n x^2 + = 1;\n");
