@@ -101,11 +101,17 @@ JointGeometry MakeJointGeometry(const world::World& world, const world::Joint& j
     case JointKind::kSpherical:
       SetSphericalGeometry(joint, g);
       break;
-    case JointKind::kInPatch:
-      g.anchor_a = joint.points[0];
-      g.axis_a = UnitAxis(joint.points[0], joint.points[1]);
-      g.anchor_b = joint.points[2];
+    case JointKind::kInPatch: {
+      const auto& p = joint.points;
+      g.anchor_a = p[0];
+      g.axis_a = UnitAxis(p[0], p[1]);
+      g.frame_a = FrameOf(g.anchor_a, g.axis_a, Vector3d::Zero());
+      g.anchor_b = p[2];
+      g.patch = {p[2], p[3] - p[2], p[4] - p[2], p[2] - p[3] - p[4] + p[5]};
+      if (PatchNormal(g, 0.5, 0.5).norm() < 1e-12)
+        throw std::invalid_argument("the in_patch patch is degenerate (no normal)");
       break;
+    }
     case JointKind::kFix:
       g.anchor_a = joint.transform.translation();
       g.frame_a = joint.transform;
@@ -117,6 +123,37 @@ JointGeometry MakeJointGeometry(const world::World& world, const world::Joint& j
   g.b_length_scaled = IsFarEndOfDeformLink(world, joint.link_b, g.anchor_b);
   return g;
 }
+
+Vector3d PatchPoint(const JointGeometry& g, double u, double v) {
+  return g.patch[0] + u * g.patch[1] + v * g.patch[2] + u * v * g.patch[3];
+}
+
+Vector3d PatchNormal(const JointGeometry& g, double u, double v) {
+  return (g.patch[1] + v * g.patch[3]).cross(g.patch[2] + u * g.patch[3]);
+}
+
+namespace {
+
+Isometry3d PatchFrame(const JointGeometry& g, double u, double v) {
+  return FrameOf(PatchPoint(g, u, v), PatchNormal(g, u, v).normalized(), g.patch[1] + v * g.patch[3]);
+}
+
+// The (u, v) whose patch point is nearest p (Gauss-Newton from the patch centre).
+Eigen::Vector2d PatchCoordinates(const JointGeometry& g, const Vector3d& p) {
+  Eigen::Vector2d uv(0.5, 0.5);
+  for (int it = 0; it < 50; ++it) {
+    Eigen::Matrix<double, 3, 2> j;
+    j.col(0) = g.patch[1] + uv[1] * g.patch[3];
+    j.col(1) = g.patch[2] + uv[0] * g.patch[3];
+    const Vector3d r = PatchPoint(g, uv[0], uv[1]) - p;
+    const Eigen::Vector2d step = (j.transpose() * j).ldlt().solve(j.transpose() * r);
+    uv -= step;
+    if (step.norm() < 1e-15) break;
+  }
+  return uv;
+}
+
+}  // namespace
 
 Isometry3d JointMotion(const world::Joint& joint, const double* q) {
   Isometry3d m = Isometry3d::Identity();
@@ -156,14 +193,24 @@ std::pair<Isometry3d, Isometry3d> PlacedFrames(const JointGeometry& g, double le
 Isometry3d RelativePose(const world::Joint& joint, const JointGeometry& g, const double* q,
                         double length_a, double length_b) {
   if (joint.kind == JointKind::kFix) return joint.transform;
-  if (joint.kind == JointKind::kInPatch)
-    throw std::invalid_argument("in_patch joints have no forward kinematics yet");
+  if (joint.kind == JointKind::kInPatch) {
+    Isometry3d turn = Isometry3d::Identity();
+    turn.linear() = Rx(q[2]);
+    return g.frame_a * turn * PatchFrame(g, q[0], q[1]).inverse();
+  }
   const auto [frame_a, frame_b] = PlacedFrames(g, length_a, length_b);
   return frame_a * JointMotion(joint, q) * frame_b.inverse();
 }
 
 void JointValuesFromPose(const world::Joint& joint, const JointGeometry& g,
                          const Isometry3d& a_to_b, double length_a, double length_b, double* q) {
+  if (joint.kind == JointKind::kInPatch) {
+    const Eigen::Vector2d uv = PatchCoordinates(g, a_to_b.inverse() * g.anchor_a);
+    const Matrix3d turn =
+        (g.frame_a.inverse() * a_to_b * PatchFrame(g, uv[0], uv[1])).linear();
+    q[0] = uv[0], q[1] = uv[1], q[2] = std::atan2(turn(2, 1), turn(1, 1));
+    return;
+  }
   const auto [frame_a, frame_b] = PlacedFrames(g, length_a, length_b);
   const Isometry3d m = frame_a.inverse() * a_to_b * frame_b;
   const Matrix3d& r = m.linear();

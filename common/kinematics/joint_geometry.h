@@ -13,8 +13,13 @@
 //   Rx(q0)*Rz(pi/2)*Rx(q1); free Txyz(q0,q1,q2)*Rz(q3)*Ry(q4)*Rx(q5); fix the joint's transform.
 // * So a revolute's angle is 0 when the reference vectors coincide and grows counter-clockwise
 //   about A's axis.
+// * in_patch: q = (u, v, angle). B's patch point s(u,v) = p0 + u*(p1-p0) + v*(p2-p0) +
+//   u*v*(p0-p1-p2+p3) lies on A's point P, the patch normal n(u,v) = ds/du x ds/dv points along
+//   A's normal P->N, and the angle turns B about that normal: T_AB = frame_a * Rx(angle) *
+//   PatchFrame(u,v)^-1, where PatchFrame has x = n(u,v)/|n| and y along ds/du.
 #pragma once
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -33,6 +38,9 @@ struct JointGeometry {
   Eigen::Vector3d axis_b = Eigen::Vector3d::UnitX();   ///< unit axis on B (B frame)
   Eigen::Isometry3d frame_a = Eigen::Isometry3d::Identity();  ///< joint frame on A
   Eigen::Isometry3d frame_b = Eigen::Isometry3d::Identity();  ///< joint frame on B
+  std::array<Eigen::Vector3d, 4> patch = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+      ///< in_patch on B: p0, p1 - p0, p2 - p0, p0 - p1 - p2 + p3 (s = [0] + u[1] + v[2] + uv[3])
   bool a_length_scaled = false;  ///< anchor_a is (l, 0, 0) with l the length of a kDeformX link A
   bool b_length_scaled = false;  ///< anchor_b is (l, 0, 0) with l the length of a kDeformX link B
 };
@@ -44,6 +52,11 @@ JointGeometry MakeJointGeometry(const world::World& world, const world::Joint& j
 /// A unit vector perpendicular to the unit vector x: `preferred` projected on the plane normal to
 /// x when it is not (nearly) parallel to x, otherwise a fixed choice.
 Eigen::Vector3d PerpendicularTo(const Eigen::Vector3d& x, const Eigen::Vector3d& preferred);
+
+/// The point s(u,v) of an in_patch joint's patch (B frame).
+Eigen::Vector3d PatchPoint(const JointGeometry& geometry, double u, double v);
+/// The (unnormalised) normal ds/du x ds/dv of the patch at (u,v) (B frame).
+Eigen::Vector3d PatchNormal(const JointGeometry& geometry, double u, double v);
 
 /// The motion of a joint's degrees of freedom (values q, size Dof()), see the file comment.
 Eigen::Isometry3d JointMotion(const world::Joint& joint, const double* q);

@@ -140,6 +140,18 @@ class ScalarGenerator {
         jv.uni_u = AddVector("uni_u_" + tag + "_", id, VariableKind::kSecondary, unit);
         jv.uni_v = AddVector("uni_v_" + tag + "_", id, VariableKind::kSecondary, unit);
         break;
+      case JointKind::kInPatch: {
+        const std::string prefix = "in_patch_" + tag + "_";
+        jv.patch[0] = AddVariable(prefix + "u" + id, VariableKind::kSystem, Interval(0, 1));
+        jv.patch[1] = AddVariable(prefix + "v" + id, VariableKind::kSystem, Interval(0, 1));
+        jv.patch[2] = AddVariable(prefix + "w" + id, VariableKind::kDummy, Interval(0, 1));
+        const JointGeometry& g = m_.geometry(j);
+        const double largest = g.patch[1].cross(g.patch[2]).norm() +
+                               g.patch[1].cross(g.patch[3]).norm() +
+                               g.patch[3].cross(g.patch[2]).norm();
+        jv.patch[3] = AddVariable(prefix + "l" + id, VariableKind::kSecondary, Interval(0, largest));
+        break;
+      }
       case JointKind::kFree:
         if (joint.link_a == 0) {
           out_.links[joint.link_b].origin =
@@ -219,6 +231,41 @@ class ScalarGenerator {
     return r;
   }
 
+  // poly * (R_link * p): e.g. u * R_B * (p1 - p0) on a patch.
+  Vec3Poly RotateScaled(int link, const Vector3d& p, const Polynomial& poly) const {
+    const Vec3Poly r = Rotate(link, p);
+    return {poly * r[0], poly * r[1], poly * r[2]};
+  }
+
+  // R_B * s(u,v) with the u*v term carried by the dummy w (keeps every monomial bilinear).
+  Vec3Poly PatchPointOnB(int j) const {
+    const world::Joint& joint = w_.joints[j];
+    const JointGeometry& g = m_.geometry(j);
+    const auto& pv = out_.joints[j].patch;
+    return Rotate(joint.link_b, g.patch[0]) +
+           RotateScaled(joint.link_b, g.patch[1], Polynomial::Variable(pv[0])) +
+           RotateScaled(joint.link_b, g.patch[2], Polynomial::Variable(pv[1])) +
+           RotateScaled(joint.link_b, g.patch[3], Polynomial::Variable(pv[2]));
+  }
+
+  // w = u v; l^2 = |n0 + u n1 + v n2|^2; l R_A n_A = R_B (n0 + u n1 + v n2).
+  void AddInPatchEquations(int j) {
+    const world::Joint& joint = w_.joints[j];
+    const JointGeometry& g = m_.geometry(j);
+    const auto& pv = out_.joints[j].patch;
+    const Polynomial u = Polynomial::Variable(pv[0]), v = Polynomial::Variable(pv[1]);
+    const Polynomial l = Polynomial::Variable(pv[3]);
+    Add(u * v - Polynomial::Variable(pv[2]), EquationRole::kDummy);
+    const Vector3d n0 = g.patch[1].cross(g.patch[2]), n1 = g.patch[1].cross(g.patch[3]),
+                   n2 = g.patch[3].cross(g.patch[2]);
+    const Vec3Poly normal_b = Constant(n0) + Vec3Poly{u * n1.x(), u * n1.y(), u * n1.z()} +
+                              Vec3Poly{v * n2.x(), v * n2.y(), v * n2.z()};
+    Add(l * l - Dot(normal_b, normal_b));
+    const Vec3Poly normal_world = Rotate(joint.link_b, n0) + RotateScaled(joint.link_b, n1, u) +
+                                  RotateScaled(joint.link_b, n2, v);
+    AddVectorEquation(RotateScaled(joint.link_a, g.axis_a, l) - normal_world);
+  }
+
   Vec3Poly ScaledU(int link) const {
     const LinkVariables& lv = out_.links[link];
     const Polynomial l = Polynomial::Variable(lv.length);
@@ -252,7 +299,9 @@ class ScalarGenerator {
     const world::Joint& joint = w_.joints[step.joint];
     const JointGeometry& g = m_.geometry(step.joint);
     const Vec3Poly at_a = Rotate(joint.link_a, g.anchor_a, g.a_length_scaled);
-    const Vec3Poly at_b = Rotate(joint.link_b, g.anchor_b, g.b_length_scaled);
+    const Vec3Poly at_b = joint.kind == JointKind::kInPatch
+                              ? PatchPointOnB(step.joint)
+                              : Rotate(joint.link_b, g.anchor_b, g.b_length_scaled);
     const Vec3Poly forward = at_a + Delta(step.joint) - at_b;  // r_B - r_A
     return step.forward ? forward : forward * -1.0;
   }
@@ -319,7 +368,8 @@ class ScalarGenerator {
         Add(Dot(VariableVector(jv.uni_u), VariableVector(jv.uni_v)));
         break;
       case JointKind::kInPatch:
-        throw std::invalid_argument("in_patch joints are not supported by the equation generator yet");
+        AddInPatchEquations(j);
+        break;
       case JointKind::kSpherical:
       case JointKind::kFree:
         break;
@@ -447,6 +497,8 @@ double MaxCoordinate(const Mechanism& mechanism) {
     sum += g.anchor_a.norm() + g.anchor_b.norm();
     if (w.joints[j].kind == JointKind::kPrismatic)
       sum += std::max(std::abs(w.joints[j].range.lo), std::abs(w.joints[j].range.hi));
+    if (w.joints[j].kind == JointKind::kInPatch)  // the contact may be anywhere on the patch
+      for (size_t p = 3; p < w.joints[j].points.size(); ++p) sum += w.joints[j].points[p].norm();
   }
   for (const world::Link& link : w.links)
     sum += link.kind == LinkKind::kDeformX ? link.length_range.hi : link.length;

@@ -31,6 +31,7 @@ struct JointVariables {
   std::array<int, 3> uni_u = {-1, -1, -1};     ///< universal: first axis (world frame)
   std::array<int, 3> uni_v = {-1, -1, -1};     ///< universal: second axis (world frame)
   std::array<int, 2> cosine = {-1, -1};        ///< limit cosines (two for universal joints)
+  std::array<int, 4> patch = {-1, -1, -1, -1};  ///< in_patch: u, v, w = u*v, l = |normal|
   std::array<double, 2> centre = {0.0, 0.0};   ///< centres of the limited ranges
 };
 

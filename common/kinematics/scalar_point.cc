@@ -97,6 +97,11 @@ std::vector<double> ScalarPoint(const ScalarFormulation& f, const Mechanism& m, 
     if (jv.displacement >= 0) x[jv.displacement] = q[m.dofs().joint_offset[j]];
     if (jv.translation[0] >= 0)
       Set(x, jv.translation, poses[joint.link_b].translation() - poses[joint.link_a].translation());
+    if (jv.patch[0] >= 0) {
+      const double* uva = &q[m.dofs().joint_offset[j]];
+      x[jv.patch[0]] = uva[0], x[jv.patch[1]] = uva[1], x[jv.patch[2]] = uva[0] * uva[1];
+      x[jv.patch[3]] = PatchNormal(g, uva[0], uva[1]).norm();
+    }
     if (jv.uni_u[0] >= 0) {
       Set(x, jv.uni_u, poses[joint.link_a].linear() * g.axis_a);
       Set(x, jv.uni_v, poses[joint.link_b].linear() * g.axis_b);
@@ -122,8 +127,8 @@ Poses PosesFromScalarPoint(const ScalarFormulation& f, const Mechanism& m,
     const world::Joint& joint = w.joints[step.joint];
     const JointGeometry& g = m.geometry(step.joint);
     const JointVariables& jv = f.joints[step.joint];
-    const Vector3d anchor_b =
-        g.b_length_scaled ? Vector3d((*lengths)[joint.link_b], 0, 0) : g.anchor_b;
+    Vector3d anchor_b = g.b_length_scaled ? Vector3d((*lengths)[joint.link_b], 0, 0) : g.anchor_b;
+    if (jv.patch[0] >= 0) anchor_b = PatchPoint(g, x[jv.patch[0]], x[jv.patch[1]]);
     Vector3d delta = Vector3d::Zero();
     if (jv.displacement >= 0) delta = x[jv.displacement] * (poses[joint.link_a].linear() * g.axis_a);
     if (joint.kind == JointKind::kFree)

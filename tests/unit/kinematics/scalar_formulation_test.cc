@@ -53,6 +53,7 @@ std::vector<double> RandomJoints(const Mechanism& m, std::mt19937& rng) {
                                                                                : joint.range;
       if (joint.kind == JointKind::kSpherical) r = Interval(-1.0, 1.0);  // inside a cone < 1 rad
       if (joint.kind == JointKind::kFree && i < 3) r = Interval(-0.9, 0.9);  // within MaxCoordinate
+      if (joint.kind == JointKind::kInPatch && i < 2) r = Interval(0, 1);    // patch coordinates
       q[at + i] = std::uniform_real_distribution<double>(r.lo, r.hi)(rng);
     }
   }
@@ -131,6 +132,14 @@ world::World Free() {
   return b.world();
 }
 
+world::World InPatch() {  // a point of the ground slides on a curved (bilinear) patch of B
+  MechanismBuilder b;
+  const int l = b.Link("shell");
+  b.Joint(JointKind::kInPatch, 0, l,
+          {{0, 0, 1}, {0.2, 0.1, 2}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.4}});
+  return b.world();
+}
+
 world::World Bar() {  // a fixed-length bar on a spherical joint: 2 DOF (its spin is not modelled)
   MechanismBuilder b;
   const int l = b.Link("leg", world::LinkKind::kAxisX);
@@ -155,6 +164,7 @@ const Case kCases[] = {
     {"prismatic", 1, Prismatic}, {"spherical", 3, Spherical},
     {"universal", 2, Universal}, {"fix", 0, Fixed},
     {"free", 6, Free},           {"bar", 2, Bar},
+    {"in_patch", 3, InPatch},
     {"chain", 4, Chain},
 };
 
