@@ -10,6 +10,7 @@
 #include "kinematics/mechanism.h"
 #include "kinematics/world_system.h"
 #include "prepare/prepare.h"
+#include "world/world_reader.h"
 
 namespace {
 
@@ -53,6 +54,23 @@ cuik::world::World Ladder(int links) {
   return w;
 }
 
+std::string Point(const Eigen::Vector3d& p) {
+  return "(" + std::to_string(p.x()) + "," + std::to_string(p.y()) + "," + std::to_string(p.z()) + ")";
+}
+
+// The same mechanism as `.world` text, with a cylinder per link, for timing the reader.
+std::string LadderText(const cuik::world::World& w) {
+  std::string text = "[LINKS]\n ground\n";
+  for (size_t l = 1; l < w.links.size(); ++l)
+    text += " " + w.links[l].name + " : cylinder 0.05 (0,0,0) (1,0,0)\n";
+  text += "[JOINTS]\n";
+  for (const cuik::world::Joint& j : w.joints)
+    text += " revolute: " + w.links[j.link_a].name + " " + Point(j.points[0]) + " " +
+            Point(j.points[1]) + " " + w.links[j.link_b].name + " " + Point(j.points[2]) + " " +
+            Point(j.points[3]) + "\n";
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,11 +80,16 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat, "Repetitions (the best is reported)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   const cuik::world::World world = Ladder(links);
-  double best_generate = 1e9, best_text = 1e9, best_prepare = 1e9;
+  const std::string world_text = LadderText(world);
+  double best_read = 1e9, best_generate = 1e9, best_text = 1e9, best_prepare = 1e9;
   size_t variables = 0, equations = 0, prepared_vars = 0;
   for (int r = 0; r < repeat; ++r) {
     const cuik::Params params;
     auto t0 = Clock::now();
+    const cuik::world::World read = cuik::world::ParseWorld(world_text, "ladder.world", params);
+    best_read = std::min(best_read, Seconds(t0));
+    if (read.joints.size() != world.joints.size()) return 1;
+    t0 = Clock::now();
     const cuik::kinematics::Mechanism mechanism(world);
     const auto generated =
         cuik::kinematics::GenerateSystem(mechanism, cuik::Representation::kLinks, params);
@@ -85,10 +108,11 @@ int main(int argc, char** argv) {
               "(%zu variables after preparation)\n",
               world.links.size(), world.joints.size(), world.joints.size() - world.links.size() + 1,
               variables, equations, prepared_vars);
+  std::printf("  read the .world text (%zu bytes):      %8.3f ms\n", world_text.size(), best_read * 1e3);
   std::printf("  generate (tree, geometry, equations): %8.3f ms\n", best_generate * 1e3);
   std::printf("  write .cuik text and parse it back:  %8.3f ms\n", best_text * 1e3);
   std::printf("  prepare (simplify, dummify):          %8.3f ms\n", best_prepare * 1e3);
   std::printf("  total:                                %8.3f ms (best of %d)\n",
-              (best_generate + best_text + best_prepare) * 1e3, repeat);
+              (best_read + best_generate + best_text + best_prepare) * 1e3, repeat);
   return 0;
 }
