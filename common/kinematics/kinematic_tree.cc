@@ -82,7 +82,7 @@ KinematicTree BuildKinematicTree(const world::World& world) {
     }
   }
   for (int l = 0; l < n; ++l)
-    if (!seen[l])
+    if (!seen[l] && world.links[l].kind != world::LinkKind::kConnection)
       throw std::invalid_argument("link '" + world.links[l].name + "' is not connected");
   for (size_t j = 0; j < world.joints.size(); ++j)
     if (!tree_joint[j]) tree.loop_joints.push_back(static_cast<int>(j));

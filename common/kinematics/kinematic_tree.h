@@ -30,7 +30,8 @@ struct KinematicTree {
                                   std::vector<TreeStep>* to_b) const;
 };
 
-/// Builds the tree. Every link must be reachable (the reader adds free joints for the others).
+/// Builds the tree. Every link but connection links (cables and the like, which only follow the
+/// links they join) must be reachable; the reader adds free joints for the others.
 KinematicTree BuildKinematicTree(const world::World& world);
 
 }  // namespace cuik::kinematics

@@ -40,6 +40,21 @@ std::vector<double> Mechanism::LinkLengths(const std::vector<double>& q) const {
   return lengths;
 }
 
+void PlaceConnectionLinks(const world::World& world, Poses& poses) {
+  for (size_t l = 0; l < world.links.size(); ++l) {
+    const world::Link& link = world.links[l];
+    if (link.kind != world::LinkKind::kConnection) continue;
+    const Eigen::Vector3d from = poses[link.connected[0]] * link.connection_points[0];
+    const Eigen::Vector3d to = poses[link.connected[1]] * link.connection_points[1];
+    Isometry3d pose = Isometry3d::Identity();
+    if ((to - from).norm() > 1e-12)
+      pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), to - from)
+                          .toRotationMatrix();
+    pose.translation() = from;
+    poses[l] = pose;
+  }
+}
+
 Poses Mechanism::PosesFromJoints(const std::vector<double>& q) const {
   const std::vector<double> lengths = LinkLengths(q);
   Poses poses(world_.links.size(), Isometry3d::Identity());
@@ -56,6 +71,7 @@ Poses Mechanism::PosesFromJoints(const std::vector<double>& q) const {
     const int parent = tree_.parent_link[link];
     poses[link] = poses[parent] * (step.forward ? a_to_b : a_to_b.inverse());
   }
+  PlaceConnectionLinks(world_, poses);
   return poses;
 }
 

@@ -58,6 +58,10 @@ class Mechanism {
   DofLayout dofs_;
 };
 
+/// Places every connection link (cables, c_legs: no joints) on the segment between its two
+/// points on the links it joins, with its x axis along it; other poses are not changed.
+void PlaceConnectionLinks(const world::World& world, Poses& poses);
+
 /// Computes the `.joints` layout of a world.
 DofLayout MakeDofLayout(const world::World& world);
 

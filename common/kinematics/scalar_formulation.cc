@@ -50,10 +50,12 @@ class ScalarGenerator {
   }
 
   ScalarFormulation Run() {
-    for (size_t l = 1; l < w_.links.size(); ++l) AddLinkVariables(static_cast<int>(l));
+    for (size_t l = 1; l < w_.links.size(); ++l)
+      if (!IsConnection(l)) AddLinkVariables(static_cast<int>(l));
     for (size_t j = 0; j < w_.joints.size(); ++j) AddJointVariables(static_cast<int>(j));
     AddOpenBranchOrigins();
-    for (size_t l = 1; l < w_.links.size(); ++l) AddRotationEquations(static_cast<int>(l));
+    for (size_t l = 1; l < w_.links.size(); ++l)
+      if (!IsConnection(l)) AddRotationEquations(static_cast<int>(l));
     for (size_t j = 0; j < w_.joints.size(); ++j)
       AtJoint(static_cast<int>(j), [&](int k) { AddJointEquations(k), AddLimitEquations(k); });
     for (int j : m_.tree().loop_joints) AtJoint(j, [&](int k) { AddLoopEquations(k); });
@@ -464,7 +466,9 @@ class ScalarGenerator {
   void AddOpenBranchOrigins() {
     const KinematicTree& tree = m_.tree();
     for (size_t l = 1; l < w_.links.size(); ++l) {
-      if (tree.in_loop[l] || tree.children[l] > 0 || out_.links[l].origin[0] >= 0) continue;
+      if (tree.in_loop[l] || tree.children[l] > 0 || out_.links[l].origin[0] >= 0 ||
+          IsConnection(l))
+        continue;
       out_.links[l].origin = AddVector(w_.links[l].name + "_r_", "", VariableKind::kSystem,
                                        Interval(-max_coord_, max_coord_));
       open_branch_.push_back(static_cast<int>(l));
@@ -478,6 +482,7 @@ class ScalarGenerator {
   }
 
   bool IsBar(int link) const { return director_only_[link]; }
+  bool IsConnection(size_t link) const { return w_.links[link].kind == LinkKind::kConnection; }
 
   const Mechanism& m_;
   const world::World& w_;

@@ -86,6 +86,7 @@ std::vector<double> ScalarPoint(const ScalarFormulation& f, const Mechanism& m, 
   std::vector<double> x(f.system.variables.size(), 0.0);
   for (size_t l = 1; l < w.links.size(); ++l) {
     const LinkVariables& lv = f.links[l];
+    if (lv.frame[0][0] < 0) continue;  // connection links have no variables
     SetFrame(lv, poses[l].linear(), x);
     if (lv.length >= 0) x[lv.length] = lengths[l];
     if (lv.origin[0] >= 0) Set(x, lv.origin, poses[l].translation());
@@ -118,7 +119,7 @@ Poses PosesFromScalarPoint(const ScalarFormulation& f, const Mechanism& m,
   lengths->assign(w.links.size(), 0.0);
   for (size_t l = 0; l < w.links.size(); ++l) {
     (*lengths)[l] = f.links[l].length >= 0 ? x[f.links[l].length] : w.links[l].length;
-    if (l > 0) poses[l].linear() = FrameFromPoint(f.links[l], x);
+    if (l > 0 && f.links[l].frame[0][0] >= 0) poses[l].linear() = FrameFromPoint(f.links[l], x);
   }
   // Origins follow the tree: X_A(anchor_a) + delta = X_B(anchor_b).
   for (int l : m.tree().order) {
@@ -142,6 +143,7 @@ Poses PosesFromScalarPoint(const ScalarFormulation& f, const Mechanism& m,
     else
       poses[l].translation() = poses[joint.link_b].translation() + b_world - delta - a_world;
   }
+  PlaceConnectionLinks(w, poses);
   return poses;
 }
 

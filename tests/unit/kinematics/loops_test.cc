@@ -154,3 +154,25 @@ TEST(Loops, VariableLengthLegClosesInBothRepresentations) {
 
 }  // namespace
 }  // namespace cuik::kinematics
+
+namespace cuik::kinematics {
+namespace {
+
+TEST(ConnectionLinks, FollowTheLinksTheyJoinAndAddNoVariables) {
+  testing::MechanismBuilder b;
+  const int arm = b.Link("arm");
+  const int cable = b.Link("cable", world::LinkKind::kConnection);
+  b.world().links[cable].connected = {0, arm};
+  b.world().links[cable].connection_points = {Eigen::Vector3d(0, 2, 0), Eigen::Vector3d(1, 0, 0)};
+  b.RevoluteZ(0, {0, 0, 0}, arm, {0, 0, 0});
+  const world::World& w = b.world();
+  const Mechanism m(w);
+  const ScalarFormulation f = FormulateScalar(m, Representation::kLinks);
+  for (const Variable& v : f.system.variables) EXPECT_EQ(v.name.find("cable"), std::string::npos);
+  const Poses poses = m.PosesFromJoints({M_PI / 2});  // the arm's tip at (0, 1, 0)
+  EXPECT_LT((poses[cable].translation() - Eigen::Vector3d(0, 2, 0)).norm(), 1e-12);
+  EXPECT_LT((poses[cable].linear().col(0) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace cuik::kinematics
