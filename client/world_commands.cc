@@ -137,12 +137,6 @@ int RunFk(const WorldCommandOptions& o) {
   return 0;
 }
 
-double MaxResidual(const System& s, const std::vector<double>& x) {
-  double worst = 0.0;
-  for (const Equation& eq : s.equations) worst = std::max(worst, std::abs(Residual(eq, x)));
-  return worst;
-}
-
 std::string PairName(const world::World& w, const world::CollisionPair& pair) {
   const std::string& other = pair.with_obstacle ? w.obstacles[pair.other].name : w.links[pair.other].name;
   return w.links[pair.link].name + "," + other;

@@ -220,4 +220,10 @@ double Residual(const Equation& eq, const std::vector<double>& point) {
   return d;
 }
 
+double MaxResidual(const System& system, const std::vector<double>& point) {
+  double worst = 0.0;
+  for (const Equation& eq : system.equations) worst = std::max(worst, std::abs(Residual(eq, point)));
+  return worst;
+}
+
 }  // namespace cuik

@@ -150,5 +150,7 @@ double EvaluateLhs(const Equation& eq, const std::vector<double>& point);
 Interval AllowedRange(const Equation& eq);
 /// Residual lhs - rhs at a point (for inequalities, the amount of violation, 0 when satisfied).
 double Residual(const Equation& eq, const std::vector<double>& point);
+/// Largest |Residual| over the scalar equations of system at point (0 for no equations).
+double MaxResidual(const System& system, const std::vector<double>& point);
 
 }  // namespace cuik

@@ -22,21 +22,13 @@ using Eigen::Vector3d;
 using testing::MechanismBuilder;
 using world::JointKind;
 
-double MaxResidual(const System& s, const std::vector<double>& x) {
-  double worst = 0.0;
-  for (const Equation& eq : s.equations) worst = std::max(worst, std::abs(Residual(eq, x)));
+using testing::Nullity;
+
+// Scalar and matrix equations together.
+double AllResiduals(const System& s, const std::vector<double>& x) {
+  double worst = cuik::MaxResidual(s, x);
   for (const MatrixEquation& eq : s.matrix_equations) worst = std::max(worst, MatrixResidual(eq, x));
   return worst;
-}
-
-int Nullity(const System& s, const std::vector<double>& x) {
-  Jacobian jacobian(s, NewtonEquations(s));
-  Eigen::MatrixXd j;
-  jacobian.EvaluateAt(x, j);
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(j).singularValues();
-  int rank = 0;
-  for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-8 * sv[0];
-  return static_cast<int>(s.variables.size()) - rank;
 }
 
 Isometry3d Pose(const Vector3d& t, double angle_z) {
@@ -93,11 +85,11 @@ TEST(Loops, FourBarScalarEquationsVanishOnAssembledConfigurations) {
       const std::vector<double> lengths(4, 0.0);
       const std::vector<double> q = m.JointsFromPoses(poses, lengths);
       const std::vector<double> x = ScalarPoint(f, m, poses, lengths, q);
-      EXPECT_LT(MaxResidual(f.system, x), 1e-9) << theta;
+      EXPECT_LT(AllResiduals(f.system, x), 1e-9) << theta;
       EXPECT_EQ(Nullity(f.system, x), 1) << theta;
       Poses broken = poses;
       broken[2] = Pose(broken[2].translation(), 0.05);  // the coupler turned: the loop opens
-      EXPECT_GT(MaxResidual(f.system, ScalarPoint(f, m, broken, lengths, q)), 1e-3);
+      EXPECT_GT(AllResiduals(f.system, ScalarPoint(f, m, broken, lengths, q)), 1e-3);
     }
   }
 }
@@ -111,9 +103,9 @@ TEST(Loops, FourBarJointsEquationIsTheIdentityOnAssembledConfigurations) {
   EXPECT_TRUE(s.variables[0].circular);
   for (double theta : {0.3, 1.2, 2.5, -2.0}) {
     std::vector<double> q = m.JointsFromPoses(FourBarPoses(theta), std::vector<double>(4, 0.0));
-    EXPECT_LT(MaxResidual(s, q), 1e-9) << theta;
+    EXPECT_LT(AllResiduals(s, q), 1e-9) << theta;
     q[1] += 0.05;
-    EXPECT_GT(MaxResidual(s, q), 1e-3) << theta;
+    EXPECT_GT(AllResiduals(s, q), 1e-3) << theta;
   }
 }
 
@@ -143,12 +135,12 @@ TEST(Loops, VariableLengthLegClosesInBothRepresentations) {
     const std::vector<double> q = m.JointsFromPoses(poses, lengths);
     EXPECT_DOUBLE_EQ(q[0], length);
     const std::vector<double> x = ScalarPoint(f, m, poses, lengths, q);
-    EXPECT_LT(MaxResidual(f.system, x), 1e-9) << theta;
+    EXPECT_LT(AllResiduals(f.system, x), 1e-9) << theta;
     EXPECT_EQ(Nullity(f.system, x), 1) << theta;  // the arm angle; the leg's spin is not modelled
-    EXPECT_LT(MaxResidual(joints, q), 1e-9) << theta;
+    EXPECT_LT(AllResiduals(joints, q), 1e-9) << theta;
     std::vector<double> longer = x;
     longer[f.links[2].length] += 0.1;
-    EXPECT_GT(MaxResidual(f.system, longer), 1e-3);
+    EXPECT_GT(AllResiduals(f.system, longer), 1e-3);
   }
 }
 

@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
+#include "numeric/jacobian.h"
+#include "system/system.h"
 #include "world/world.h"
 
 namespace cuik::testing {
@@ -45,5 +49,17 @@ class MechanismBuilder {
  private:
   world::World w_;
 };
+
+/// Dimension of the kernel of the Jacobian of system's Newton equations at x (numerical rank
+/// with a relative threshold of 1e-8).
+inline int Nullity(const System& s, const std::vector<double>& x) {
+  Jacobian jacobian(s, NewtonEquations(s));
+  Eigen::MatrixXd j;
+  jacobian.EvaluateAt(x, j);
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(j).singularValues();
+  int rank = 0;
+  for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-8 * std::max(1.0, sv[0]);
+  return static_cast<int>(s.variables.size()) - rank;
+}
 
 }  // namespace cuik::testing

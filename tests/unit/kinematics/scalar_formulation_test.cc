@@ -19,22 +19,7 @@ using Eigen::Vector3d;
 using testing::MechanismBuilder;
 using world::JointKind;
 
-double MaxResidual(const System& s, const std::vector<double>& x) {
-  double worst = 0.0;
-  for (const Equation& eq : s.equations) worst = std::max(worst, std::abs(Residual(eq, x)));
-  return worst;
-}
-
-int Nullity(const System& s, const std::vector<double>& x) {
-  Jacobian jacobian(s, NewtonEquations(s));
-  Eigen::MatrixXd j;
-  jacobian.EvaluateAt(x, j);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(j);
-  const Eigen::VectorXd sv = svd.singularValues();
-  int rank = 0;
-  for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-8 * std::max(1.0, sv[0]);
-  return static_cast<int>(s.variables.size()) - rank;
-}
+using testing::Nullity;
 
 // Random `.joints` values within the ranges of the world's degrees of freedom.
 std::vector<double> RandomJoints(const Mechanism& m, std::mt19937& rng) {
