@@ -131,6 +131,20 @@ TEST_F(WorldCliTest, ConvertGoesToLinksAndBack) {
   EXPECT_NEAR(q2, 0.0, 1e-12);
 }
 
+TEST_F(WorldCliTest, EquationsFileAddsConstraintsOnGeneratedVariables) {
+  // The user's file refers to generated variables and world constants by their printed names.
+  Write("extra.cuik", "[SYSTEM EQS]\n arm1_u_y >= py - 0.5;\n");
+  const std::string world = Write("elbow.world", std::string(kPinnedArm) + "[EQUATIONS]\n eqfile : \"extra.cuik\"\n");
+  Write("elbow.param", "SIGMA = 0.001\n");
+  ASSERT_EQ(Cuik("solve -q " + world).exit_code, 0);
+  EXPECT_EQ(Lines(ReadTextFile(Path("elbow.joints"), 1 << 20)).size(), 1u);  // elbow up only
+  const std::string bad = Write("bad.world", std::string(kPinnedArm) + "[EQUATIONS]\n eqfile : \"wrong.cuik\"\n");
+  Write("wrong.cuik", "[SYSTEM EQS]\n arm9_u_y >= 0;\n");
+  const CommandRun r = Cuik("solve " + bad);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("wrong.cuik:2:"), std::string::npos) << r.output;
+}
+
 TEST_F(WorldCliTest, BadWorldGivesALocatedError) {
   const std::string bad = Write("bad.world", "[LINKS]\n ground\n arm\n[JOINTS]\n revolute: ground (0,0,0) (0,0,1) arms (0,0,0) (0,0,1)\n");
   const CommandRun r = Cuik("solve " + bad);
