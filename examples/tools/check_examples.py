@@ -22,6 +22,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cuikfile  # noqa: E402
 import numeric  # noqa: E402
+import world_examples  # noqa: E402
 
 EXAMPLES = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TOL = 1e-9
@@ -131,6 +132,14 @@ def main():
     errors = []
     for name, entry in expected.items():
         before = len(errors)
+        if entry["file"].endswith(".world"):
+            count, ranks = world_examples.check_world_entry(name, entry, errors)
+            status = "ok" if len(errors) == before else "FAILED"
+            what = ("%d solutions" % entry["solutions"] if entry["dimension"] == 0
+                    else "dimension %d" % entry["dimension"])
+            print("%-17s %-6s world, %s, %d reference configurations, closure ranks %s"
+                  % (name, status, what, count, sorted(ranks)))
+            continue
         res = check_entry(name, entry, errors)
         if res is None:
             continue

@@ -20,6 +20,8 @@ import numeric  # noqa: E402
 import rings  # noqa: E402
 import rpr3_instance  # noqa: E402
 import sixr_instance  # noqa: E402
+import world_examples  # noqa: E402
+import world_spatial  # noqa: E402
 
 EXAMPLES = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -289,6 +291,9 @@ def main():
     for fn in (welding, planar2r, fourbar, sixr, rpr3, cyclohexane, cyclooctane):
         for name, entry in fn():
             entries[name] = entry
+    world_spatial.write_generated_worlds()
+    for name, entry in world_examples.entries(entries):
+        entries[name] = entry
     with open(os.path.join(EXAMPLES, "expected.json"), "w") as f:
         json.dump(entries, f, indent=1)
         f.write("\n")
