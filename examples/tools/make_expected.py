@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Computes the expected results of every example and writes examples/expected.json.
 
-Also (re)generates the script-made example files (sixr/sixr.cuik, rpr3/rpr3.cuik). Every
+Also (re)generates the script-made example files (sixr/sixr.cuik, rpr3/rpr3.cuik,
+stewart/stewart.world, sixr/sixr.world). Every
 reference point is computed from the mechanism's geometry (closed form where one exists,
 Newton otherwise); check_examples.py then verifies them against the .cuik files.
 
-Usage: python3 examples/tools/make_expected.py   (takes about a minute)
+Usage: python3 examples/tools/make_expected.py [--worlds-only]   (a few minutes; the Stewart
+platform's multi-start Newton takes most of it)
 """
 
 import json
@@ -287,14 +289,21 @@ def cyclooctane():
 
 
 def main():
+    """Recomputes every entry; with --worlds-only, only the .world entries (the others are kept
+    from the existing expected.json)."""
+    path = os.path.join(EXAMPLES, "expected.json")
     entries = {}
-    for fn in (welding, planar2r, fourbar, sixr, rpr3, cyclohexane, cyclooctane):
-        for name, entry in fn():
-            entries[name] = entry
+    if "--worlds-only" in sys.argv[1:]:
+        with open(path) as f:
+            entries = {k: v for k, v in json.load(f).items() if not v["file"].endswith(".world")}
+    else:
+        for fn in (welding, planar2r, fourbar, sixr, rpr3, cyclohexane, cyclooctane):
+            for name, entry in fn():
+                entries[name] = entry
     world_spatial.write_generated_worlds()
     for name, entry in world_examples.entries(entries):
         entries[name] = entry
-    with open(os.path.join(EXAMPLES, "expected.json"), "w") as f:
+    with open(path, "w") as f:
         json.dump(entries, f, indent=1)
         f.write("\n")
     print("wrote %d entries" % len(entries), file=sys.stderr)

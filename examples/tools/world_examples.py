@@ -132,12 +132,12 @@ def welding_entries():
                         "both elbows, where reachable"),
             "reference_joints": c2,
             "collision_samples": wp.welding_collision_samples(),
-            "collision_why": ("only link1 and link2 (with the elbow and wrist housings of radius "
-                              "0.08) are checked against the beam (y >= 2.05); the samples lie "
-                              "on the solution surface with the wrist centre at (0, 0.75), "
-                              "(0.4, 1.5) and (0.1, 1.96) (clear, the last by 0.01) and at "
-                              "(0.1, 1.971) and (0.1, 1.99) (the wrist housing penetrates the "
-                              "beam by 0.001 and 0.02).")}),
+            "collision_why": ("only link1 and link2 (with the base, elbow and wrist housings of "
+                              "radius 0.08) are checked against the beam (y >= 2.05); the "
+                              "samples lie on the solution surface with the wrist centre at "
+                              "(0, 0.75), (0.4, 1.5) and (0.1, 1.96) (clear by 1.22, 0.47 and "
+                              "0.01: clear_distances) and at (0.1, 1.971) and (0.1, 1.99) (the "
+                              "wrist housing enters the beam by 0.001 and 0.02).")}),
     ]
 
 
@@ -192,14 +192,15 @@ def stewart_entry():
     base, plat, rho, p, r = ws.stewart_geometry()
     return [("stewart", {
         "file": "stewart/stewart.world", "dimension": 0, "solutions": len(sols),
-        "complete": False,
+        "complete": True,
         "why": ("6 legs of fixed lengths between a planar base and a planar platform: the "
                 "forward kinematics of a general 6-6 Stewart-Gough platform (at most 40 "
                 "complex solutions, in mirror pairs z -> -z since both anchor sets are "
                 "planar). Newton from %d random poses (position in [-2,2]^3, uniformly random "
-                "rotation) finds %d distinct real poses, each hit >= %d times, the planted one "
-                "among them; that they are all is a multi-start result, to be confirmed by the "
-                "complete solver." % (starts, len(sols), min(hits))),
+                "rotation) finds %d distinct real poses (2 mirror pairs), each hit >= %d "
+                "times, the planted one among them; the complete branch-and-prune solver "
+                "('cuik solve stewart.world', FLINKS, SIGMA = 1e-3) also returns exactly 4 "
+                "boxes, all verified, near these poses." % (starts, len(sols), min(hits))),
         "joint_space_note": ("in joint space every leg can also spin about its own axis, 6 "
                              "dimensions the scalar formulation does not have (the reference "
                              "configurations take spin 0 at the base joints); the leg lengths "

@@ -110,14 +110,36 @@ def wrist_height_configuration(wx, wy, elbow=1):
     return joints_of(welding_mechanism(2), welding_poses(x, phi, elbow))
 
 
+RL = 0.04  # link radius (welding worlds)
+
+
+def beam_gap(q):
+    """Distance from link1 and link2 (cylinders of radius RL, housings of radius RH at the base,
+    elbow and wrist) to the beam's lower side y = PY, for arms below it (negative: overlap)."""
+    poses, _ = welding_mechanism(2).poses_from_joints(q)
+    top = max(max(poses[1][1][3], poses[2][1][3]) + RH,  # base/elbow housings
+              poses[2][1][3] + math.sin(planar_angle(poses[2])) * L2 + RH)  # wrist housing
+    return PY - top
+
+
+def planar_angle(pose):
+    return math.atan2(pose[1][0], pose[0][0])
+
+
 def welding_collision_samples():
     """Configurations on the welding2D set that clear, graze or hit the beam: the wrist
-    housing (radius RH) reaches y = wy + RH against the beam's lower side PY."""
-    out = {"clear": [], "colliding": []}
+    housing (radius RH) reaches y = wy + RH against the beam's lower side PY. The clear ones
+    come with their distance to the beam."""
+    out = {"clear": [], "colliding": [], "clear_distances": []}
     for wx, wy in ((0.0, 0.75), (0.4, 1.5), (0.1, PY - RH - 0.01)):
-        out["clear"].append(wrist_height_configuration(wx, wy))
+        q = wrist_height_configuration(wx, wy)
+        out["clear"].append(q)
+        out["clear_distances"].append(beam_gap(q))
     for wx, wy in ((0.1, PY - RH + 0.001), (0.1, PY - RH + 0.02)):
-        out["colliding"].append(wrist_height_configuration(wx, wy))
+        q = wrist_height_configuration(wx, wy)
+        if beam_gap(q) >= 0:
+            raise ValueError("a colliding sample does not reach the beam")
+        out["colliding"].append(q)
     return out
 
 

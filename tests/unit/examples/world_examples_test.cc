@@ -127,8 +127,9 @@ TEST(WorldExamples, GeneratedTextParsesBackToTheSameSystem) {
 }
 
 // The welding robot's beam: configurations of the welding2D surface whose wrist housing stays
-// below the beam are free, those whose housing enters it (by 0.001 or 0.02) collide, with
-// link2; the two welding0D solutions are free.
+// below the beam are free, at the distance the housing's top is from it (down to 0.01); those
+// whose housing enters it (by 0.001 or 0.02) collide, with link2; the two welding0D solutions
+// are free.
 TEST(WorldExamples, WeldingRobotCollidesWithTheBeamOnlyWhenItReachesIt) {
   const auto w = LoadWorldExample("welding2D_world");
   const collide::CollisionModel model(w->world);
@@ -138,8 +139,8 @@ TEST(WorldExamples, WeldingRobotCollidesWithTheBeamOnlyWhenItReachesIt) {
   const auto& samples = w->entry["collision_samples"];
   for (const char* kind : {"clear", "colliding"}) {
     ASSERT_FALSE(samples[kind].empty());
-    for (const auto& sample : samples[kind]) {
-      const std::vector<double> q = sample.get<std::vector<double>>();
+    for (size_t i = 0; i < samples[kind].size(); ++i) {
+      const std::vector<double> q = samples[kind][i].get<std::vector<double>>();
       const Poses poses = w->mechanism->PosesFromJoints(q);
       const std::vector<double> x =
           kinematics::ScalarPoint(f, *w->mechanism, poses, w->mechanism->LinkLengths(q), q);
@@ -149,6 +150,9 @@ TEST(WorldExamples, WeldingRobotCollidesWithTheBeamOnlyWhenItReachesIt) {
       if (!r.collision_free) {
         EXPECT_EQ(w->world.links[r.first_collision->pair.link].name, "link2");
         EXPECT_TRUE(r.first_collision->pair.with_obstacle);
+      } else {  // the gap between the highest housing and the beam's lower side
+        const collide::QueryResult d = model.Distance(poses);
+        EXPECT_NEAR(d.min_distance, samples["clear_distances"][i].get<double>(), 1e-6);
       }
     }
   }
