@@ -67,9 +67,9 @@ inline std::unique_ptr<LoadedWorld> LoadWorldExample(const std::string& name) {
 }
 
 /// Largest |residual| of the equations (scalar and matrix) of s at x.
-inline double MaxResidual(const System& s, const std::vector<double>& x) {
+inline double AllResiduals(const System& s, const std::vector<double>& x) {
   double worst = 0.0;
-  for (const Equation& eq : s.equations) worst = std::max(worst, std::abs(Residual(eq, x)));
+  worst = cuik::MaxResidual(s, x);
   for (const MatrixEquation& eq : s.matrix_equations)
     worst = std::max(worst, MatrixResidual(eq, x));
   return worst;

@@ -17,7 +17,7 @@ namespace {
 
 using kinematics::Poses;
 using testing::LoadWorldExample;
-using testing::MaxResidual;
+using testing::AllResiduals;
 using testing::WorldEntryNames;
 
 // A deterministic perturbation of every value of q (steps of +-0.03 .. +-0.07).
@@ -58,12 +58,12 @@ TEST(WorldExamples, ReferencesSatisfyLinksAndFlinksEquations) {
         const Poses poses = m.PosesFromJoints(refs[k]);
         const std::vector<double> lengths = m.LinkLengths(refs[k]);
         const std::vector<double> x = kinematics::ScalarPoint(f, m, poses, lengths, refs[k]);
-        EXPECT_LT(MaxResidual(f.system, x), 1e-9) << name << " configuration " << k;
+        EXPECT_LT(AllResiduals(f.system, x), 1e-9) << name << " configuration " << k;
         EXPECT_LT(testing::RangeExcess(f.system, x), 1e-9) << name << " configuration " << k;
         const std::vector<double> bad = Perturbed(refs[k]);
         const std::vector<double> y =
             kinematics::ScalarPoint(f, m, m.PosesFromJoints(bad), m.LinkLengths(bad), bad);
-        EXPECT_GT(MaxResidual(f.system, y), 1e-4) << name << " perturbed configuration " << k;
+        EXPECT_GT(AllResiduals(f.system, y), 1e-4) << name << " perturbed configuration " << k;
       }
     }
   }
@@ -78,8 +78,8 @@ TEST(WorldExamples, ReferencesSatisfyJointsMatrixEquations) {
     ASSERT_EQ(s.variables.size(), static_cast<size_t>(w->mechanism->dofs().size)) << name;
     const std::vector<std::vector<double>> refs = w->References();
     for (size_t k = 0; k < refs.size(); ++k) {
-      EXPECT_LT(MaxResidual(s, refs[k]), 1e-9) << name << " configuration " << k;
-      EXPECT_GT(MaxResidual(s, Perturbed(refs[k])), 1e-4) << name << " configuration " << k;
+      EXPECT_LT(AllResiduals(s, refs[k]), 1e-9) << name << " configuration " << k;
+      EXPECT_GT(AllResiduals(s, Perturbed(refs[k])), 1e-4) << name << " configuration " << k;
     }
   }
 }
@@ -117,11 +117,11 @@ TEST(WorldExamples, GeneratedTextParsesBackToTheSameSystem) {
       const kinematics::Mechanism& m = *w->mechanism;
       const std::vector<double> x =
           kinematics::ScalarPoint(*g.scalar, m, m.PosesFromJoints(q), m.LinkLengths(q), q);
-      EXPECT_LT(MaxResidual(parsed, x), 1e-9) << name;
+      EXPECT_LT(AllResiduals(parsed, x), 1e-9) << name;
       const std::vector<double> bad = Perturbed(q);
       const std::vector<double> y =
           kinematics::ScalarPoint(*g.scalar, m, m.PosesFromJoints(bad), m.LinkLengths(bad), bad);
-      EXPECT_NEAR(MaxResidual(parsed, y), MaxResidual(g.system, y), 1e-9) << name;
+      EXPECT_NEAR(AllResiduals(parsed, y), AllResiduals(g.system, y), 1e-9) << name;
     }
   }
 }
@@ -144,7 +144,7 @@ TEST(WorldExamples, WeldingRobotCollidesWithTheBeamOnlyWhenItReachesIt) {
       const Poses poses = w->mechanism->PosesFromJoints(q);
       const std::vector<double> x =
           kinematics::ScalarPoint(f, *w->mechanism, poses, w->mechanism->LinkLengths(q), q);
-      EXPECT_LT(MaxResidual(f.system, x), 1e-9) << "samples lie on the solution set";
+      EXPECT_LT(AllResiduals(f.system, x), 1e-9) << "samples lie on the solution set";
       const collide::QueryResult r = model.Check(poses);
       EXPECT_EQ(r.collision_free, std::string(kind) == "clear") << kind;
       if (!r.collision_free) {

@@ -25,7 +25,7 @@ namespace {
 
 using testing::LoadWorldExample;
 using testing::LoadedWorld;
-using testing::MaxResidual;
+using testing::AllResiduals;
 
 struct Solved {
   std::shared_ptr<const WorldProblem> problem;
@@ -111,7 +111,7 @@ Solved CheckSolvedWorld(const std::string& name) {
   // kinematics, are a configuration about as close to the set as the centre itself.
   const std::vector<std::vector<double>> joints = SolutionJoints(s);
   for (size_t b = 0; b < joints.size(); ++b) {
-    const double residual = MaxResidual(s.problem->generated.system, PointOf(*s.problem, joints[b]));
+    const double residual = AllResiduals(s.problem->generated.system, PointOf(*s.problem, joints[b]));
     EXPECT_LE(residual, 2 * s.boxes[b].error + 1e-9) << name << " solution " << b;
     if (dim == 0) {
       EXPECT_LT(residual, 1e-9) << name << " solution " << b;
