@@ -59,6 +59,11 @@ TEST_F(WorldCliTest, EquationsWritesACuikFileThatReadsBack) {
   EXPECT_GE(s.FindVariable("arm2_v_y"), 0);
   EXPECT_FALSE(s.equations.empty());
   ASSERT_EQ(Cuik("equations " + world_ + " --representation joints -o " + Path("j.cuik")).exit_code, 0);
+  ASSERT_EQ(Cuik("equations " + world_).exit_code, 0);  // regenerating its own output is fine
+  Write("arm.cuik", "% written by hand\n[SYSTEM VARS]\n x : [0, 1]\n");
+  EXPECT_EQ(Cuik("equations " + world_).exit_code, 2);  // a hand-written file is kept
+  EXPECT_EQ(ReadTextFile(Path("arm.cuik"), 1 << 20).rfind("% written by hand", 0), 0u);
+  EXPECT_EQ(Cuik("equations --force " + world_).exit_code, 0);
   EXPECT_EQ(ReadCuikFile(Path("j.cuik"), Params{}).matrix_equations.size(), 1u);
 }
 
