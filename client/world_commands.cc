@@ -228,7 +228,7 @@ void RegisterWorldCommands(CLI::App& app, int* exit_code) {
   cmd->add_option("-o,--output", eq->output, "Output path (default NAME.cuik; - for stdout)");
   cmd->add_flag("--force", eq->force, "Overwrite the output even if Cuik did not generate it");
   cmd->add_option("--representation", eq->representation,
-                  "links, flinks or joints (default: the REPRESENTATION parameter, LINKS)");
+                  "links, flinks or joints (default: the REPRESENTATION parameter, FLINKS)");
   cmd->callback([eq, exit_code] { *exit_code = RunEquations(*eq); });
 
   auto fk = std::make_shared<WorldCommandOptions>();

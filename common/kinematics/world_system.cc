@@ -11,7 +11,7 @@
 namespace cuik::kinematics {
 
 Representation SolvableRepresentation(Representation requested) {
-  return requested == Representation::kFlinks ? Representation::kFlinks : Representation::kLinks;
+  return requested == Representation::kLinks ? Representation::kLinks : Representation::kFlinks;
 }
 
 GeneratedSystem GenerateSystem(const Mechanism& mechanism, Representation representation,

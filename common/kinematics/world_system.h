@@ -20,8 +20,8 @@ struct GeneratedSystem {
 };
 
 /// The representation `solve` uses: the parameter's unless it is JOINTS or QLINKS, which the
-/// branch-and-prune solver cannot use (matrix equations) or Cuik does not generate: then LINKS,
-/// the original's historical default (FORMATS.md §5).
+/// branch-and-prune solver cannot use (matrix equations) or Cuik does not generate: then FLINKS,
+/// which solves far faster than LINKS (docs/design-notes.md).
 Representation SolvableRepresentation(Representation requested);
 
 /// Generates the system of mechanism in representation (QLINKS is refused with

@@ -16,7 +16,7 @@ enum class Sampling { kAmbient, kKdtree, kTangent };
 /// All parameters; the member initialisers are the documented defaults.
 struct Params {
   double epsilon = 1e-6;             ///< EPSILON: numerical zero
-  Representation representation = Representation::kLinks;  ///< REPRESENTATION (LINKS: see FORMATS.md §5)
+  Representation representation = Representation::kFlinks;  ///< REPRESENTATION (see docs/design-notes.md)
   double rho = 0.45;                 ///< RHO: repeat pruning while a side shrinks below RHO
   double sigma = 0.1;                ///< SIGMA: a box this small is a solution
   double small_sigma = 1e-4;         ///< SMALL_SIGMA: pruning stops below this size

@@ -125,7 +125,7 @@ TEST_F(WorldCliTest, ConvertGoesToLinksAndBack) {
   int count = 0;
   for (; values >> v; ++count)
     if (count == 0) first = v;
-  EXPECT_EQ(count, 12);  // u and v of two links
+  EXPECT_EQ(count, 18);  // u, v and w of two links (FLINKS)
   EXPECT_NEAR(first, std::cos(0.3), 1e-12);  // arm1_u_x
   ASSERT_EQ(Cuik("convert " + world_ + " " + Path("s.links") + " " + Path("b.joints")).exit_code, 0);
   // The spanning-tree joints (base and pin) come back; the elbow, which closes the loop, is

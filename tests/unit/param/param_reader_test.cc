@@ -29,11 +29,11 @@ TEST(ParamReader, EmptyTextKeepsTheDefaults) {
   const Params p = Parse("% nothing here\n");
   const Params d;
   EXPECT_EQ(p.epsilon, d.epsilon);
-  EXPECT_EQ(p.representation, Representation::kLinks);
+  EXPECT_EQ(p.representation, Representation::kFlinks);
   EXPECT_EQ(p.sigma, 0.1);
   EXPECT_EQ(p.g_axis, -3);
   EXPECT_EQ(Lookup(p, "G_AXIS"), 6.0);
-  EXPECT_EQ(Lookup(p, "REPRESENTATION"), 0.0);
+  EXPECT_EQ(Lookup(p, "REPRESENTATION"), 1.0);
   EXPECT_EQ(Lookup(p, "BI_RRT"), 1.0);
   EXPECT_EQ(Lookup(p, "MAX_CHARTS"), 150000.0);
   double v = 0;
