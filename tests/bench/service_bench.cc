@@ -127,6 +127,9 @@ class Child {
   pid_t pid_ = -1;
 };
 
+/// Build tree holding server/cuik-coordinator and worker/cuik-worker (--bin-dir).
+std::string g_bin_dir = CUIK_BINARY_DIR;
+
 /// user + system CPU seconds of a process, all threads (/proc/PID/stat; 10 ms resolution).
 double ProcessCpuSeconds(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
@@ -203,7 +206,7 @@ class Coordinator {
     fs::remove(port_file);
     child_ = std::make_unique<Child>(
         std::vector<std::string>{
-            CUIK_BINARY_DIR "/server/cuik-coordinator", "--listen", "127.0.0.1:0", "--data",
+            g_bin_dir + "/server/cuik-coordinator", "--listen", "127.0.0.1:0", "--data",
             durable ? dir + "/data" : "", "--port-file", port_file, "--task-boxes",
             std::to_string(task.boxes), "--task-ms", std::to_string(task.ms), "--metrics-listen",
             "127.0.0.1:" + std::to_string(metrics_port_), "--log-level", "warn"},
@@ -358,7 +361,7 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   std::vector<std::unique_ptr<Child>> pool;
   for (int i = 0; i < workers; ++i)
     pool.push_back(std::make_unique<Child>(
-        std::vector<std::string>{CUIK_BINARY_DIR "/worker/cuik-worker", "--coordinator",
+        std::vector<std::string>{g_bin_dir + "/worker/cuik-worker", "--coordinator",
                                  coordinator.address(), "--threads", "1", "--id",
                                  "w" + std::to_string(i), "--log-level", "warn"},
         dir + "/worker" + std::to_string(i) + ".log"));
@@ -754,6 +757,9 @@ int main(int argc, char** argv) {
   app.add_option("--scale-stores", scale_stores, "Part 3: coordinator job stores (disk, memory)")
       ->delimiter(',')
       ->check(CLI::IsMember({"disk", "memory"}))
+      ->capture_default_str();
+  app.add_option("--bin-dir", g_bin_dir,
+                 "Tree with server/cuik-coordinator and worker/cuik-worker (compare builds)")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);
