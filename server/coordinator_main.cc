@@ -32,7 +32,8 @@ std::string RenderMetrics(cuik::JobManager& manager) {
   metric("cuik_tasks_completed_total", "Task completions applied.", "counter", c.tasks_completed);
   metric("cuik_duplicate_completions_total", "Late or duplicate completions dropped.", "counter", c.duplicates);
   metric("cuik_leases_expired_total", "Leases returned to a frontier after their deadline.", "counter", c.leases_expired);
-  metric("cuik_store_commits_total", "Job-store transactions for completions.", "counter", c.store_commits);
+  metric("cuik_store_commits_total", "Job-store transactions (each commits a group of writes).", "counter", c.store_commits);
+  metric("cuik_store_writes_total", "Job-store writes committed (a completion call is one).", "counter", c.store_writes);
   metric("cuik_jobs_submitted_total", "Jobs accepted.", "counter", c.jobs_submitted);
   metric("cuik_jobs_active", "Jobs not finished.", "gauge", manager.active_jobs());
   out += "# HELP cuik_job_boxes_processed Boxes processed per job.\n# TYPE cuik_job_boxes_processed gauge\n";

@@ -6,35 +6,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <random>
 
 #include "diag/diagnostic.h"
 #include "proto/convert.h"
+#include "server/managed_job.h"
 
 namespace cuik {
 
 using Code = ServiceError::Code;
 
-struct JobManager::Job {
-  std::string id;
-  v1::JobKind kind = v1::JOB_KIND_SOLVE;
-  v1::JobState state = v1::JOB_STATE_QUEUED;
-  std::string owner;
-  int priority = 0;
-  double submitted = 0;
-  std::string message;
-  v1::Problem problem;
-  std::string hash;
-  std::unique_ptr<ReadyProblem> ready;
-  std::unique_ptr<JobSearch> search;
-  LeaseClock::time_point started = LeaseClock::now();
-  double wall_offset = 0;  // wall seconds from before a restart
-
-  bool Done() const { return state >= v1::JOB_STATE_SUCCEEDED; }
-  double Wall() const {
-    return wall_offset + std::chrono::duration<double>(LeaseClock::now() - started).count();
-  }
-};
 
 std::string ProblemHash(const v1::Problem& problem) {
   const std::string bytes = problem.SerializeAsString();  // deterministic for one message
@@ -57,7 +39,13 @@ double UnixNow() {
 
 }  // namespace
 
-JobManager::JobManager(ManagerOptions options) : options_(std::move(options)), store_(options_.data_dir) {
+JobManager::JobManager(ManagerOptions options)
+    : options_(std::move(options)), store_(options_.data_dir), log_(store_, [this] {
+        // Watchers wait for durable results under mutex_: taking it orders this wake-up after
+        // their check.
+        std::lock_guard lock(mutex_);
+        changed_.notify_all();
+      }) {
   // Lease ids must not repeat across restarts: workers deliver results for leases granted before
   // a restart, and such a result must not match a lease granted since (for another box). A random
   // start in [1, 2^62) makes a collision between two incarnations negligible.
@@ -67,12 +55,35 @@ JobManager::JobManager(ManagerOptions options) : options_(std::move(options)), s
   options_.task_boxes = std::max<uint32_t>(options_.task_boxes, 1);
   options_.task_ms = std::max<uint32_t>(options_.task_ms, 1);
   RestoreJobs();
+  WaitDurableOrDie(log_.last_ticket());
   expiry_thread_ = std::thread([this] { ExpiryLoop(); });
 }
 
 JobManager::~JobManager() {
   Shutdown();
   if (expiry_thread_.joinable()) expiry_thread_.join();
+  WaitDurableOrDie(log_.last_ticket());
+}
+
+uint64_t JobManager::AppendOrDie(CommitLog::Write write) {
+  return log_.Append([write = std::move(write)](JobStore& store) {
+    try {
+      write(store);
+    } catch (const std::exception& e) {
+      spdlog::critical("job store write failed: {}; stopping so a restart resumes from the store", e.what());
+      std::abort();
+    }
+  });
+}
+
+void JobManager::WaitDurableOrDie(uint64_t ticket) {
+  if (ticket == 0) return;
+  try {
+    log_.WaitDurable(ticket);
+  } catch (const std::exception& e) {
+    spdlog::critical("job store commit failed: {}; stopping so a restart resumes from the store", e.what());
+    std::abort();
+  }
 }
 
 void JobManager::Shutdown() {
@@ -118,6 +129,7 @@ void JobManager::RestoreJobs() {
       job->search->RestoreStatistics(FromProto(stats));
       job->search->RestoreLeaseCounters(stats.leases_expired(), stats.duplicate_completions());
       for (SolutionBox& s : c.solutions) job->search->RestoreSolution(std::move(s));
+      job->durable_solutions = job->search->solutions().size();
       if (!job->Done())
         for (SearchNode& n : c.pending) job->search->AddPending(std::move(n));
     }
@@ -159,13 +171,26 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
   SearchNode root{Box(system.variables.size()), ""};
   for (size_t i = 0; i < root.box.size(); ++i) root.box[i] = system.variables[i].range;
 
-  std::lock_guard lock(mutex_);
-  if (active_jobs_locked() >= options_.max_jobs)
+  std::unique_lock lock(mutex_);
+  if (active_jobs_locked() + submitting_ >= options_.max_jobs)
     throw ServiceError(Code::kResourceExhausted, "too many unfinished jobs on this coordinator");
   job->id = NewJobId();
   StoredJob row{job->id, job->kind, job->state, owner, job->priority, problem.SerializeAsString(),
                 job->submitted, "", ToProto(SolveStatistics{}).SerializeAsString()};
-  store_.CreateJob(row, root);
+  // Accepted once its row is durable; only then can it be leased, so every later write of the
+  // job follows its row in the store.
+  const uint64_t created = log_.Append([row = std::move(row), root](JobStore& store) { store.CreateJob(row, root); });
+  ++submitting_;
+  lock.unlock();
+  try {
+    log_.WaitDurable(created);
+  } catch (...) {
+    lock.lock();
+    --submitting_;
+    throw;
+  }
+  lock.lock();
+  --submitting_;
   if (job->ready->prepared.inconsistent) {
     job->message = "no solution: " + job->ready->prepared.inconsistency;
   } else {
@@ -179,7 +204,11 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
   FinishIfDone(ref);
   changed_.notify_all();
   spdlog::info("job {} submitted by '{}' ({} variables)", ref.id, owner, system.variables.size());
-  return InfoOf(ref, false);
+  v1::JobInfo info = InfoOf(ref, false);
+  const uint64_t last = log_.last_ticket();
+  lock.unlock();
+  WaitDurableOrDie(last);  // an inconsistent problem's job is finished at once
+  return info;
 }
 
 int JobManager::active_jobs_locked() const {
@@ -243,13 +272,16 @@ void JobManager::SetState(Job& job, v1::JobState state, const std::string& messa
   job.state = state;
   if (job.Done()) unfinished_.erase(job.id);
   if (!message.empty()) job.message = message;
-  v1::JobStatistics st = InfoOf(job, false).statistics();
-  store_.UpdateJobState(job.id, state, job.message, st.SerializeAsString());
+  const std::string stats = InfoOf(job, false).statistics().SerializeAsString();
+  const uint64_t ticket = AppendOrDie([id = job.id, state, message = job.message, stats](JobStore& store) {
+    store.UpdateJobState(id, state, message, stats);
+  });
+  if (job.Done()) job.done_ticket = ticket;
 }
 
 void JobManager::Fail(Job& job, const std::string& message) {
   for (uint64_t id : job.search->Clear()) ForgetLease(id);
-  store_.DropPending(job.id);
+  AppendOrDie([id = job.id](JobStore& store) { store.DropPending(id); });
   SetState(job, v1::JOB_STATE_FAILED, message);
 }
 
@@ -257,7 +289,7 @@ void JobManager::FinishIfDone(Job& job) {
   if (job.Done() || !job.search || !job.search->Finished()) return;
   const bool early = job.search->pending() > 0 || job.search->leased() > 0;
   for (uint64_t id : job.search->Clear()) ForgetLease(id);
-  if (early) store_.DropPending(job.id);
+  if (early) AppendOrDie([id = job.id](JobStore& store) { store.DropPending(id); });
   SolveStatistics st = job.search->statistics();
   st.stopped_early = early;
   job.search->RestoreStatistics(st);
@@ -266,24 +298,28 @@ void JobManager::FinishIfDone(Job& job) {
 }
 
 v1::JobInfo JobManager::Cancel(const std::string& id, const std::string& caller, bool admin) {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   Job& job = FindJob(id);
   if (!admin && job.owner != caller) throw ServiceError(Code::kPermissionDenied, "job '" + id + "' belongs to another client");
   if (!job.Done()) {
     for (uint64_t lease : job.search ? job.search->Clear() : std::vector<uint64_t>{}) ForgetLease(lease);
-    store_.DropPending(job.id);
+    AppendOrDie([id = job.id](JobStore& store) { store.DropPending(id); });
     SetState(job, v1::JOB_STATE_CANCELLED, "cancelled by " + (caller.empty() ? std::string("client") : caller));
     changed_.notify_all();
   }
-  return InfoOf(job, false);
+  v1::JobInfo info = InfoOf(job, false);
+  const uint64_t last = log_.last_ticket();
+  lock.unlock();
+  WaitDurableOrDie(last);
+  return info;
 }
 
 void JobManager::Delete(const std::string& id, const std::string& caller, bool admin) {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   Job& job = FindJob(id);
   if (!admin && job.owner != caller) throw ServiceError(Code::kPermissionDenied, "job '" + id + "' belongs to another client");
   if (!job.Done()) throw ServiceError(Code::kFailedPrecondition, "job '" + id + "' is still running: cancel it first");
-  store_.DeleteJob(id);
+  const uint64_t deleted = AppendOrDie([id](JobStore& store) { store.DeleteJob(id); });
   const std::string hash = job.hash;
   unfinished_.erase(id);
   jobs_.erase(id);
@@ -295,6 +331,8 @@ void JobManager::Delete(const std::string& id, const std::string& caller, bool a
       break;
     }
   changed_.notify_all();
+  lock.unlock();
+  WaitDurableOrDie(deleted);
 }
 
 JobManager::Job* JobManager::PickJobForLease() {
@@ -308,35 +346,39 @@ JobManager::Job* JobManager::PickJobForLease() {
   return best;
 }
 
+void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std::vector<v1::Task>* tasks) {
+  const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
+                                                std::chrono::duration<double>(options_.lease_seconds));
+  for (uint32_t n = 0; n < max_tasks; ++n) {
+    Job* job = PickJobForLease();
+    if (!job) break;
+    const uint64_t lease_id = next_lease_id_++;
+    std::optional<cuik::Lease> lease = job->search->LeaseNext(lease_id, worker, deadline);
+    if (!lease) break;
+    if (job->state == v1::JOB_STATE_QUEUED) job->state = v1::JOB_STATE_RUNNING;
+    lease_owner_job_[lease_id] = job->id;
+    lease_worker_[lease_id] = worker;
+    WorkerStats& w = workers_[worker];
+    ++w.tasks_leased;
+    w.last_seen = LeaseClock::now();
+    v1::Task& t = tasks->emplace_back();
+    t.set_lease_id(lease_id);
+    t.set_job_id(job->id);
+    t.set_problem_hash(job->hash);
+    *t.mutable_root() = ToProto(lease->node);
+    t.set_budget_boxes(options_.task_boxes);
+    t.set_budget_ms(options_.task_ms);
+    t.set_lease_seconds(options_.lease_seconds);
+    ++counters_.tasks_leased;
+  }
+}
+
 std::vector<v1::Task> JobManager::Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms) {
   std::unique_lock lock(mutex_);
   std::vector<v1::Task> tasks;
   const auto give_up = LeaseClock::now() + std::chrono::milliseconds(wait_ms);
-  while (tasks.empty() && !shutting_down_) {
-    while (tasks.size() < max_tasks) {
-      Job* job = PickJobForLease();
-      if (!job) break;
-      const uint64_t lease_id = next_lease_id_++;
-      const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
-                                                    std::chrono::duration<double>(options_.lease_seconds));
-      std::optional<cuik::Lease> lease = job->search->LeaseNext(lease_id, worker, deadline);
-      if (!lease) break;
-      if (job->state == v1::JOB_STATE_QUEUED) job->state = v1::JOB_STATE_RUNNING;
-      lease_owner_job_[lease_id] = job->id;
-      lease_worker_[lease_id] = worker;
-      WorkerStats& w = workers_[worker];
-      ++w.tasks_leased;
-      w.last_seen = LeaseClock::now();
-      v1::Task& t = tasks.emplace_back();
-      t.set_lease_id(lease_id);
-      t.set_job_id(job->id);
-      t.set_problem_hash(job->hash);
-      *t.mutable_root() = ToProto(lease->node);
-      t.set_budget_boxes(options_.task_boxes);
-      t.set_budget_ms(options_.task_ms);
-      t.set_lease_seconds(options_.lease_seconds);
-      ++counters_.tasks_leased;
-    }
+  while (!shutting_down_) {
+    LeaseLocked(worker, max_tasks, &tasks);
     if (!tasks.empty() || LeaseClock::now() >= give_up) break;
     changed_.wait_until(lock, give_up);
   }
@@ -344,11 +386,11 @@ std::vector<v1::Task> JobManager::Lease(const std::string& worker, uint32_t max_
 }
 
 std::vector<bool> JobManager::Complete(const std::string& worker,
-                                       const google::protobuf::RepeatedPtrField<v1::TaskResult>& results) {
-  std::lock_guard lock(mutex_);
+                                       const google::protobuf::RepeatedPtrField<v1::TaskResult>& results,
+                                       uint32_t lease_tasks, std::vector<v1::Task>* leased) {
+  std::unique_lock lock(mutex_);
   std::vector<bool> accepted;
   std::vector<StoredCompletion> batch;
-  std::vector<TaskOutcome> outcomes(results.size());  // keep alive for the batch
   std::vector<Job*> touched;
   std::vector<Job*> overflowing;
   batch.reserve(results.size());
@@ -367,7 +409,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
       continue;
     }
     const size_t n = job->ready->prepared.system.variables.size();
-    TaskOutcome& o = outcomes[i];
+    TaskOutcome o;
     bool valid = true;
     for (const v1::BoxNode& b : r.unfinished()) {
       SearchNode node;
@@ -388,13 +430,20 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     o.counters = FromProto(r.counters());
     const std::string root_path = lease->node.path;
     const uint64_t first_sequence = job->search->solutions().size();
-    job->search->Complete(r.lease_id(), o);
+    // The store's copy of the boxes; the search takes the originals.
+    StoredCompletion& stored = batch.emplace_back();
+    stored.job_id = job->id;
+    stored.root_path = root_path;
+    stored.unfinished = o.unfinished;
+    stored.solutions = o.solutions;
+    stored.first_sequence = first_sequence;
+    job->search->Complete(r.lease_id(), std::move(o));
     ForgetLease(r.lease_id());
     v1::JobStatistics st = ToProto(job->search->statistics());
     st.set_wall_seconds(job->Wall());
     st.set_leases_expired(job->search->leases_expired());
     st.set_duplicate_completions(job->search->duplicate_completions());
-    batch.push_back({job->id, root_path, &o.unfinished, &o.solutions, first_sequence, st.SerializeAsString()});
+    stored.statistics = st.SerializeAsString();
     touched.push_back(job);
     accepted.push_back(true);
     ++counters_.tasks_completed;
@@ -404,21 +453,32 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     w.last_seen = LeaseClock::now();
     if (job->search->pending() > options_.max_pending_boxes) overflowing.push_back(job);
   }
+  const uint64_t first_ticket = log_.last_ticket() + 1;
   if (!batch.empty()) {
-    try {
-      store_.ApplyCompletions(batch);
-    } catch (const std::exception& e) {
-      // Memory is ahead of the store now; a restart from the store is the only consistent state.
-      spdlog::critical("job store write failed: {}; stopping so a restart resumes from the store", e.what());
-      std::abort();
+    // Memory is ahead of the store until the write commits: leases may already hand out the new
+    // boxes (a crash loses them together with the completion: the store keeps a prefix of the
+    // writes), but watchers see the solutions only once they are durable.
+    const uint64_t ticket = AppendOrDie([batch = std::move(batch)](JobStore& store) { store.ApplyCompletions(batch); });
+    const uint64_t durable = log_.durable_ticket();
+    for (Job* job : touched) {
+      // Only writes that add solutions are remembered, and the durable ones are let go.
+      VisibleSolutions(*job, durable);
+      const size_t known = job->solution_tickets.empty() ? job->durable_solutions : job->solution_tickets.back().second;
+      if (job->search->solutions().size() == known) continue;
+      if (job->solution_tickets.empty() || job->solution_tickets.back().first != ticket)
+        job->solution_tickets.emplace_back(ticket, 0);
+      job->solution_tickets.back().second = job->search->solutions().size();
     }
-    ++counters_.store_commits;
   }
-  // After the batch is stored, so that its boxes are dropped from the store too.
+  // After the batch's write, so that its boxes are dropped from the store too.
   for (Job* job : overflowing)
     if (!job->Done()) Fail(*job, "more than " + std::to_string(options_.max_pending_boxes) + " pending boxes");
   for (Job* job : touched) FinishIfDone(*job);
   changed_.notify_all();
+  if (leased && lease_tasks > 0 && !shutting_down_) LeaseLocked(worker, lease_tasks, leased);
+  const uint64_t last = log_.last_ticket();
+  lock.unlock();
+  if (last >= first_ticket) WaitDurableOrDie(last);  // nothing to wait for when all were dropped
   return accepted;
 }
 
@@ -469,80 +529,18 @@ void JobManager::ExpiryLoop() {
     }
     for (Job* job : over_time) Fail(*job, "wall-time limit reached");
     if (any || !over_time.empty()) changed_.notify_all();
-  }
-}
-
-void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s,
-                            std::vector<v1::JobEvent>* out) {
-  constexpr size_t kMaxSolutionsPerCall = 2000;
-  std::unique_lock lock(mutex_);
-  const auto period = std::chrono::duration_cast<LeaseClock::duration>(std::chrono::duration<double>(timeout_s));
-  auto now_due = [&] { return LeaseClock::now() - cursor.last_progress >= period; };
-  auto collect = [&]() {
-    Job& job = FindJob(id);
-    if (!cursor.accepted_sent) {
-      *out->emplace_back().mutable_accepted() = InfoOf(job, false);
-      cursor.accepted_sent = true;
+    if (!over_time.empty()) {
+      const uint64_t last = log_.last_ticket();
+      lock.unlock();
+      WaitDurableOrDie(last);
+      lock.lock();
     }
-    // Not `search ? search->solutions() : std::vector<SolutionBox>{}`: that conditional is a
-    // prvalue, a copy of every solution on each wake-up (quadratic in solutions, under the lock).
-    static const std::vector<SolutionBox> kNone;
-    const std::vector<SolutionBox>& sols = job.search ? job.search->solutions() : kNone;
-    while (cursor.next_solution < sols.size() && out->size() < kMaxSolutionsPerCall) {
-      *out->emplace_back().mutable_solution() = ToProto(sols[cursor.next_solution], cursor.next_solution);
-      ++cursor.next_solution;
-    }
-    if (job.Done() && cursor.next_solution >= sols.size() && !cursor.finished_sent) {
-      *out->emplace_back().mutable_finished() = InfoOf(job, false);
-      cursor.finished_sent = true;
-    } else if (!out->empty() && now_due()) {
-      // A job that keeps finding solutions still owes its watchers periodic progress.
-      *out->emplace_back().mutable_progress() = InfoOf(job, false).statistics();
-      cursor.last_progress = LeaseClock::now();
-    }
-  };
-  const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
-                                                std::chrono::duration<double>(timeout_s));
-  collect();
-  while (out->empty() && !shutting_down_) {
-    if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) {
-      *out->emplace_back().mutable_progress() = InfoOf(FindJob(id), false).statistics();
-      cursor.last_progress = LeaseClock::now();
-      return;
-    }
-    collect();
   }
 }
 
 void JobManager::ForgetLease(uint64_t lease_id) {
   lease_owner_job_.erase(lease_id);
   lease_worker_.erase(lease_id);
-}
-
-std::vector<v1::WorkerInfo> JobManager::Workers() {
-  std::lock_guard lock(mutex_);
-  std::vector<v1::WorkerInfo> out;
-  const auto now = LeaseClock::now();
-  for (const auto& [id, w] : workers_) {
-    v1::WorkerInfo& info = out.emplace_back();
-    info.set_worker_id(id);
-    info.set_tasks_leased(w.tasks_leased);
-    info.set_tasks_completed(w.tasks_completed);
-    info.set_tasks_rejected(w.tasks_rejected);
-    info.set_leases_expired(w.leases_expired);
-    info.set_boxes_processed(w.boxes);
-    const double alive = std::chrono::duration<double>(w.last_seen - w.first_seen).count();
-    info.set_boxes_per_second(alive > 0 ? w.boxes / alive : 0.0);
-    info.set_seconds_since_seen(std::chrono::duration<double>(now - w.last_seen).count());
-    info.set_threads(w.threads);
-    info.set_busy_threads(w.busy_threads);
-  }
-  return out;
-}
-
-ManagerCounters JobManager::counters() {
-  std::lock_guard lock(mutex_);
-  return counters_;
 }
 
 }  // namespace cuik

@@ -18,6 +18,7 @@
 #include "cuik/v1/jobs.pb.h"
 #include "cuik/v1/work.pb.h"
 #include "problem/problem_texts.h"
+#include "server/commit_log.h"
 #include "server/job_search.h"
 #include "server/job_store.h"
 
@@ -63,7 +64,8 @@ struct ManagerCounters {
   uint64_t tasks_completed = 0;     ///< completions applied
   uint64_t duplicates = 0;          ///< completions dropped
   uint64_t leases_expired = 0;      ///< leases returned to frontiers
-  uint64_t store_commits = 0;       ///< store transactions for completions
+  uint64_t store_commits = 0;       ///< store transactions (each commits a group of writes)
+  uint64_t store_writes = 0;        ///< store writes committed (a completion call is one)
   uint64_t jobs_submitted = 0;      ///< accepted submissions
 };
 
@@ -88,8 +90,11 @@ class JobManager {
 
   /// Up to max_tasks leases, fairly across jobs; waits up to wait_ms for work when there is none.
   std::vector<v1::Task> Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms);
-  /// Applies results in one store transaction; per result, whether it was accepted.
-  std::vector<bool> Complete(const std::string& worker, const google::protobuf::RepeatedPtrField<v1::TaskResult>& results);
+  /// Applies results and returns, per result, whether it was accepted, once they are durable
+  /// (concurrent calls share one store transaction). With lease_tasks > 0, also leases up to that
+  /// many new tasks into *leased, without waiting for work.
+  std::vector<bool> Complete(const std::string& worker, const google::protobuf::RepeatedPtrField<v1::TaskResult>& results,
+                             uint32_t lease_tasks = 0, std::vector<v1::Task>* leased = nullptr);
   /// Extends leases; returns those the worker should abandon.
   std::vector<uint64_t> Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases,
                                   uint32_t threads = 0, uint32_t busy_threads = 0);
@@ -113,6 +118,14 @@ class JobManager {
   struct Job;
 
   Job& FindJob(const std::string& id);
+  // Appends a store write that must not fail: a failure aborts (the store is the truth a restart
+  // resumes from, so memory must not run ahead of a store that cannot follow).
+  uint64_t AppendOrDie(CommitLog::Write write);
+  // Waits (without mutex_) until the writes up to ticket are durable; aborts when they cannot be.
+  void WaitDurableOrDie(uint64_t ticket);
+  void LeaseLocked(const std::string& worker, uint32_t max_tasks, std::vector<v1::Task>* tasks);
+  // Solutions of a job that are durable (the only ones watchers see).
+  size_t VisibleSolutions(Job& job, uint64_t durable_ticket);
   void ForgetLease(uint64_t lease_id);
   int active_jobs_locked() const;
   v1::JobInfo InfoOf(const Job& job, bool include_problem) const;
@@ -126,9 +139,11 @@ class JobManager {
   std::string NewJobId();
 
   ManagerOptions options_;
-  JobStore store_;
   std::mutex mutex_;
-  std::condition_variable changed_;     // any job changed, or work appeared
+  std::condition_variable changed_;     // any job changed, work appeared, or results became durable
+  JobStore store_;
+  // Every store write goes through the log, appended under mutex_ in the order memory changed.
+  CommitLog log_;
   std::map<std::string, std::unique_ptr<Job>> jobs_;
   std::map<std::string, Job*> unfinished_;  // jobs not Done(), in id order (leasing, expiry)
   std::condition_variable expiry_wake_;     // wakes the expiry thread at shutdown
@@ -143,6 +158,7 @@ class JobManager {
   };
   std::map<std::string, WorkerStats> workers_;
   uint64_t next_lease_id_ = 1;
+  int submitting_ = 0;  // submissions waiting for their job row to be durable
   ManagerCounters counters_;
   bool shutting_down_ = false;
   std::thread expiry_thread_;

@@ -82,10 +82,18 @@ JobStore::JobStore(const std::string& dir) {
       "INSERT OR REPLACE INTO solutions(job, seq, path, bounds, verified, lp_error, seconds) "
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   update_stats_ = Prepare("UPDATE jobs SET statistics = ?2 WHERE id = ?1");
+  begin_ = Prepare("BEGIN");
+  commit_ = Prepare("COMMIT");
+  // Savepoints nest: a write's own savepoint inside the group's transaction.
+  savepoint_ = Prepare("SAVEPOINT write");
+  release_ = Prepare("RELEASE write");
+  rollback_to_ = Prepare("ROLLBACK TO write");
 }
 
 JobStore::~JobStore() {
-  for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_solution_, update_stats_}) sqlite3_finalize(s);
+  for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_solution_, update_stats_, begin_, commit_, savepoint_,
+                          release_, rollback_to_})
+    sqlite3_finalize(s);
   sqlite3_close(db_);
 }
 
@@ -96,6 +104,36 @@ void JobStore::Exec(const char* sql) {
     sqlite3_free(error);
     throw std::runtime_error(std::string("job store: ") + message);
   }
+}
+
+void JobStore::Step(sqlite3_stmt* statement) {
+  sqlite3_reset(statement);
+  if (sqlite3_step(statement) != SQLITE_DONE) throw std::runtime_error(std::string("job store: ") + sqlite3_errmsg(db_));
+  sqlite3_reset(statement);  // a finished statement holds no read lock
+}
+
+void JobStore::Begin() { Step(begin_); }
+void JobStore::Commit() { Step(commit_); }
+void JobStore::Rollback() {
+  if (!sqlite3_get_autocommit(db_)) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+}
+void JobStore::Savepoint() { Step(savepoint_); }
+void JobStore::Release() { Step(release_); }
+void JobStore::RollbackToSavepoint() {
+  Step(rollback_to_);
+  Step(release_);
+}
+
+template <typename Body>
+void JobStore::Atomically(Body body) {
+  Savepoint();
+  try {
+    body();
+  } catch (...) {
+    RollbackToSavepoint();
+    throw;
+  }
+  Release();
 }
 
 sqlite3_stmt* JobStore::Prepare(const char* sql) {
@@ -126,49 +164,41 @@ void JobStore::InsertSolution(const std::string& job, uint64_t sequence, const S
 }
 
 void JobStore::CreateJob(const StoredJob& job, const SearchNode& root) {
-  Exec("BEGIN");
-  Statement s{Prepare(
-      "INSERT INTO jobs(id, kind, state, owner, priority, problem, submitted, message, statistics) "
-      "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)")};
-  BindText(s.stmt, 1, job.id);
-  sqlite3_bind_int(s.stmt, 2, job.kind);
-  sqlite3_bind_int(s.stmt, 3, job.state);
-  BindText(s.stmt, 4, job.owner);
-  sqlite3_bind_int(s.stmt, 5, job.priority);
-  BindBlob(s.stmt, 6, job.problem);
-  sqlite3_bind_double(s.stmt, 7, job.submitted);
-  BindText(s.stmt, 8, job.message);
-  BindBlob(s.stmt, 9, job.statistics);
-  if (sqlite3_step(s.stmt) != SQLITE_DONE) {
-    Exec("ROLLBACK");
-    throw std::runtime_error(sqlite3_errmsg(db_));
-  }
-  InsertNode(job.id, root);
-  Exec("COMMIT");
+  Atomically([&] {
+    Statement s{Prepare(
+        "INSERT INTO jobs(id, kind, state, owner, priority, problem, submitted, message, statistics) "
+        "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)")};
+    BindText(s.stmt, 1, job.id);
+    sqlite3_bind_int(s.stmt, 2, job.kind);
+    sqlite3_bind_int(s.stmt, 3, job.state);
+    BindText(s.stmt, 4, job.owner);
+    sqlite3_bind_int(s.stmt, 5, job.priority);
+    BindBlob(s.stmt, 6, job.problem);
+    sqlite3_bind_double(s.stmt, 7, job.submitted);
+    BindText(s.stmt, 8, job.message);
+    BindBlob(s.stmt, 9, job.statistics);
+    if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+    InsertNode(job.id, root);
+  });
 }
 
 void JobStore::ApplyCompletions(const std::vector<StoredCompletion>& completions) {
   if (completions.empty()) return;
-  Exec("BEGIN");
-  try {
+  Atomically([&] {
     for (const StoredCompletion& c : completions) {
       sqlite3_reset(delete_node_);
       BindText(delete_node_, 1, c.job_id);
       BindText(delete_node_, 2, c.root_path);
       if (sqlite3_step(delete_node_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
-      for (const SearchNode& n : *c.unfinished) InsertNode(c.job_id, n);
+      for (const SearchNode& n : c.unfinished) InsertNode(c.job_id, n);
       uint64_t seq = c.first_sequence;
-      for (const SolutionBox& s : *c.solutions) InsertSolution(c.job_id, seq++, s);
+      for (const SolutionBox& s : c.solutions) InsertSolution(c.job_id, seq++, s);
       sqlite3_reset(update_stats_);
       BindText(update_stats_, 1, c.job_id);
       BindBlob(update_stats_, 2, c.statistics);
       if (sqlite3_step(update_stats_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
     }
-  } catch (...) {
-    Exec("ROLLBACK");
-    throw;
-  }
-  Exec("COMMIT");
+  });
 }
 
 void JobStore::UpdateJobState(const std::string& id, int state, const std::string& message,
@@ -188,14 +218,14 @@ void JobStore::DropPending(const std::string& id) {
 }
 
 void JobStore::DeleteJob(const std::string& id) {
-  Exec("BEGIN");
-  for (const char* sql : {"DELETE FROM nodes WHERE job = ?1", "DELETE FROM solutions WHERE job = ?1",
-                          "DELETE FROM jobs WHERE id = ?1"}) {
-    Statement s{Prepare(sql)};
-    BindText(s.stmt, 1, id);
-    sqlite3_step(s.stmt);
-  }
-  Exec("COMMIT");
+  Atomically([&] {
+    for (const char* sql : {"DELETE FROM nodes WHERE job = ?1", "DELETE FROM solutions WHERE job = ?1",
+                            "DELETE FROM jobs WHERE id = ?1"}) {
+      Statement s{Prepare(sql)};
+      BindText(s.stmt, 1, id);
+      if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+    }
+  });
 }
 
 std::vector<StoredJobContents> JobStore::LoadAll() {

@@ -40,13 +40,15 @@ struct StoredJobContents {
 struct StoredCompletion {
   std::string job_id;                       ///< job
   std::string root_path;                    ///< the leased box, now done
-  const std::vector<SearchNode>* unfinished = nullptr;   ///< boxes to add
-  const std::vector<SolutionBox>* solutions = nullptr;   ///< solutions to add
+  std::vector<SearchNode> unfinished;       ///< boxes to add
+  std::vector<SolutionBox> solutions;       ///< solutions to add
   uint64_t first_sequence = 0;              ///< sequence number of solutions[0]
   std::string statistics;                   ///< serialized counters after the completion
 };
 
-/// SQLite-backed store. Thread-compatible: callers serialise access (JobManager holds a mutex).
+/// SQLite-backed store. Thread-compatible: callers serialise access (the coordinator writes only
+/// through a CommitLog). Each write is atomic: one that throws leaves no trace, also inside an
+/// open transaction; between Begin() and Commit() many writes form one transaction.
 class JobStore {
  public:
   /// Opens (creating if needed) `dir/jobs.sqlite`; dir "" keeps everything in memory (embedded
@@ -56,9 +58,16 @@ class JobStore {
   JobStore(const JobStore&) = delete;
   JobStore& operator=(const JobStore&) = delete;
 
+  /// Opens a transaction that the following writes join, until Commit() or Rollback().
+  void Begin();
+  /// Commits the open transaction.
+  void Commit();
+  /// Abandons the open transaction (never throws).
+  void Rollback();
+
   /// Inserts a new job with its root box.
   void CreateJob(const StoredJob& job, const SearchNode& root);
-  /// Applies completions in one transaction (group commit).
+  /// Applies completions atomically.
   void ApplyCompletions(const std::vector<StoredCompletion>& completions);
   /// Updates a job's state, message and counters.
   void UpdateJobState(const std::string& id, int state, const std::string& message, const std::string& statistics);
@@ -73,7 +82,15 @@ class JobStore {
 
  private:
   void Exec(const char* sql);
+  void Step(sqlite3_stmt* statement);
   sqlite3_stmt* Prepare(const char* sql);
+  void Savepoint();
+  void Release();
+  void RollbackToSavepoint();
+  // Runs body atomically: inside a savepoint of its own (nested in an open transaction, or a
+  // transaction of its own when none is open).
+  template <typename Body>
+  void Atomically(Body body);
   void InsertNode(const std::string& job, const SearchNode& node);
   void InsertSolution(const std::string& job, uint64_t sequence, const SolutionBox& s);
 
@@ -83,6 +100,11 @@ class JobStore {
   sqlite3_stmt* delete_node_ = nullptr;
   sqlite3_stmt* insert_solution_ = nullptr;
   sqlite3_stmt* update_stats_ = nullptr;
+  sqlite3_stmt* begin_ = nullptr;
+  sqlite3_stmt* commit_ = nullptr;
+  sqlite3_stmt* savepoint_ = nullptr;
+  sqlite3_stmt* release_ = nullptr;
+  sqlite3_stmt* rollback_to_ = nullptr;
 };
 
 /// Bounds as a flat little-endian blob of (lo, hi) doubles.

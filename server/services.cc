@@ -104,10 +104,10 @@ grpc::Status WorkServiceImpl::CompleteTasks(grpc::ServerContext* ctx, const v1::
   grpc::Status denied;
   if (!auth_.Check(ctx, Role::kWorker, &caller, &denied)) return denied;
   return Guarded("CompleteTasks", [&] {
-    for (bool ok : manager_.Complete(req->worker_id(), req->results())) resp->add_accepted(ok);
+    std::vector<v1::Task> tasks;
     const uint32_t more = std::min<uint32_t>(req->lease_tasks(), 256);
-    if (more > 0)
-      for (v1::Task& t : manager_.Lease(req->worker_id(), more, 0)) *resp->add_tasks() = std::move(t);
+    for (bool ok : manager_.Complete(req->worker_id(), req->results(), more, &tasks)) resp->add_accepted(ok);
+    for (v1::Task& t : tasks) *resp->add_tasks() = std::move(t);
   });
 }
 

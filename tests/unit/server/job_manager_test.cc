@@ -7,183 +7,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <filesystem>
-#include <functional>
-#include <map>
 #include <regex>
 #include <thread>
 
-#include "client/problem_loader.h"
-#include "proto/convert.h"
-#include "solve/local_driver.h"
-#include "solve/subtree.h"
+#include "manager_test_support.h"
 
 namespace cuik {
 namespace {
 
+using namespace cuik::test;  // NOLINT: the shared helpers
 using Code = ServiceError::Code;
 
-ProblemTexts ExampleTexts(const std::string& name) {
-  std::string base;
-  return ReadProblemTexts({std::string(CUIK_SOURCE_DIR) + "/examples/" + name + ".cuik", "", {}},
-                          &base);
-}
-
-v1::SubmitJobRequest Request(const ProblemTexts& texts, uint64_t seed = 1, int priority = 0) {
-  v1::SubmitJobRequest req;
-  req.set_kind(v1::JOB_KIND_SOLVE);
-  *req.mutable_problem() = ToProto(texts, seed);
-  req.set_priority(priority);
-  return req;
-}
-
-v1::SubmitJobRequest Request(const std::string& cuik_text, const std::string& param_text = "") {
-  return Request(
-      ProblemTexts{"bad.cuik", cuik_text, param_text.empty() ? "" : "bad.param", param_text, {}});
-}
-
-// The code and message of the ServiceError body throws (fails the test when it throws none).
-std::pair<Code, std::string> ErrorOf(const std::function<void()>& body) {
-  try {
-    body();
-  } catch (const ServiceError& e) {
-    return {e.code(), e.what()};
-  }
-  ADD_FAILURE() << "no ServiceError";
-  return {Code::kFailedPrecondition, ""};
-}
-
-// The canonical solution boxes of a local run of an example (computed once per example).
-const std::vector<SolutionBox>& LocalSolutions(const std::string& name, uint64_t seed = 1,
-                                               SolveStatistics* statistics = nullptr) {
-  static std::map<std::pair<std::string, uint64_t>, SolveResult> cache;
-  auto it = cache.find({name, seed});
-  if (it == cache.end()) {
-    const ReadyProblem ready = ReadyFromTexts(ExampleTexts(name));
-    LocalDriverOptions options;
-    options.seed = seed;
-    options.criterion = CriterionOf(ready);
-    it = cache
-             .emplace(std::make_pair(name, seed),
-                      SolveLocally(ready.prepared.system, ready.params, options))
-             .first;
-  }
-  if (statistics) *statistics = it->second.statistics;
-  return it->second.solutions;
-}
-
-void ExpectSameBoxes(std::vector<SolutionBox> got, const std::vector<SolutionBox>& want,
-                     const ReadyProblem& ready) {
-  SortCanonically(got, ready.prepared.system.search, CriterionOf(ready));
-  ASSERT_EQ(got.size(), want.size());
-  for (size_t i = 0; i < got.size(); ++i) {
-    EXPECT_EQ(got[i].path, want[i].path) << i;
-    EXPECT_EQ(got[i].box, want[i].box) << i;
-    EXPECT_EQ(got[i].verified, want[i].verified) << i;
-  }
-}
-
-// Plays the worker's part: explores leased tasks with one BranchAndPruneStep per problem.
-class HandWorker {
- public:
-  explicit HandWorker(JobManager& manager) : manager_(manager) {}
-
-  /// The result a worker would send for task.
-  v1::TaskResult Explore(const v1::Task& task) {
-    Entry& e = entries_[task.problem_hash()];
-    if (!e.step) {
-      const v1::Problem problem = manager_.ProblemByHash(task.problem_hash());
-      e.ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(problem)));
-      e.step = std::make_unique<BranchAndPruneStep>(e.ready->prepared.system, e.ready->params,
-                                                    problem.seed());
-    }
-    SearchNode root;
-    EXPECT_TRUE(FromProto(task.root(), &root));
-    SubtreeBudget budget;
-    budget.max_boxes = task.budget_boxes();
-    budget.max_seconds = task.budget_ms() / 1000.0;
-    const SubtreeResult r = ExploreSubtree(*e.step, std::move(root), budget);
-    v1::TaskResult result;
-    result.set_lease_id(task.lease_id());
-    result.set_job_id(task.job_id());
-    for (const SolutionBox& s : r.solutions) *result.add_solutions() = ToProto(s, 0);
-    for (const SearchNode& n : r.unfinished) *result.add_unfinished() = ToProto(n);
-    *result.mutable_counters() = ToProto(r.counters);
-    return result;
-  }
-
-  /// Completes results in one call; how many were accepted.
-  int Complete(const std::vector<v1::TaskResult>& results) {
-    google::protobuf::RepeatedPtrField<v1::TaskResult> batch(results.begin(), results.end());
-    const std::vector<bool> accepted = manager_.Complete("hand", batch);
-    EXPECT_EQ(accepted.size(), results.size());
-    return static_cast<int>(std::count(accepted.begin(), accepted.end(), true));
-  }
-
-  /// Leases up to max_tasks, explores and completes them; the number of tasks leased.
-  int Round(uint32_t max_tasks = 2) {
-    std::vector<v1::TaskResult> results;
-    for (const v1::Task& t : manager_.Lease("hand", max_tasks, 20)) results.push_back(Explore(t));
-    Complete(results);
-    return static_cast<int>(results.size());
-  }
-
-  /// Runs rounds until the job is over (late completions after a slow round are fine: the
-  /// boxes come back).
-  void Finish(const std::string& job_id) {
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(40);
-    while (manager_.Get(job_id, false).state() < v1::JOB_STATE_SUCCEEDED) {
-      ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "job did not finish";
-      Round();
-    }
-  }
-
- private:
-  struct Entry {
-    std::unique_ptr<ReadyProblem> ready;
-    std::unique_ptr<BranchAndPruneStep> step;
-  };
-  JobManager& manager_;
-  std::map<std::string, Entry> entries_;
-};
-
-// Every event of a finished job from solution `from` on, checking the feed's shape.
-std::vector<SolutionBox> FeedSolutions(JobManager& manager, const std::string& id,
-                                       uint64_t from = 0, v1::JobInfo* finished = nullptr) {
-  WatchCursor cursor;
-  cursor.next_solution = from;
-  std::vector<v1::JobEvent> events;
-  while (!cursor.finished_sent) manager.NextEvents(id, cursor, 0.05, &events);
-  std::vector<SolutionBox> out;
-  EXPECT_TRUE(events.front().has_accepted());
-  EXPECT_TRUE(events.back().has_finished());
-  for (const v1::JobEvent& e : events) {
-    if (!e.has_solution()) continue;
-    EXPECT_EQ(e.solution().sequence(), from + out.size());
-    SolutionBox s;
-    EXPECT_TRUE(FromProto(e.solution(), &s));
-    out.push_back(std::move(s));
-  }
-  if (finished) *finished = events.back().finished();
-  return out;
-}
-
-class JobManagerTest : public ::testing::Test {
- protected:
-  JobManagerTest() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "cuik_manager_XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
-    options_.data_dir = dir_;
-    options_.lease_seconds = 0.3;
-    options_.task_boxes = 64;
-    options_.task_ms = 50;
-  }
-  ~JobManagerTest() override { std::filesystem::remove_all(dir_); }
-
-  std::string dir_;
-  ManagerOptions options_;
-};
+class JobManagerTest : public ManagerFixture {};
 
 TEST_F(JobManagerTest, MalformedProblemIsInvalidArgumentWithLocation) {
   JobManager m(options_);
@@ -556,11 +391,11 @@ TEST_F(JobManagerTest, RestoredJobWithNothingLeftIsFinished) {
         {"exhausted", 1, v1::JOB_STATE_RUNNING, "a", 0,
          Request(ExampleTexts("fourbar/fourbar")).problem().SerializeAsString(), 1, "", stats},
         root);
-    store.ApplyCompletions({{"exhausted", "", &none, &solution, 0, stats}});
+    store.ApplyCompletions({{"exhausted", "", none, solution, 0, stats}});
     store.CreateJob({"enough", 1, v1::JOB_STATE_RUNNING, "a", 0,
                      Request(limited).problem().SerializeAsString(), 2, "", stats},
                     root);
-    store.ApplyCompletions({{"enough", "", &one_left, &solution, 0, stats}});
+    store.ApplyCompletions({{"enough", "", one_left, solution, 0, stats}});
     store.CreateJob({"broken", 1, v1::JOB_STATE_RUNNING, "a", 0,
                      Request("[SYSTEM VARS] x : [0,").problem().SerializeAsString(), 3, "", stats},
                     root);

@@ -72,8 +72,8 @@ TEST(JobStore, CompletionsAndStateSurviveReopening) {
     EXPECT_TRUE(store.durable());
     store.CreateJob(Job("j1", 10), Node("", 0, 1));
     // The root is split into two children and yields two solutions; then "0" is done with one.
-    store.ApplyCompletions({{"j1", "", &children, &first, 0, "stats-1"}});
-    store.ApplyCompletions({{"j1", "0", &none, &second, 2, "stats-2"}});
+    store.ApplyCompletions({{"j1", "", children, first, 0, "stats-1"}});
+    store.ApplyCompletions({{"j1", "0", none, second, 2, "stats-2"}});
     store.UpdateJobState("j1", 2, "note", "stats-3");
   }
   JobStore reopened(dir.path());
@@ -113,8 +113,7 @@ TEST(JobStore, GroupCommitTouchesSeveralJobs) {
     JobStore store(dir.path());
     store.CreateJob(Job("a", 1), Node("", 0, 1));
     store.CreateJob(Job("b", 2), Node("", 0, 1));
-    store.ApplyCompletions(
-        {{"a", "", &kids_a, &no_sols, 0, "sa"}, {"b", "", &none, &sols_b, 0, "sb"}});
+    store.ApplyCompletions({{"a", "", kids_a, no_sols, 0, "sa"}, {"b", "", none, sols_b, 0, "sb"}});
   }
   JobStore reopened(dir.path());
   const auto all = reopened.LoadAll();
@@ -138,7 +137,7 @@ TEST(JobStore, DeleteAndDropPendingTouchOneJobOnly) {
     JobStore store(dir.path());
     for (const char* id : {"a", "b", "c"}) {
       store.CreateJob(Job(id, id[0]), Node("", 0, 1));
-      store.ApplyCompletions({{id, "", &kids, &sols, 0, "s"}});
+      store.ApplyCompletions({{id, "", kids, sols, 0, "s"}});
     }
     store.DeleteJob("b");
     store.DropPending("c");
