@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <thread>
 #include <vector>
 
@@ -11,12 +12,16 @@
 namespace cuik {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 constexpr size_t kStepsPerThread = 4;
 
 bool Retryable(const grpc::Status& s) {
   return s.error_code() == grpc::StatusCode::UNAVAILABLE || s.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED ||
          s.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED || s.error_code() == grpc::StatusCode::INTERNAL;
 }
+
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
 
@@ -49,53 +54,44 @@ void Worker::Backoff(int attempt, const std::atomic<bool>& stop) const {
 }
 
 void Worker::Run(const std::atomic<bool>& stop) {
-  std::vector<std::thread> threads;
-  for (int i = 0; i < std::max(1, options_.threads); ++i) threads.emplace_back([&] { TaskLoop(stop); });
-  std::thread heartbeat([&] { HeartbeatLoop(stop); });
-  for (auto& t : threads) t.join();
+  PipelineOptions p;
+  p.threads = std::max(1, options_.threads);
+  p.prefetch = options_.prefetch;
+  p.max_prefetch = options_.max_prefetch;
+  p.max_batch = options_.max_batch;
+  TaskPipeline pipeline(p);
+  std::atomic<bool> delivered_all{false};
+  std::vector<std::thread> explorers;
+  for (int i = 0; i < p.threads; ++i) explorers.emplace_back([&] { ExploreLoop(pipeline, stop); });
+  std::thread sender([&] {
+    SendLoop(pipeline);
+    delivered_all = true;
+  });
+  std::thread leaser([&] { LeaseLoop(pipeline, stop); });
+  std::thread heartbeat([&] { HeartbeatLoop(pipeline, delivered_all); });
+  while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  pipeline.Stop();
+  for (auto& t : explorers) t.join();
+  leaser.join();
+  sender.join();
   heartbeat.join();
 }
 
-void Worker::TaskLoop(const std::atomic<bool>& stop) {
+void Worker::ExploreLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) {
   StepCache steps;
-  int failures = 0;
-  while (!stop.load()) {
-    grpc::ClientContext ctx;
-    Authorize(ctx);
-    ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(options_.lease_wait_ms + 10000));
-    v1::LeaseTasksRequest req;
-    req.set_worker_id(options_.worker_id);
-    req.set_max_tasks(1);
-    req.set_wait_ms(options_.lease_wait_ms);
-    v1::LeaseTasksResponse resp;
-    const grpc::Status s = stub_->LeaseTasks(&ctx, req, &resp);
-    if (!s.ok()) {
-      ++counters_.rpc_errors;
-      if (failures == 0) spdlog::warn("worker {}: LeaseTasks failed: {}; retrying", options_.worker_id, s.error_message());
-      Backoff(failures++, stop);
-      continue;
-    }
-    if (failures > 0) spdlog::info("worker {}: reconnected", options_.worker_id);
-    failures = 0;
-    // While tasks keep coming back with completions, no separate LeaseTasks call is needed.
-    std::vector<v1::Task> tasks(resp.tasks().begin(), resp.tasks().end());
-    while (!tasks.empty()) {
-      std::vector<v1::Task> next;
-      for (const v1::Task& task : tasks) {
-        std::vector<v1::Task> more = RunTask(task, stop, steps);
-        next.insert(next.end(), more.begin(), more.end());
-      }
-      tasks = std::move(next);
-    }
+  while (std::optional<StartedTask> started = pipeline.Next()) {
+    const auto t0 = Clock::now();
+    std::optional<v1::TaskResult> result = Explore(*started, stop, steps);
+    // Stopped mid-task: drain now, before this result goes out asking for more work and before
+    // the next queued task is started only to stop at its first box.
+    if (stop.load()) pipeline.Stop();
+    pipeline.Finished(started->task.lease_id(), std::move(result), Since(t0));
   }
 }
 
-std::vector<v1::Task> Worker::RunTask(const v1::Task& task, const std::atomic<bool>& stop, StepCache& steps) {
-  auto abandon = std::make_shared<std::atomic<bool>>(false);
-  {
-    std::lock_guard lock(leases_mutex_);
-    active_[task.lease_id()] = {abandon};
-  }
+std::optional<v1::TaskResult> Worker::Explore(const StartedTask& started, const std::atomic<bool>& stop,
+                                              StepCache& steps) {
+  const v1::Task& task = started.task;
   v1::TaskResult result;
   result.set_lease_id(task.lease_id());
   result.set_job_id(task.job_id());
@@ -113,79 +109,109 @@ std::vector<v1::Task> Worker::RunTask(const v1::Task& task, const std::atomic<bo
     SubtreeBudget budget;
     budget.max_boxes = task.budget_boxes();
     budget.max_seconds = task.budget_ms() / 1000.0;
-    budget.stop_flags = {&stop, abandon.get()};
+    budget.stop_flags = {&stop, started.abandon.get()};
     SubtreeResult r = ExploreSubtree(*it->second.second, std::move(root), budget);
-    if (abandon->load()) throw std::runtime_error("lease abandoned");
+    if (started.abandon->load()) throw std::runtime_error("lease abandoned");
     for (const SolutionBox& s : r.solutions) *result.add_solutions() = ToProto(s, 0);
     for (const SearchNode& n : r.unfinished) *result.add_unfinished() = ToProto(n);
     *result.mutable_counters() = ToProto(r.counters);
     counters_.boxes += r.counters.boxes_processed;
   } catch (const std::exception& e) {
-    spdlog::warn("worker {}: task {} of job {} not completed: {}", options_.worker_id, task.lease_id(), task.job_id(), e.what());
-    std::lock_guard lock(leases_mutex_);
-    active_.erase(task.lease_id());
-    return {};  // the lease expires and the box goes back to the frontier
+    spdlog::warn("worker {}: task {} of job {} not completed: {}", options_.worker_id, task.lease_id(), task.job_id(),
+                 e.what());
+    return std::nullopt;  // the lease expires and the box goes back to the frontier
   }
-  std::vector<v1::Task> next;
-  CompleteWithRetry(result, stop, &next);
-  std::lock_guard lock(leases_mutex_);
-  active_.erase(task.lease_id());
-  return next;
+  return result;
 }
 
-bool Worker::CompleteWithRetry(const v1::TaskResult& result, const std::atomic<bool>& stop,
-                               std::vector<v1::Task>* next) {
+void Worker::SendLoop(TaskPipeline& pipeline) {
+  std::vector<v1::TaskResult> batch;
+  while (pipeline.TakeResults(&batch)) {
+    const auto t0 = Clock::now();
+    const uint32_t want = pipeline.Reserve();  // 0 while draining: take no new work
+    std::vector<v1::Task> tasks = Deliver(batch, want);
+    pipeline.Delivered(Since(t0));
+    pipeline.Received(want, std::move(tasks));
+  }
+}
+
+std::vector<v1::Task> Worker::Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want) {
+  v1::CompleteTasksRequest req;
+  req.set_worker_id(options_.worker_id);
+  for (const v1::TaskResult& r : batch) *req.add_results() = r;
+  req.set_lease_tasks(want);
   for (int attempt = 0; attempt < 20; ++attempt) {
     grpc::ClientContext ctx;
     Authorize(ctx);
     ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
-    v1::CompleteTasksRequest req;
-    req.set_worker_id(options_.worker_id);
-    *req.add_results() = result;
-    req.set_lease_tasks(stop.load() ? 0 : 1);  // draining: take no new work
     v1::CompleteTasksResponse resp;
     const grpc::Status s = stub_->CompleteTasks(&ctx, req, &resp);
     if (s.ok()) {
-      next->assign(resp.tasks().begin(), resp.tasks().end());
-      const bool ok = resp.accepted_size() == 1 && resp.accepted(0);
-      ++(ok ? counters_.tasks : counters_.rejected);
-      return ok;
+      ++counters_.complete_calls;
+      for (int i = 0; i < req.results_size(); ++i) {
+        const bool ok = i < resp.accepted_size() && resp.accepted(i);
+        const bool empty = req.results(i).counters().boxes_processed() == 0;
+        ++(!ok ? counters_.rejected : empty ? counters_.returned : counters_.tasks);
+      }
+      return {resp.tasks().begin(), resp.tasks().end()};
     }
     ++counters_.rpc_errors;
     if (!Retryable(s)) {
       spdlog::warn("worker {}: CompleteTasks refused: {}", options_.worker_id, s.error_message());
-      return false;
+      return {};
     }
-    // Keep retrying while draining: the result is worth delivering.
+    if (attempt == 0) spdlog::warn("worker {}: CompleteTasks failed: {}; retrying", options_.worker_id, s.error_message());
+    // Keep retrying while draining: the results are worth delivering.
     std::atomic<bool> never{false};
     Backoff(attempt, never);
   }
-  return false;
+  return {};  // given up: the leases expire at the coordinator
 }
 
-void Worker::HeartbeatLoop(const std::atomic<bool>& stop) {
-  while (!stop.load()) {
-    for (int waited = 0; waited < options_.heartbeat_seconds * 1000 && !stop.load(); waited += 50)
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+void Worker::LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) {
+  int failures = 0;
+  while (pipeline.WaitToLease()) {
+    const uint32_t want = pipeline.Reserve();
+    if (want == 0) continue;
+    grpc::ClientContext ctx;
+    Authorize(ctx);
+    ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(options_.lease_wait_ms + 10000));
+    v1::LeaseTasksRequest req;
+    req.set_worker_id(options_.worker_id);
+    req.set_max_tasks(want);
+    req.set_wait_ms(options_.lease_wait_ms);
+    v1::LeaseTasksResponse resp;
+    const grpc::Status s = stub_->LeaseTasks(&ctx, req, &resp);
+    pipeline.Received(want, {resp.tasks().begin(), resp.tasks().end()});
+    if (!s.ok()) {
+      ++counters_.rpc_errors;
+      if (failures == 0) spdlog::warn("worker {}: LeaseTasks failed: {}; retrying", options_.worker_id, s.error_message());
+      Backoff(failures++, stop);
+      continue;
+    }
+    ++counters_.lease_calls;
+    if (failures > 0) spdlog::info("worker {}: reconnected", options_.worker_id);
+    failures = 0;
+  }
+}
+
+void Worker::HeartbeatLoop(TaskPipeline& pipeline, const std::atomic<bool>& done) {
+  // Runs through the drain too: results still being delivered hold their leases.
+  while (!done.load()) {
+    for (int waited = 0; waited < options_.heartbeat_seconds * 1000 && !done.load(); waited += 10)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     v1::HeartbeatRequest req;
     req.set_worker_id(options_.worker_id);
     req.set_threads(options_.threads);
-    {
-      std::lock_guard lock(leases_mutex_);
-      for (const auto& [id, lease] : active_) req.add_lease_ids(id);
-      req.set_busy_threads(static_cast<uint32_t>(active_.size()));
-    }
-    if (req.lease_ids_size() == 0) continue;
+    req.set_busy_threads(static_cast<uint32_t>(pipeline.busy()));
+    for (uint64_t id : pipeline.Held()) req.add_lease_ids(id);
+    if (req.lease_ids_size() == 0 || done.load()) continue;
     grpc::ClientContext ctx;
     Authorize(ctx);
     ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
     v1::HeartbeatResponse resp;
     if (!stub_->Heartbeat(&ctx, req, &resp).ok()) continue;
-    std::lock_guard lock(leases_mutex_);
-    for (uint64_t id : resp.cancelled_lease_ids()) {
-      auto it = active_.find(id);
-      if (it != active_.end()) it->second.abandon->store(true);
-    }
+    pipeline.Revoke({resp.cancelled_lease_ids().begin(), resp.cancelled_lease_ids().end()});
   }
 }
 

@@ -1,7 +1,10 @@
-// A stateless worker: its threads lease tasks from the coordinator, explore each task's subtree
-// with the branch-and-prune step, and complete it. A heartbeat keeps its leases alive and learns
-// which to abandon. On stop it drains: running tasks end at their next box and are completed with
-// their unfinished boxes, so nothing waits for a lease to expire.
+// A stateless worker: its threads explore leased tasks (subtrees) with the branch-and-prune step
+// while the network runs beside them. Tasks are leased ahead into a local queue and results are
+// delivered in batches by a sender thread, which asks for the next tasks in the same call, so the
+// exploring threads never wait for a round trip (TaskPipeline). A heartbeat keeps every held
+// lease alive (queued ones too) and learns which to abandon. On stop it drains: running tasks end
+// at their next box and are completed with their unfinished boxes, and queued tasks are returned
+// unstarted, so nothing waits for a lease to expire.
 #pragma once
 
 #include <grpcpp/grpcpp.h>
@@ -9,12 +12,12 @@
 #include <atomic>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 
 #include "cuik/v1/work.grpc.pb.h"
 #include "solve/branch_step.h"
 #include "worker/problem_cache.h"
+#include "worker/task_pipeline.h"
 
 namespace cuik {
 
@@ -25,14 +28,20 @@ struct WorkerOptions {
   std::string token;              ///< bearer token ("" when the coordinator is open)
   double heartbeat_seconds = 1;   ///< heartbeat period
   uint32_t lease_wait_ms = 1000;  ///< long-poll time of LeaseTasks
+  int prefetch = -1;              ///< tasks leased beyond one per thread (-1: adaptive)
+  int max_prefetch = 64;          ///< cap of the adaptive prefetch
+  uint32_t max_batch = 64;        ///< most results per CompleteTasks call
 };
 
 /// Counters of one worker.
 struct WorkerCounters {
-  std::atomic<uint64_t> tasks{0};      ///< tasks completed and accepted
-  std::atomic<uint64_t> rejected{0};   ///< completions the coordinator dropped
-  std::atomic<uint64_t> boxes{0};      ///< boxes processed
-  std::atomic<uint64_t> rpc_errors{0}; ///< failed RPCs (retried)
+  std::atomic<uint64_t> tasks{0};           ///< tasks completed and accepted
+  std::atomic<uint64_t> returned{0};        ///< tasks given back unstarted (drain) and accepted
+  std::atomic<uint64_t> rejected{0};        ///< completions the coordinator dropped
+  std::atomic<uint64_t> boxes{0};           ///< boxes processed
+  std::atomic<uint64_t> rpc_errors{0};      ///< failed RPCs (retried)
+  std::atomic<uint64_t> complete_calls{0};  ///< CompleteTasks calls that succeeded
+  std::atomic<uint64_t> lease_calls{0};     ///< LeaseTasks calls that succeeded
 };
 
 /// The worker. Run() blocks until stop is set (and the drain is over).
@@ -40,7 +49,8 @@ class Worker {
  public:
   /// channel: to the coordinator (TCP or in-process).
   Worker(std::shared_ptr<grpc::Channel> channel, WorkerOptions options);
-  /// Runs the threads and the heartbeat until *stop becomes true.
+  /// Runs the threads, the sender, the leaser and the heartbeat until *stop becomes true and
+  /// every lease is delivered, returned or given up.
   void Run(const std::atomic<bool>& stop);
   /// Counters so far.
   const WorkerCounters& counters() const { return counters_; }
@@ -49,15 +59,15 @@ class Worker {
   // Per-thread steps (each holds a GLPK problem) by problem hash, with the problem they use.
   using StepCache = std::map<std::string, std::pair<std::shared_ptr<const CachedProblem>,
                                                     std::unique_ptr<BranchAndPruneStep>>>;
-  struct ActiveLease {
-    std::shared_ptr<std::atomic<bool>> abandon;
-  };
 
-  void TaskLoop(const std::atomic<bool>& stop);
-  void HeartbeatLoop(const std::atomic<bool>& stop);
-  // Runs the task and completes it; returns the tasks leased along with the completion.
-  std::vector<v1::Task> RunTask(const v1::Task& task, const std::atomic<bool>& stop, StepCache& steps);
-  bool CompleteWithRetry(const v1::TaskResult& result, const std::atomic<bool>& stop, std::vector<v1::Task>* next);
+  void ExploreLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop);
+  void SendLoop(TaskPipeline& pipeline);
+  void LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop);
+  void HeartbeatLoop(TaskPipeline& pipeline, const std::atomic<bool>& done);
+  // Explores one task; nullopt when it was abandoned or could not run.
+  std::optional<v1::TaskResult> Explore(const StartedTask& started, const std::atomic<bool>& stop, StepCache& steps);
+  // Delivers a batch (retrying) and asks for `want` tasks; the tasks granted.
+  std::vector<v1::Task> Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want);
   void Authorize(grpc::ClientContext& ctx) const;
   void Backoff(int attempt, const std::atomic<bool>& stop) const;
 
@@ -65,9 +75,6 @@ class Worker {
   WorkerOptions options_;
   ProblemCache cache_;
   WorkerCounters counters_;
-  std::mutex leases_mutex_;
-  std::map<uint64_t, ActiveLease> active_;
-  std::atomic<bool> draining_{false};
 };
 
 }  // namespace cuik

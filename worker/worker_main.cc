@@ -31,6 +31,13 @@ int main(int argc, char** argv) {
   app.add_option("--coordinator", coordinator, "Coordinator address host:port")->envname("CUIK_COORDINATOR")->capture_default_str();
   app.add_option("-j,--threads", options.threads, "Tasks run at once (default: all cores)")->envname("CUIK_WORKER_THREADS")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--prefetch", options.prefetch,
+                 "Tasks leased ahead of the threads (-1: adaptive, enough to cover two round trips)")
+      ->envname("CUIK_WORKER_PREFETCH")->check(CLI::Range(-1, 256))->capture_default_str();
+  app.add_option("--max-prefetch", options.max_prefetch, "Cap of the adaptive prefetch")
+      ->envname("CUIK_WORKER_MAX_PREFETCH")->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_option("--max-batch", options.max_batch, "Most results per CompleteTasks call")
+      ->envname("CUIK_WORKER_MAX_BATCH")->check(CLI::Range(1, 1024))->capture_default_str();
   app.add_option("--id", options.worker_id, "Worker name in logs and metrics")->envname("CUIK_WORKER_ID")->capture_default_str();
   app.add_option("--token", options.token, "Worker bearer token")->envname("CUIK_TOKEN");
   app.add_option("--tls-ca", tls_ca, "CA certificate (PEM) of the coordinator; enables TLS")->envname("CUIK_TLS_CA");
@@ -55,8 +62,10 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, OnSignal);
     spdlog::info("cuik-worker {} with {} threads, coordinator {}", options.worker_id, options.threads, coordinator);
     worker.Run(g_stop);
-    spdlog::info("cuik-worker {} drained: {} tasks, {} boxes", options.worker_id, worker.counters().tasks.load(),
-                 worker.counters().boxes.load());
+    const cuik::WorkerCounters& c = worker.counters();
+    spdlog::info("cuik-worker {} drained: {} tasks ({} returned unstarted), {} boxes, {} CompleteTasks and {} LeaseTasks calls",
+                 options.worker_id, c.tasks.load(), c.returned.load(), c.boxes.load(), c.complete_calls.load(),
+                 c.lease_calls.load());
   } catch (const cuik::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

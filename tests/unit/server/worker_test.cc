@@ -1,7 +1,9 @@
 // The worker against a real in-process coordinator: a stopped worker drains (its running tasks
-// are completed with their unfinished boxes, so nothing waits for a lease to expire) and another
-// worker finishes the job with the local boxes; a cancelled job's leases are abandoned at the next
-// heartbeat instead of being worked on to the end of their budget.
+// are completed with their unfinished boxes and its prefetched tasks are returned unstarted, so
+// nothing waits for a lease to expire) and another worker finishes the job with the local boxes;
+// a cancelled job's leases, running or queued, are abandoned at the next heartbeat instead of
+// being worked on; queued leases are kept alive; tiny tasks through the batching pipeline give
+// the local boxes.
 #include "worker/worker.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +11,7 @@
 #include <thread>
 
 #include "client/problem_loader.h"
+#include "manager_test_support.h"
 #include "proto/convert.h"
 #include "server/services.h"
 #include "solve/local_driver.h"
@@ -178,6 +181,145 @@ TEST(Worker, CancelledLeasesAreAbandonedAtTheNextHeartbeat) {
   EXPECT_EQ(worker.counters().rejected.load(), 0u)
       << "the cancelled task was completed instead of abandoned";
   EXPECT_EQ(c.manager().counters().duplicates, 0u);
+}
+
+std::string Submit(JobManager& m, const ProblemTexts& texts, uint64_t seed) {
+  v1::SubmitJobRequest r;
+  *r.mutable_problem() = ToProto(texts, seed);
+  return m.Submit(r, "alice").job_id();
+}
+
+// Splits the tree `levels` times (one-box tasks, level by level): the job then has up to
+// 2^levels pending boxes, each a big subtree, so that tasks leased from it run for long.
+void SplitLevels(JobManager& m, int levels) {
+  test::HandWorker hand(m);
+  for (int level = 0; level < levels; ++level) {
+    std::vector<v1::Task> tasks = m.Lease("hand", 256, 0);
+    ASSERT_FALSE(tasks.empty());
+    std::vector<v1::TaskResult> results;
+    for (v1::Task& t : tasks) {
+      t.set_budget_boxes(1);
+      results.push_back(hand.Explore(t));
+    }
+    ASSERT_EQ(hand.Complete(results), static_cast<int>(results.size()));
+  }
+}
+
+void ExpectLocalBoxes(JobManager& m, const std::string& id, const ProblemTexts& texts,
+                      uint64_t seed) {
+  const ReadyProblem ready = ReadyFromTexts(texts);
+  LocalDriverOptions local_options;
+  local_options.seed = seed;
+  const SolveResult local = SolveLocally(ready.prepared.system, ready.params, local_options);
+  std::vector<SolutionBox> got = FeedSolutions(m, id);
+  SortCanonically(got, ready.prepared.system.search, {});
+  ASSERT_EQ(got.size(), local.solutions.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].path, local.solutions[i].path) << i;
+    EXPECT_EQ(got[i].box, local.solutions[i].box) << i;
+  }
+  EXPECT_EQ(m.Get(id, false).statistics().boxes_processed(), local.statistics.boxes_processed);
+}
+
+TEST(Worker, DrainReturnsEveryPrefetchedTaskUnstarted) {
+  ManagerOptions options;
+  options.lease_seconds = 30;  // a lease not returned would hold the job up for the whole test
+  options.task_boxes = 1000000;
+  options.task_ms = 20000;  // the running task runs until the drain stops it
+  Coordinator c(options);
+  const ProblemTexts texts = Fourbar("0.02");
+  const std::string id = Submit(c.manager(), texts, 4);
+  SplitLevels(c.manager(), 3);
+  ASSERT_GE(c.manager().Get(id, false).statistics().pending_boxes(), 5u);
+
+  WorkerOptions o = Options("prefetching", 1);
+  o.prefetch = 4;
+  auto first = std::make_unique<RunningWorker>(c.channel(), o);
+  WaitFor([&] { return c.manager().Get(id, false).statistics().leased_boxes() == 5; },
+          "one running and four queued");
+  std::this_thread::sleep_for(milliseconds(100));
+  EXPECT_LT(first->Stop(), 5.0);
+  const v1::JobInfo after = c.manager().Get(id, false);
+  ASSERT_EQ(after.state(), v1::JOB_STATE_RUNNING);
+  EXPECT_EQ(after.statistics().leased_boxes(), 0u) << "a prefetched lease was not returned";
+  // Four queued at the target; one fewer when a task had just ended and its replacement was on
+  // its way (then it is returned on arrival... or was started just before the stop).
+  EXPECT_GE(first->counters().returned.load(), 3u);
+  EXPECT_LE(first->counters().returned.load(), 4u);
+  EXPECT_GE(first->counters().tasks.load(), 1u) << "the running task, stopped at its next box";
+  EXPECT_EQ(first->counters().rejected.load(), 0u);
+
+  RunningWorker second(c.channel(), Options("second", 2));
+  WaitFor([&] { return c.manager().Get(id, false).state() == v1::JOB_STATE_SUCCEEDED; },
+          "the job to finish");
+  second.Stop();
+  EXPECT_EQ(c.manager().Get(id, false).statistics().leases_expired(), 0u);
+  ExpectLocalBoxes(c.manager(), id, texts, 4);
+}
+
+TEST(Worker, QueuedLeasesAreKeptAliveByTheHeartbeat) {
+  ManagerOptions options;
+  options.lease_seconds = 0.3;
+  options.task_boxes = 1000000;
+  options.task_ms = 700;  // a queued task waits longer than a lease lasts
+  Coordinator c(options);
+  const std::string id = Submit(c.manager(), Fourbar("0.002"), 1);
+  SplitLevels(c.manager(), 3);
+  WorkerOptions o = Options("w", 1);
+  o.prefetch = 2;
+  RunningWorker worker(c.channel(), o);
+  std::this_thread::sleep_for(milliseconds(2500));
+  worker.Stop();
+  EXPECT_GE(worker.counters().tasks.load(), 2u);
+  EXPECT_EQ(c.manager().Get(id, false).statistics().leases_expired(), 0u);
+  EXPECT_EQ(worker.counters().rejected.load(), 0u);
+  EXPECT_EQ(c.manager().Get(id, false).statistics().leased_boxes(), 0u);
+}
+
+TEST(Worker, CancelledJobsQueuedTasksAreDroppedNotRun) {
+  ManagerOptions options;
+  options.lease_seconds = 30;
+  options.task_boxes = 1000000;
+  options.task_ms = 20000;
+  Coordinator c(options);
+  const std::string id = Submit(c.manager(), Fourbar("0.002"), 1);
+  SplitLevels(c.manager(), 3);
+  WorkerOptions o = Options("w", 1);
+  o.prefetch = 3;
+  RunningWorker worker(c.channel(), o);
+  WaitFor([&] { return c.manager().Get(id, false).statistics().leased_boxes() == 4; },
+          "four leases");
+  c.manager().Cancel(id, "alice", false);
+  std::this_thread::sleep_for(milliseconds(500));
+  EXPECT_LT(worker.Stop(), 1.0);
+  EXPECT_EQ(worker.counters().tasks.load(), 0u);
+  EXPECT_EQ(worker.counters().returned.load(), 0u) << "revoked queued tasks were returned";
+  EXPECT_EQ(worker.counters().rejected.load(), 0u) << "a revoked task was run or delivered";
+  EXPECT_EQ(c.manager().counters().duplicates, 0u);
+}
+
+// One-box tasks: the round trip dominates, results go out in batches and tasks are prefetched;
+// two workers still give exactly the local boxes.
+TEST(Worker, TinyTasksThroughTheBatchingPipelineGiveTheLocalBoxes) {
+  ManagerOptions options;
+  options.lease_seconds = 30;
+  options.task_boxes = 1;
+  Coordinator c(options);
+  const ProblemTexts texts = Fourbar("0.02");
+  const std::string id = Submit(c.manager(), texts, 4);
+  RunningWorker a(c.channel(), Options("a", 2));
+  RunningWorker b(c.channel(), Options("b", 2));
+  WaitFor([&] { return c.manager().Get(id, false).state() == v1::JOB_STATE_SUCCEEDED; },
+          "the job to finish");
+  a.Stop();
+  b.Stop();
+  const uint64_t tasks = a.counters().tasks + b.counters().tasks;
+  const uint64_t calls = a.counters().complete_calls + b.counters().complete_calls;
+  EXPECT_EQ(tasks, c.manager().Get(id, false).statistics().boxes_processed()) << "one box per task";
+  EXPECT_LE(calls, tasks);
+  RecordProperty("tasks_per_complete_call", std::to_string(static_cast<double>(tasks) / calls));
+  EXPECT_EQ(a.counters().rejected + b.counters().rejected, 0u);
+  ExpectLocalBoxes(c.manager(), id, texts, 4);
 }
 
 }  // namespace

@@ -1,0 +1,101 @@
+// What one worker process holds between the network and its exploring threads: tasks leased but
+// not started (the prefetch queue), tasks running, and results not yet acknowledged (the outbox).
+// The threads take tasks from the queue and drop results into the outbox, so they never wait for
+// a round trip; a sender thread ships the outbox in batches and asks, in the same call, for as
+// many tasks as keep the queue at its target; a leaser thread long-polls only when no completion
+// is under way to ask for them. Pure bookkeeping (no network); thread-safe.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "cuik/v1/work.pb.h"
+
+namespace cuik {
+
+/// How much a worker leases ahead and batches.
+struct PipelineOptions {
+  int threads = 1;        ///< exploring threads
+  int prefetch = -1;      ///< tasks held beyond one per thread; -1: adaptive (see Target())
+  int max_prefetch = 64;  ///< cap of the adaptive prefetch
+  size_t max_batch = 64;  ///< most results per CompleteTasks call
+};
+
+/// A task handed to an exploring thread.
+struct StartedTask {
+  v1::Task task;                               ///< what to explore
+  std::shared_ptr<std::atomic<bool>> abandon;  ///< set when the coordinator revokes the lease
+};
+
+/// The worker's local queue and outbox. Every lease it was given is held until its result is
+/// delivered, it is revoked, or it is given up (then it expires at the coordinator).
+class TaskPipeline {
+ public:
+  explicit TaskPipeline(PipelineOptions options);
+
+  /// Reserves the tasks to ask for now: the target minus queued, running and already
+  /// reserved ones, at most max (0 while stopping). Every reservation ends with Received().
+  uint32_t Reserve(uint32_t max = 256);
+  /// Tasks granted for a reservation of `reserved` (possibly fewer, or none after a failed call).
+  /// While stopping they are returned at once: they go to the outbox unstarted.
+  void Received(uint32_t reserved, std::vector<v1::Task> tasks);
+  /// Blocks until the leaser should ask for tasks: some are missing and no completion (which asks
+  /// for them itself) is waiting or under way. False once stopping.
+  bool WaitToLease();
+
+  /// Blocks for the next task to explore; nullopt once stopping.
+  std::optional<StartedTask> Next();
+  /// A started task ended after `seconds`: its result, or nullopt when abandoned or failed (the
+  /// lease is dropped; the coordinator expires it unless it revoked it already).
+  void Finished(uint64_t lease_id, std::optional<v1::TaskResult> result, double seconds);
+
+  /// Blocks until results wait (takes up to max_batch of them) or the drain is complete (false).
+  bool TakeResults(std::vector<v1::TaskResult>* batch);
+  /// The batch taken last was delivered (or given up) after rtt_seconds; its leases are released.
+  void Delivered(double rtt_seconds);
+
+  /// Every lease held: queued, running, waiting in the outbox or being delivered.
+  std::vector<uint64_t> Held();
+  /// Tasks running now.
+  int busy();
+  /// Revoked leases: running tasks are told to abandon, queued and unsent ones are dropped.
+  void Revoke(const std::vector<uint64_t>& lease_ids);
+
+  /// Starts the drain: no more tasks are started or asked for; queued ones are returned.
+  void Stop();
+  /// True once stopped and every lease is delivered or given up.
+  bool drained();
+  /// Tasks held at the target: one per thread plus the prefetch (adaptive: enough to cover
+  /// two round trips at the measured task rate, at least one).
+  int Target();
+
+ private:
+  int TargetLocked() const;
+  int DeficitLocked() const;
+  bool DrainedLocked() const;
+  void ReturnLocked(const v1::Task& task);
+
+  const PipelineOptions options_;
+  std::mutex mutex_;
+  std::condition_variable tasks_cv_;    // queue_ gained a task, or stopping
+  std::condition_variable results_cv_;  // outbox_ gained a result, or the drain progressed
+  std::condition_variable lease_cv_;    // the deficit may have grown
+  std::deque<v1::Task> queue_;
+  std::map<uint64_t, std::shared_ptr<std::atomic<bool>>> running_;
+  std::vector<v1::TaskResult> outbox_;
+  std::vector<uint64_t> in_flight_;  // leases of the batch being delivered
+  bool delivering_ = false;
+  int reserved_ = 0;
+  bool stopping_ = false;
+  double task_seconds_ = 0;  // moving averages (0: nothing measured yet)
+  double rtt_seconds_ = 0;
+};
+
+}  // namespace cuik
