@@ -30,6 +30,8 @@ std::string RenderMetrics(cuik::JobManager& manager) {
   };
   metric("cuik_tasks_leased_total", "Task leases granted.", "counter", c.tasks_leased);
   metric("cuik_tasks_completed_total", "Task completions applied.", "counter", c.tasks_completed);
+  metric("cuik_complete_calls_total", "CompleteTasks calls (a call carries a batch of results).", "counter",
+         c.complete_calls);
   metric("cuik_duplicate_completions_total", "Late or duplicate completions dropped.", "counter", c.duplicates);
   metric("cuik_leases_expired_total", "Leases returned to a frontier after their deadline.", "counter", c.leases_expired);
   metric("cuik_store_commits_total", "Job-store transactions (each commits a group of writes).", "counter", c.store_commits);

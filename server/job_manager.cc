@@ -389,9 +389,11 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
                                        const google::protobuf::RepeatedPtrField<v1::TaskResult>& results,
                                        uint32_t lease_tasks, std::vector<v1::Task>* leased) {
   std::unique_lock lock(mutex_);
+  ++counters_.complete_calls;
   std::vector<bool> accepted;
   std::vector<StoredCompletion> batch;
   std::vector<Job*> touched;
+  std::map<Job*, size_t> last_of_job;  // its last completion in batch: the one storing counters
   std::vector<Job*> overflowing;
   batch.reserve(results.size());
   for (int i = 0; i < results.size(); ++i) {
@@ -439,11 +441,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     stored.first_sequence = first_sequence;
     job->search->Complete(r.lease_id(), std::move(o));
     ForgetLease(r.lease_id());
-    v1::JobStatistics st = ToProto(job->search->statistics());
-    st.set_wall_seconds(job->Wall());
-    st.set_leases_expired(job->search->leases_expired());
-    st.set_duplicate_completions(job->search->duplicate_completions());
-    stored.statistics = st.SerializeAsString();
+    last_of_job[job] = batch.size() - 1;
     touched.push_back(job);
     accepted.push_back(true);
     ++counters_.tasks_completed;
@@ -452,6 +450,14 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     w.boxes += o.counters.boxes_processed;
     w.last_seen = LeaseClock::now();
     if (job->search->pending() > options_.max_pending_boxes) overflowing.push_back(job);
+  }
+  // Counters once per job and call: each write would overwrite the previous one's anyway.
+  for (const auto& [job, index] : last_of_job) {
+    v1::JobStatistics st = ToProto(job->search->statistics());
+    st.set_wall_seconds(job->Wall());
+    st.set_leases_expired(job->search->leases_expired());
+    st.set_duplicate_completions(job->search->duplicate_completions());
+    batch[index].statistics = st.SerializeAsString();
   }
   const uint64_t first_ticket = log_.last_ticket() + 1;
   if (!batch.empty()) {

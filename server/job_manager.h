@@ -62,6 +62,7 @@ struct WatchCursor {
 struct ManagerCounters {
   uint64_t tasks_leased = 0;        ///< leases granted
   uint64_t tasks_completed = 0;     ///< completions applied
+  uint64_t complete_calls = 0;      ///< Complete() calls (CompleteTasks RPCs)
   uint64_t duplicates = 0;          ///< completions dropped
   uint64_t leases_expired = 0;      ///< leases returned to frontiers
   uint64_t store_commits = 0;       ///< store transactions (each commits a group of writes)

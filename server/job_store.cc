@@ -193,9 +193,10 @@ void JobStore::ApplyCompletions(const std::vector<StoredCompletion>& completions
       for (const SearchNode& n : c.unfinished) InsertNode(c.job_id, n);
       uint64_t seq = c.first_sequence;
       for (const SolutionBox& s : c.solutions) InsertSolution(c.job_id, seq++, s);
+      if (!c.statistics) continue;  // a later completion of the job in this call stores them
       sqlite3_reset(update_stats_);
       BindText(update_stats_, 1, c.job_id);
-      BindBlob(update_stats_, 2, c.statistics);
+      BindBlob(update_stats_, 2, *c.statistics);
       if (sqlite3_step(update_stats_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
     }
   });

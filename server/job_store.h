@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ struct StoredCompletion {
   std::vector<SearchNode> unfinished;       ///< boxes to add
   std::vector<SolutionBox> solutions;       ///< solutions to add
   uint64_t first_sequence = 0;              ///< sequence number of solutions[0]
-  std::string statistics;                   ///< serialized counters after the completion
+  std::optional<std::string> statistics;  ///< serialized counters after it (none: unchanged)
 };
 
 /// SQLite-backed store. Thread-compatible: callers serialise access (the coordinator writes only

@@ -22,9 +22,10 @@ int TaskPipeline::TargetLocked() const {
   const int threads = std::max(1, options_.threads);
   if (options_.prefetch >= 0) return threads + options_.prefetch;
   if (task_seconds_ <= 0 || rtt_seconds_ <= 0) return threads + 1;
-  // A result waits for the delivery under way before its own goes out: two round trips, during
-  // which every thread keeps finishing tasks at the measured rate.
-  const double finished_per_delivery = threads * 2 * rtt_seconds_ / task_seconds_;
+  // A result lingers, then waits for the delivery under way before its own goes out: two round
+  // trips and the linger, during which every thread keeps finishing tasks at the measured rate.
+  const double finished_per_delivery =
+      threads * (2 * rtt_seconds_ + options_.linger_seconds) / task_seconds_;
   const double extra =
       std::min<double>(options_.max_prefetch, 1 + std::ceil(finished_per_delivery));
   return threads + std::max(1, static_cast<int>(extra));
@@ -71,6 +72,7 @@ void TaskPipeline::Received(uint32_t reserved, std::vector<v1::Task> tasks) {
   {
     std::lock_guard lock(mutex_);
     reserved_ -= static_cast<int>(reserved);
+    if (reserved > 0) starved_ = tasks.size() < reserved;
     for (v1::Task& t : tasks) {
       if (stopping_)
         ReturnLocked(t);
@@ -97,27 +99,48 @@ std::optional<StartedTask> TaskPipeline::Next() {
   StartedTask started{std::move(queue_.front()), std::make_shared<std::atomic<bool>>(false)};
   queue_.pop_front();
   running_[started.task.lease_id()] = started.abandon;
+  // A lingering batch must go once a thread may lack a task (wake-ups are costly: only then).
+  const bool low = queue_.size() < static_cast<size_t>(std::max(1, options_.threads));
+  lock.unlock();
+  if (low) results_cv_.notify_all();
   return started;
 }
 
 void TaskPipeline::Finished(uint64_t lease_id, std::optional<v1::TaskResult> result,
                             double seconds) {
+  bool wake_sender = true;
   {
     std::lock_guard lock(mutex_);
     running_.erase(lease_id);
     if (result) {
       if (result->counters().boxes_processed() > 0) Average(&task_seconds_, seconds);
+      if (outbox_.empty()) oldest_result_ = std::chrono::steady_clock::now();
       outbox_.push_back(std::move(*result));
+      // A lingering sender needs waking only when its batch is complete, or for the first result.
+      wake_sender = outbox_.size() == 1 || outbox_.size() >= options_.max_batch || stopping_;
     }
   }
-  results_cv_.notify_all();
-  lease_cv_.notify_all();
+  if (wake_sender) results_cv_.notify_all();
+  // A result in the outbox will ask for tasks itself; only a task that ended without one may
+  // leave a deficit for the leaser.
+  if (!result) lease_cv_.notify_all();
+}
+
+bool TaskPipeline::MayLingerLocked() const {
+  return !stopping_ && !starved_ && outbox_.size() < options_.max_batch &&
+         queue_.size() >= static_cast<size_t>(std::max(1, options_.threads));
 }
 
 bool TaskPipeline::TakeResults(std::vector<v1::TaskResult>* batch) {
   std::unique_lock lock(mutex_);
-  results_cv_.wait(lock, [&] { return !outbox_.empty() || DrainedLocked(); });
-  if (outbox_.empty()) return false;
+  const auto linger = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(options_.linger_seconds));
+  do {
+    results_cv_.wait(lock, [&] { return !outbox_.empty() || DrainedLocked(); });
+    if (outbox_.empty()) return false;
+    results_cv_.wait_until(lock, oldest_result_ + linger,
+                           [&] { return !MayLingerLocked() || outbox_.empty(); });
+  } while (outbox_.empty());  // revoked meanwhile
   const size_t n = std::min(outbox_.size(), std::max<size_t>(options_.max_batch, 1));
   batch->assign(std::make_move_iterator(outbox_.begin()),
                 std::make_move_iterator(outbox_.begin() + n));

@@ -3,10 +3,13 @@
 // The threads take tasks from the queue and drop results into the outbox, so they never wait for
 // a round trip; a sender thread ships the outbox in batches and asks, in the same call, for as
 // many tasks as keep the queue at its target; a leaser thread long-polls only when no completion
-// is under way to ask for them. Pure bookkeeping (no network); thread-safe.
+// is under way to ask for them. While every thread has a task queued, results linger a little
+// so that short tasks share a call (fewer round trips and store commits at the coordinator).
+// Pure bookkeeping (no network); thread-safe.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -22,10 +25,11 @@ namespace cuik {
 
 /// How much a worker leases ahead and batches.
 struct PipelineOptions {
-  int threads = 1;        ///< exploring threads
-  int prefetch = -1;      ///< tasks held beyond one per thread; -1: adaptive (see Target())
-  int max_prefetch = 64;  ///< cap of the adaptive prefetch
-  size_t max_batch = 64;  ///< most results per CompleteTasks call
+  int threads = 1;                ///< exploring threads
+  int prefetch = -1;              ///< tasks held beyond one per thread; -1: adaptive (see Target())
+  int max_prefetch = 64;          ///< cap of the adaptive prefetch
+  size_t max_batch = 64;          ///< most results per CompleteTasks call
+  double linger_seconds = 0.002;  ///< longest wait of a result for others to share its call
 };
 
 /// A task handed to an exploring thread.
@@ -57,6 +61,9 @@ class TaskPipeline {
   void Finished(uint64_t lease_id, std::optional<v1::TaskResult> result, double seconds);
 
   /// Blocks until results wait (takes up to max_batch of them) or the drain is complete (false).
+  /// Results linger up to linger_seconds for more to join them, unless the batch is full, a
+  /// thread may soon lack a task (fewer queued than threads), the coordinator had fewer tasks than
+  /// asked for at the last call (others may be waiting for these boxes), or the drain began.
   bool TakeResults(std::vector<v1::TaskResult>* batch);
   /// The batch taken last was delivered (or given up) after rtt_seconds; its leases are released.
   void Delivered(double rtt_seconds);
@@ -72,14 +79,15 @@ class TaskPipeline {
   void Stop();
   /// True once stopped and every lease is delivered or given up.
   bool drained();
-  /// Tasks held at the target: one per thread plus the prefetch (adaptive: enough to cover
-  /// two round trips at the measured task rate, at least one).
+  /// Tasks held at the target: one per thread plus the prefetch (adaptive: enough to cover two
+  /// round trips and the linger at the measured task rate, at least one).
   int Target();
 
  private:
   int TargetLocked() const;
   int DeficitLocked() const;
   bool DrainedLocked() const;
+  bool MayLingerLocked() const;
   void ReturnLocked(const v1::Task& task);
 
   const PipelineOptions options_;
@@ -92,6 +100,8 @@ class TaskPipeline {
   std::vector<v1::TaskResult> outbox_;
   std::vector<uint64_t> in_flight_;  // leases of the batch being delivered
   bool delivering_ = false;
+  bool starved_ = true;  // the last call granted fewer tasks than asked for (or none was made)
+  std::chrono::steady_clock::time_point oldest_result_;  // when the outbox became non-empty
   int reserved_ = 0;
   bool stopping_ = false;
   double task_seconds_ = 0;  // moving averages (0: nothing measured yet)

@@ -59,6 +59,7 @@ void Worker::Run(const std::atomic<bool>& stop) {
   p.prefetch = options_.prefetch;
   p.max_prefetch = options_.max_prefetch;
   p.max_batch = options_.max_batch;
+  p.linger_seconds = options_.batch_linger_ms / 1000;
   TaskPipeline pipeline(p);
   std::atomic<bool> delivered_all{false};
   std::vector<std::thread> explorers;

@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
       ->envname("CUIK_WORKER_MAX_PREFETCH")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--max-batch", options.max_batch, "Most results per CompleteTasks call")
       ->envname("CUIK_WORKER_MAX_BATCH")->check(CLI::Range(1, 1024))->capture_default_str();
+  app.add_option("--batch-linger-ms", options.batch_linger_ms,
+                 "Longest wait of a result for others to share its CompleteTasks call (while every thread has a "
+                 "task queued)")
+      ->envname("CUIK_WORKER_BATCH_LINGER_MS")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   app.add_option("--id", options.worker_id, "Worker name in logs and metrics")->envname("CUIK_WORKER_ID")->capture_default_str();
   app.add_option("--token", options.token, "Worker bearer token")->envname("CUIK_TOKEN");
   app.add_option("--tls-ca", tls_ca, "CA certificate (PEM) of the coordinator; enables TLS")->envname("CUIK_TLS_CA");

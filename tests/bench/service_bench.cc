@@ -310,6 +310,7 @@ struct RunRow {
   double coordinator_cpu = -1;  // seconds, coordinator process only, submit to finished
   double submit_cpu = -1;       // of which in SubmitJob (parse and prepare)
   double tasks = -1;
+  double calls = -1;  // CompleteTasks calls (-1: the coordinator does not count them)
   std::string note;
 };
 
@@ -375,6 +376,7 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   row.coordinator_cpu = coordinator.CpuSeconds() - cpu0;
   row.submit_cpu = cpu_submitted - cpu0;
   row.tasks = coordinator.Metric("cuik_tasks_completed_total");
+  row.calls = coordinator.Metric("cuik_complete_calls_total");
   for (auto& w : pool)
     if (!w->Alive()) row.note += "a worker died; ";
   if (workers > static_cast<int>(std::thread::hardware_concurrency()))
@@ -408,9 +410,11 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
   std::printf(
       "coord s: coordinator CPU from submit to finished; submit s: of which in SubmitJob (parse, "
       "prepare);\n"
-      "us/task: the rest per completed task (includes storing and streaming the solutions)\n");
-  std::printf("%-40s %8s %8s %5s %9s %7s %8s %8s %7s %9s  %s\n", "run", "wall s", "boxes", "sols",
-              "boxes/s", "ratio", "coord s", "submit s", "tasks", "us/task", "note");
+      "us/task: the rest per completed task (includes storing and streaming the solutions);\n"
+      "tasks/s/core: its inverse; tasks/call: completed tasks per CompleteTasks call\n");
+  std::printf("%-40s %8s %8s %5s %9s %7s %8s %8s %7s %9s %12s %10s  %s\n", "run", "wall s", "boxes",
+              "sols", "boxes/s", "ratio", "coord s", "submit s", "tasks", "us/task", "tasks/s/core",
+              "tasks/call", "note");
   double base_rate = 0;
   for (auto& run : runs) {
     RunRow best;
@@ -423,11 +427,17 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
     std::printf("%-40s %8.3f %8llu %5llu %9.0f %7.2f", best.what.c_str(), best.wall,
                 static_cast<unsigned long long>(best.boxes),
                 static_cast<unsigned long long>(best.solutions), rate, rate / base_rate);
-    if (best.coordinator_cpu >= 0)
-      std::printf(" %8.2f %8.2f %7.0f %9.1f", best.coordinator_cpu, best.submit_cpu, best.tasks,
-                  1e6 * (best.coordinator_cpu - best.submit_cpu) / best.tasks);
-    else
-      std::printf(" %8s %8s %7s %9s", "-", "-", "-", "-");
+    if (best.coordinator_cpu >= 0) {
+      const double task_cpu = (best.coordinator_cpu - best.submit_cpu) / best.tasks;
+      std::printf(" %8.2f %8.2f %7.0f %9.1f %12.0f", best.coordinator_cpu, best.submit_cpu,
+                  best.tasks, 1e6 * task_cpu, 1 / task_cpu);
+      if (best.calls > 0)
+        std::printf(" %10.1f", best.tasks / best.calls);
+      else
+        std::printf(" %10s", "-");
+    } else {
+      std::printf(" %8s %8s %7s %9s %12s %10s", "-", "-", "-", "-", "-", "-");
+    }
     std::printf("  %s\n", best.note.c_str());
     std::fflush(stdout);
   }

@@ -1,5 +1,6 @@
 // The worker's local queue and outbox without a network: how many tasks it asks for, that
-// results pile up into one batch while a delivery is under way, that the leaser stays quiet
+// results pile up into one batch while a delivery is under way or while they linger (and that
+// they do not linger when a thread may soon lack work), that the leaser stays quiet
 // while a completion will ask for tasks anyway, that a drain returns every queued task unstarted
 // and waits for every result, and that revoked leases are neither run nor delivered.
 #include "worker/task_pipeline.h"
@@ -168,6 +169,48 @@ TEST(TaskPipeline, RevokedLeasesAreNeitherRunNorDelivered) {
   p.Delivered(0.001);
 }
 
+TEST(TaskPipeline, ResultsLingerForOthersWhileEveryThreadHasATaskQueued) {
+  TaskPipeline p({.threads = 1, .prefetch = 4, .max_batch = 3, .linger_seconds = 0.3});
+  p.Received(p.Reserve(), Tasks(1, 5));  // as many as asked for: the coordinator has work
+  RunOne(p);
+  std::vector<v1::TaskResult> batch;
+  std::future<bool> sender = std::async(std::launch::async, [&] { return p.TakeResults(&batch); });
+  EXPECT_EQ(sender.wait_for(milliseconds(100)), std::future_status::timeout)
+      << "one result lingers";
+  RunOne(p);
+  RunOne(p);  // the batch is full
+  ASSERT_EQ(sender.wait_for(milliseconds(200)), std::future_status::ready);
+  ASSERT_TRUE(sender.get());
+  EXPECT_EQ(batch.size(), 3u);
+  p.Delivered(0.001);
+
+  // The linger ends by itself.
+  RunOne(p);  // one left queued
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(p.TakeResults(&batch));
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, milliseconds(250));
+  EXPECT_EQ(batch.size(), 1u);
+  p.Delivered(0.001);
+
+  // No task left queued: the result must go at once to bring the next tasks.
+  RunOne(p);
+  const auto t1 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(p.TakeResults(&batch));
+  EXPECT_LT(std::chrono::steady_clock::now() - t1, milliseconds(200));
+  p.Delivered(0.001);
+}
+
+TEST(TaskPipeline, NoLingerWhenTheCoordinatorRanShortOfTasks) {
+  TaskPipeline p({.threads = 1, .prefetch = 4, .linger_seconds = 5});
+  p.Received(p.Reserve(), Tasks(1, 3));  // asked for five: others may be waiting for boxes too
+  RunOne(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<v1::TaskResult> batch;
+  ASSERT_TRUE(p.TakeResults(&batch));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, milliseconds(1000));
+  p.Delivered(0.001);
+}
+
 // Measures one task of `task_seconds` and one round trip of `rtt_seconds`.
 void Measure(TaskPipeline& p, double task_seconds, double rtt_seconds) {
   p.Received(p.Reserve(), Tasks(1, 1));
@@ -182,10 +225,10 @@ void Measure(TaskPipeline& p, double task_seconds, double rtt_seconds) {
 TEST(TaskPipeline, AdaptivePrefetchCoversTwoRoundTripsOfShortTasks) {
   TaskPipeline p({.threads = 2, .prefetch = -1, .max_prefetch = 40});
   EXPECT_EQ(p.Target(), 3) << "one ahead before anything is measured";
-  // 1 ms tasks, 2 ms round trips: 2 threads x 2 round trips x 2 ms / 1 ms = 8 tasks end while a
-  // result waits for its delivery.
+  // 1 ms tasks, 2 ms round trips, 2 ms linger: 2 threads x (2 round trips x 2 ms + 2 ms) / 1 ms
+  // = 12 tasks end while a result lingers and waits for its delivery.
   Measure(p, 0.001, 0.002);
-  EXPECT_EQ(p.Target(), 2 + 1 + 8);
+  EXPECT_EQ(p.Target(), 2 + 1 + 12);
 
   TaskPipeline tiny({.threads = 2, .prefetch = -1, .max_prefetch = 40});
   Measure(tiny, 1e-6, 0.002);
@@ -194,6 +237,9 @@ TEST(TaskPipeline, AdaptivePrefetchCoversTwoRoundTripsOfShortTasks) {
   TaskPipeline slow({.threads = 2, .prefetch = -1, .max_prefetch = 40});
   Measure(slow, 0.5, 0.0002);
   EXPECT_EQ(slow.Target(), 2 + 2) << "long tasks: one ahead plus the rounding";
+  TaskPipeline fixed({.threads = 2, .prefetch = 0});
+  Measure(fixed, 1e-6, 0.002);
+  EXPECT_EQ(fixed.Target(), 2) << "a fixed prefetch is kept";
 }
 
 }  // namespace
