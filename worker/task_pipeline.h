@@ -29,7 +29,7 @@ struct PipelineOptions {
   int prefetch = -1;              ///< tasks held beyond one per thread; -1: adaptive (see Target())
   int max_prefetch = 64;          ///< cap of the adaptive prefetch
   size_t max_batch = 64;          ///< most results per CompleteTasks call
-  double linger_seconds = 0.002;  ///< longest wait of a result for others to share its call
+  double linger_seconds = 0.005;  ///< longest wait of a result for others to share its call
 };
 
 /// A task handed to an exploring thread.

@@ -31,7 +31,7 @@ struct WorkerOptions {
   int prefetch = -1;              ///< tasks leased beyond one per thread (-1: adaptive)
   int max_prefetch = 64;          ///< cap of the adaptive prefetch
   uint32_t max_batch = 64;        ///< most results per CompleteTasks call
-  double batch_linger_ms = 2;     ///< longest wait of a result for others to share its call
+  double batch_linger_ms = 5;     ///< longest wait of a result for others to share its call
 };
 
 /// Counters of one worker.

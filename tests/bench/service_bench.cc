@@ -1,6 +1,8 @@
 // Service benchmark: what the distributed path costs against the plain threaded driver.
 //   throughput  welding2D (SIGMA=0.1): SolveLocally, the embedded service, and real
 //               cuik-coordinator + cuik-worker processes on 127.0.0.1 (1, 2, 4 workers)
+//   pairs       (only when asked) rounds of SolveLocally, embedded, 1 and 2 worker processes back
+//               to back, with the ratios taken within each round (a shared machine's load drifts)
 //   overhead    coordinator cost per task with synthetic completions (each task returns two
 //               child boxes until a depth limit): JobManager in process (memory and disk store),
 //               gRPC over the in-process channel, and TCP loopback to a real coordinator process
@@ -9,7 +11,8 @@
 // Every process started is killed at the end, on failure, on SIGINT/SIGTERM, and (through
 // PR_SET_PDEATHSIG) when this program itself dies.
 //
-//   cuik_service_bench [--part all|throughput|overhead|scale] [--workers 1,2,4] [--scale-n ...]
+//   cuik_service_bench [--part all|throughput|pairs|overhead|scale] [--workers 1,2,4] [--rounds 5]
+//                      [--scale-n ...] [--bin-dir BUILD]
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <grpcpp/grpcpp.h>
@@ -23,6 +26,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -443,6 +447,63 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
   }
 }
 
+// ---- part 1b: paired rounds ---------------------------------------------------------------------
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Prints median [min, max] of v.
+void PrintSpread(const char* what, const std::vector<double>& v) {
+  std::printf("%-44s median %6.3f  [%6.3f, %6.3f]  (%zu rounds)\n", what, Median(v),
+              *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
+              v.size());
+}
+
+/// On a shared machine the load drifts between runs: each round runs every configuration back to
+/// back, and the ratios are taken within a round.
+void PartPairs(TaskSettings task, int rounds) {
+  const cuik::ProblemTexts texts =
+      LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
+  const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
+  std::printf(
+      "\n== 1b. Paired rounds: welding2D --set SIGMA=0.1; tasks of %u boxes / %u ms; wall s of "
+      "SolveLocally 1 thread, EmbeddedService 1 thread, 1 and 2 worker processes x 1 thread ==\n",
+      task.boxes, task.ms);
+  std::printf("%5s %9s %9s %9s %9s %9s %9s  %s\n", "round", "local", "embedded", "1 worker",
+              "2 workers", "1w/emb", "2w/1w", "load");
+  std::vector<double> one_vs_embedded, two_vs_one, embedded_vs_local, walls[4];
+  for (int r = 0; r < rounds; ++r) {
+    double load[3] = {0, 0, 0};
+    getloadavg(load, 3);
+    double w[4];
+    w[0] = RunLocal(ready, 1).wall;
+    w[1] = RunEmbedded(texts, 1, task).wall;
+    for (int k = 1; k <= 2; ++k) {
+      TempDir dir;
+      const RunRow row = RunProcesses(texts, k, task, dir.path);
+      if (!row.note.empty()) std::printf("      (%s)\n", row.note.c_str());
+      w[1 + k] = row.wall;
+    }
+    for (int i = 0; i < 4; ++i) walls[i].push_back(w[i]);
+    one_vs_embedded.push_back(w[2] / w[1]);
+    two_vs_one.push_back(w[3] / w[2]);
+    embedded_vs_local.push_back(w[1] / w[0]);
+    std::printf("%5d %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f  %.2f\n", r + 1, w[0], w[1], w[2], w[3],
+                w[2] / w[1], w[3] / w[2], load[0]);
+    std::fflush(stdout);
+  }
+  PrintSpread("wall, SolveLocally 1 thread (s)", walls[0]);
+  PrintSpread("wall, EmbeddedService 1 thread (s)", walls[1]);
+  PrintSpread("wall, 1 worker process (s)", walls[2]);
+  PrintSpread("wall, 2 worker processes (s)", walls[3]);
+  PrintSpread("1 worker / embedded (same round)", one_vs_embedded);
+  PrintSpread("2 workers / 1 worker (same round)", two_vs_one);
+  PrintSpread("embedded / local (same round)", embedded_vs_local);
+}
+
 // ---- part 2: overhead per task ------------------------------------------------------------------
 
 struct DriveFigures {
@@ -643,6 +704,7 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
 
 struct ScaleFigures {
   double tasks_per_s = 0, coord_cpu_us = 0, coord_util = 0, bench_util = 0, empty_leases_per_s = 0;
+  double writes_per_commit = -1;  // store writes per transaction (-1: not exported)
 };
 
 /// n simulated workers, each a thread with its own channel: lease 1 task, "work" task_ms (a sleep:
@@ -693,12 +755,20 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
   std::this_thread::sleep_for(std::chrono::duration<double>(warmup_s));
   const uint64_t done0 = completed, empty0 = empty;
   const double cpu0 = coordinator.CpuSeconds(), self0 = SelfCpuSeconds();
+  const double writes0 = coordinator.Metric("cuik_store_writes_total");
+  const double commits0 = coordinator.Metric("cuik_store_commits_total");
   const auto t0 = Clock::now();
   std::this_thread::sleep_for(std::chrono::duration<double>(window_s));
   const double wall = Since(t0);
+  const double writes = coordinator.Metric("cuik_store_writes_total") - writes0;
+  const double commits = coordinator.Metric("cuik_store_commits_total") - commits0;
   const double done = static_cast<double>(completed - done0), cpu = coordinator.CpuSeconds() - cpu0;
-  ScaleFigures f{done / wall, 1e6 * cpu / done, cpu / wall, (SelfCpuSeconds() - self0) / wall,
-                 (empty - empty0) / wall};
+  ScaleFigures f{done / wall,
+                 1e6 * cpu / done,
+                 cpu / wall,
+                 (SelfCpuSeconds() - self0) / wall,
+                 (empty - empty0) / wall,
+                 writes0 >= 0 && commits > 0 ? writes / commits : -1};
   stop = true;
   for (auto& t : threads) t.join();
   return f;
@@ -713,15 +783,20 @@ void PartScale(const std::vector<int>& ns, const std::vector<double>& task_ms, i
       "(2 children per task down to depth %d, no pruning); %.1f s window after 0.5 s warm-up; %u "
       "cores shared by all ==\n",
       durable ? "disk" : "memory", depth, window_s, std::thread::hardware_concurrency());
-  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s\n", "N", "task ms", "tasks/s", "coord cpu us",
-              "coord cores", "bench cores", "ideal tasks/s", "empty leases/s");
+  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s %14s\n", "N", "task ms", "tasks/s",
+              "coord cpu us", "coord cores", "bench cores", "ideal tasks/s", "empty leases/s",
+              "writes/commit");
   for (double ms : task_ms)
     for (int n : ns) {
       const ScaleFigures f = RunScale(n, ms, depth, durable, 0.5, window_s);
-      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f\n", n, ms, f.tasks_per_s,
+      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f", n, ms, f.tasks_per_s,
                   f.coord_cpu_us, f.coord_util, f.bench_util,
                   ms > 0 ? std::to_string(static_cast<int>(n * 1000 / ms)).c_str() : "-",
                   f.empty_leases_per_s);
+      if (f.writes_per_commit > 0)
+        std::printf(" %14.2f\n", f.writes_per_commit);
+      else
+        std::printf(" %14s\n", "-");
       std::fflush(stdout);
     }
 }
@@ -737,8 +812,8 @@ int main(int argc, char** argv) {
   int repeat = 2, depth = 14, scale_depth = 30, finished_jobs = 1000;
   double window = 2;
   std::vector<std::string> scale_stores = {"disk", "memory"};
-  app.add_option("--part", part, "all, throughput, overhead or scale")
-      ->check(CLI::IsMember({"all", "throughput", "overhead", "scale"}))
+  app.add_option("--part", part, "all, throughput, pairs, overhead or scale")
+      ->check(CLI::IsMember({"all", "throughput", "pairs", "overhead", "scale"}))
       ->capture_default_str();
   app.add_option("--workers", workers, "Worker process counts for part 1")
       ->delimiter(',')
@@ -746,6 +821,9 @@ int main(int argc, char** argv) {
   app.add_option("--task-boxes", task.boxes, "Part 1: boxes per task")->capture_default_str();
   app.add_option("--task-ms", task.ms, "Part 1: milliseconds per task")->capture_default_str();
   app.add_option("--repeat", repeat, "Part 1: runs per row (the fastest is shown)")
+      ->capture_default_str();
+  int rounds = 5;
+  app.add_option("--rounds", rounds, "Part pairs: rounds of local, embedded, 1 and 2 workers")
       ->capture_default_str();
   app.add_option("--depth", depth, "Part 2: depth limit of the synthetic tree (2^(d+1)-1 tasks)")
       ->capture_default_str();
@@ -782,6 +860,7 @@ int main(int argc, char** argv) {
   int status = 0;
   try {
     if (part == "all" || part == "throughput") PartThroughput(workers, task, repeat);
+    if (part == "pairs") PartPairs(task, rounds);
     if (part == "all" || part == "overhead") PartOverhead(depth, batches, finished_jobs);
     if (part == "all" || part == "scale")
       for (const std::string& store : scale_stores)

@@ -223,7 +223,7 @@ void Measure(TaskPipeline& p, double task_seconds, double rtt_seconds) {
 }
 
 TEST(TaskPipeline, AdaptivePrefetchCoversTwoRoundTripsOfShortTasks) {
-  TaskPipeline p({.threads = 2, .prefetch = -1, .max_prefetch = 40});
+  TaskPipeline p({.threads = 2, .prefetch = -1, .max_prefetch = 40, .linger_seconds = 0.002});
   EXPECT_EQ(p.Target(), 3) << "one ahead before anything is measured";
   // 1 ms tasks, 2 ms round trips, 2 ms linger: 2 threads x (2 round trips x 2 ms + 2 ms) / 1 ms
   // = 12 tasks end while a result lingers and waits for its delivery.
