@@ -83,6 +83,7 @@ void Worker::ExploreLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) 
   while (std::optional<StartedTask> started = pipeline.Next()) {
     const auto t0 = Clock::now();
     std::optional<v1::TaskResult> result = Explore(*started, stop, steps);
+    counters_.explore_us += static_cast<uint64_t>(1e6 * Since(t0));
     // Stopped mid-task: drain now, before this result goes out asking for more work and before
     // the next queued task is started only to stop at its first box.
     if (stop.load()) pipeline.Stop();

@@ -43,6 +43,7 @@ struct WorkerCounters {
   std::atomic<uint64_t> rpc_errors{0};      ///< failed RPCs (retried)
   std::atomic<uint64_t> complete_calls{0};  ///< CompleteTasks calls that succeeded
   std::atomic<uint64_t> lease_calls{0};     ///< LeaseTasks calls that succeeded
+  std::atomic<uint64_t> explore_us{0};      ///< microseconds spent exploring, over all threads
 };
 
 /// The worker. Run() blocks until stop is set (and the drain is over).

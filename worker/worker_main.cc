@@ -67,9 +67,11 @@ int main(int argc, char** argv) {
     spdlog::info("cuik-worker {} with {} threads, coordinator {}", options.worker_id, options.threads, coordinator);
     worker.Run(g_stop);
     const cuik::WorkerCounters& c = worker.counters();
-    spdlog::info("cuik-worker {} drained: {} tasks ({} returned unstarted), {} boxes, {} CompleteTasks and {} LeaseTasks calls",
-                 options.worker_id, c.tasks.load(), c.returned.load(), c.boxes.load(), c.complete_calls.load(),
-                 c.lease_calls.load());
+    spdlog::info(
+        "cuik-worker {} drained: {} tasks ({} returned unstarted), {} boxes, {} CompleteTasks and {} LeaseTasks calls, "
+        "explored for {:.3f} s",
+        options.worker_id, c.tasks.load(), c.returned.load(), c.boxes.load(), c.complete_calls.load(),
+        c.lease_calls.load(), c.explore_us.load() / 1e6);
   } catch (const cuik::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

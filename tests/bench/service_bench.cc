@@ -112,6 +112,21 @@ class Child {
     Forget();
     return false;
   }
+  /// SIGTERM, reaped within timeout_s, else SIGKILL; true when it exited by itself.
+  bool Terminate(double timeout_s) {
+    if (pid_ <= 0) return false;
+    kill(pid_, SIGTERM);
+    const auto give_up = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Clock::now() < give_up) {
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
+        Forget();
+        return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    Kill();
+    return false;
+  }
   /// SIGKILL and reap.
   void Kill() {
     if (pid_ <= 0) return;
@@ -314,7 +329,8 @@ struct RunRow {
   double coordinator_cpu = -1;  // seconds, coordinator process only, submit to finished
   double submit_cpu = -1;       // of which in SubmitJob (parse and prepare)
   double tasks = -1;
-  double calls = -1;  // CompleteTasks calls (-1: the coordinator does not count them)
+  double calls = -1;     // CompleteTasks calls (-1: the coordinator does not count them)
+  double explored = -1;  // seconds the workers' threads spent exploring (from their drain logs)
   std::string note;
 };
 
@@ -368,7 +384,7 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
     pool.push_back(std::make_unique<Child>(
         std::vector<std::string>{g_bin_dir + "/worker/cuik-worker", "--coordinator",
                                  coordinator.address(), "--threads", "1", "--id",
-                                 "w" + std::to_string(i), "--log-level", "warn"},
+                                 "w" + std::to_string(i), "--log-level", "info"},
         dir + "/worker" + std::to_string(i) + ".log"));
   cuik::JobClient client(coordinator.Connect(), "");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers dial in
@@ -383,6 +399,19 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   row.calls = coordinator.Metric("cuik_complete_calls_total");
   for (auto& w : pool)
     if (!w->Alive()) row.note += "a worker died; ";
+  // Drained workers log how long their threads explored ("explored for X s").
+  row.explored = 0;
+  for (int i = 0; i < workers; ++i) {
+    if (!pool[i]->Terminate(10)) row.note += "a worker did not drain; ";
+    const std::string log =
+        cuik::ReadTextFile(dir + "/worker" + std::to_string(i) + ".log", 1 << 20);
+    const size_t at = log.rfind("explored for ");
+    if (at == std::string::npos) {
+      row.explored = -1;
+      break;
+    }
+    row.explored += std::stod(log.substr(at + 13));
+  }
   if (workers > static_cast<int>(std::thread::hardware_concurrency()))
     row.note +=
         "more workers than the " + std::to_string(std::thread::hardware_concurrency()) + " cores";
@@ -472,13 +501,15 @@ void PartPairs(TaskSettings task, int rounds) {
       "\n== 1b. Paired rounds: welding2D --set SIGMA=0.1; tasks of %u boxes / %u ms; wall s of "
       "SolveLocally 1 thread, EmbeddedService 1 thread, 1 and 2 worker processes x 1 thread ==\n",
       task.boxes, task.ms);
-  std::printf("%5s %9s %9s %9s %9s %9s %9s  %s\n", "round", "local", "embedded", "1 worker",
-              "2 workers", "1w/emb", "2w/1w", "load");
-  std::vector<double> one_vs_embedded, two_vs_one, embedded_vs_local, walls[4];
+  std::printf(
+      "busy: the share of the job's wall time the worker threads spent exploring (1 - idle)\n");
+  std::printf("%5s %9s %9s %9s %9s %9s %9s %8s %8s  %s\n", "round", "local", "embedded", "1 worker",
+              "2 workers", "1w/emb", "2w/1w", "1w busy", "2w busy", "load");
+  std::vector<double> one_vs_embedded, two_vs_one, embedded_vs_local, walls[4], busy[2];
   for (int r = 0; r < rounds; ++r) {
     double load[3] = {0, 0, 0};
     getloadavg(load, 3);
-    double w[4];
+    double w[4], b[2];
     w[0] = RunLocal(ready, 1).wall;
     w[1] = RunEmbedded(texts, 1, task).wall;
     for (int k = 1; k <= 2; ++k) {
@@ -486,13 +517,15 @@ void PartPairs(TaskSettings task, int rounds) {
       const RunRow row = RunProcesses(texts, k, task, dir.path);
       if (!row.note.empty()) std::printf("      (%s)\n", row.note.c_str());
       w[1 + k] = row.wall;
+      b[k - 1] = row.explored / (k * row.wall);
+      busy[k - 1].push_back(b[k - 1]);
     }
     for (int i = 0; i < 4; ++i) walls[i].push_back(w[i]);
     one_vs_embedded.push_back(w[2] / w[1]);
     two_vs_one.push_back(w[3] / w[2]);
     embedded_vs_local.push_back(w[1] / w[0]);
-    std::printf("%5d %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f  %.2f\n", r + 1, w[0], w[1], w[2], w[3],
-                w[2] / w[1], w[3] / w[2], load[0]);
+    std::printf("%5d %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f %8.3f  %.2f\n", r + 1, w[0], w[1],
+                w[2], w[3], w[2] / w[1], w[3] / w[2], b[0], b[1], load[0]);
     std::fflush(stdout);
   }
   PrintSpread("wall, SolveLocally 1 thread (s)", walls[0]);
@@ -502,6 +535,8 @@ void PartPairs(TaskSettings task, int rounds) {
   PrintSpread("1 worker / embedded (same round)", one_vs_embedded);
   PrintSpread("2 workers / 1 worker (same round)", two_vs_one);
   PrintSpread("embedded / local (same round)", embedded_vs_local);
+  PrintSpread("1 worker: busy share of the wall time", busy[0]);
+  PrintSpread("2 workers: busy share of the wall time", busy[1]);
 }
 
 // ---- part 2: overhead per task ------------------------------------------------------------------
