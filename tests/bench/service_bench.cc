@@ -1,6 +1,8 @@
 // Service benchmark: what the distributed path costs against the plain threaded driver.
 //   throughput  welding2D (SIGMA=0.1): SolveLocally, the embedded service, and real
 //               cuik-coordinator + cuik-worker processes on 127.0.0.1 (1, 2, 4 workers)
+//   pairs       (only when asked) rounds of SolveLocally, embedded, 1 and 2 worker processes back
+//               to back, with the ratios taken within each round (a shared machine's load drifts)
 //   overhead    coordinator cost per task with synthetic completions (each task returns two
 //               child boxes until a depth limit): JobManager in process (memory and disk store),
 //               gRPC over the in-process channel, and TCP loopback to a real coordinator process
@@ -9,7 +11,8 @@
 // Every process started is killed at the end, on failure, on SIGINT/SIGTERM, and (through
 // PR_SET_PDEATHSIG) when this program itself dies.
 //
-//   cuik_service_bench [--part all|throughput|overhead|scale] [--workers 1,2,4] [--scale-n ...]
+//   cuik_service_bench [--part all|throughput|pairs|overhead|scale] [--workers 1,2,4] [--rounds 5]
+//                      [--scale-n ...] [--bin-dir BUILD]
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <grpcpp/grpcpp.h>
@@ -23,6 +26,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -40,206 +44,16 @@
 #include "proto/convert.h"
 #include "server/job_manager.h"
 #include "server/services.h"
+#include "service_bench_processes.h"
 #include "solve/local_driver.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-namespace fs = std::filesystem;
+using namespace cuik::bench;  // NOLINT: the benchmark's process helpers
 
 double Since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
-
-// ---- child processes ----------------------------------------------------------------------------
-
-// Live children, in slots a signal handler can read without locking.
-constexpr int kMaxChildren = 512;
-std::atomic<pid_t> g_children[kMaxChildren];
-
-void KillAllChildren() {
-  for (auto& slot : g_children)
-    if (const pid_t p = slot.load(); p > 0) kill(p, SIGKILL);
-}
-
-void OnFatalSignal(int sig) {
-  KillAllChildren();
-  signal(sig, SIG_DFL);
-  raise(sig);
-}
-
-/// A child process running a program, its output appended to a log; killed when destroyed.
-class Child {
- public:
-  Child(const std::vector<std::string>& argv, const std::string& log) {
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd < 0) throw std::runtime_error("cannot open " + log);
-    const pid_t parent = getpid();
-    pid_ = fork();  // only async-signal-safe calls in the child until exec
-    if (pid_ == 0) {
-      prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the benchmark
-      if (getppid() != parent) _exit(1);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      execv(args[0], args.data());
-      _exit(127);
-    }
-    close(fd);
-    if (pid_ < 0) throw std::runtime_error("fork failed");
-    for (auto& slot : g_children) {
-      pid_t empty = 0;
-      if (slot.compare_exchange_strong(empty, pid_)) break;
-    }
-  }
-  ~Child() { Kill(); }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  /// The process id.
-  pid_t pid() const { return pid_; }
-  /// True while the process runs.
-  bool Alive() {
-    if (pid_ <= 0) return false;
-    int status;
-    if (waitpid(pid_, &status, WNOHANG) == 0) return true;
-    Forget();
-    return false;
-  }
-  /// SIGKILL and reap.
-  void Kill() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    Forget();
-  }
-
- private:
-  void Forget() {
-    for (auto& slot : g_children) {
-      pid_t p = pid_;
-      slot.compare_exchange_strong(p, 0);
-    }
-    pid_ = -1;
-  }
-  pid_t pid_ = -1;
-};
-
-/// user + system CPU seconds of a process, all threads (/proc/PID/stat; 10 ms resolution).
-double ProcessCpuSeconds(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string stat((std::istreambuf_iterator<char>(in)), {});
-  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
-  std::string f;
-  double ticks = 0;
-  for (int i = 3; i <= 15 && fields >> f; ++i)
-    if (i >= 14) ticks += std::stod(f);
-  return ticks / sysconf(_SC_CLK_TCK);
-}
-
-/// CPU seconds of this process (all threads).
-double SelfCpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-int FreeTcpPort() {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
-  close(s);
-  return ntohs(a.sin_port);
-}
-
-/// A counter from the coordinator's Prometheus text (-1 when unavailable).
-double ScrapeMetric(int port, const std::string& name) {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(port);
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  std::string text;
-  if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
-    const std::string req = "GET /metrics HTTP/1.0\r\n\r\n";
-    send(s, req.data(), req.size(), MSG_NOSIGNAL);
-    char buf[4096];
-    for (ssize_t n; (n = recv(s, buf, sizeof buf, 0)) > 0;) text.append(buf, n);
-  }
-  close(s);
-  const size_t at = text.find("\n" + name + " ");
-  return at == std::string::npos ? -1 : std::stod(text.substr(at + name.size() + 2));
-}
-
-/// A scratch directory, removed when destroyed.
-struct TempDir {
-  TempDir() {
-    char tmpl[] = "/tmp/cuik-svcbench-XXXXXX";
-    if (!mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
-    path = tmpl;
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string path;
-};
-
-/// Task settings of a coordinator.
-struct TaskSettings {
-  uint32_t boxes = 512;  ///< --task-boxes
-  uint32_t ms = 100;     ///< --task-ms
-};
-
-/// A cuik-coordinator process on 127.0.0.1 with its job store under dir (or in memory).
-class Coordinator {
- public:
-  Coordinator(const std::string& dir, bool durable, TaskSettings task)
-      : metrics_port_(FreeTcpPort()) {
-    const std::string port_file = dir + "/port";
-    fs::remove(port_file);
-    child_ = std::make_unique<Child>(
-        std::vector<std::string>{
-            CUIK_BINARY_DIR "/server/cuik-coordinator", "--listen", "127.0.0.1:0", "--data",
-            durable ? dir + "/data" : "", "--port-file", port_file, "--task-boxes",
-            std::to_string(task.boxes), "--task-ms", std::to_string(task.ms), "--metrics-listen",
-            "127.0.0.1:" + std::to_string(metrics_port_), "--log-level", "warn"},
-        dir + "/coordinator.log");
-    for (int i = 0; i < 200 && !fs::exists(port_file); ++i) {
-      if (!child_->Alive())
-        throw std::runtime_error("cuik-coordinator exited; see " + dir + "/coordinator.log");
-      std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    }
-    std::this_thread::sleep_for(
-        std::chrono::milliseconds(20));  // the port file is written atomically
-    address_ = "127.0.0.1:" + std::to_string(std::stoi(cuik::ReadTextFile(port_file, 64)));
-  }
-  /// host:port of the gRPC services.
-  const std::string& address() const { return address_; }
-  /// Its CPU seconds so far.
-  double CpuSeconds() const { return ProcessCpuSeconds(child_->pid()); }
-  /// A metric from its /metrics endpoint.
-  double Metric(const std::string& name) const { return ScrapeMetric(metrics_port_, name); }
-  /// A new channel with its own TCP connection.
-  std::shared_ptr<grpc::Channel> Connect(int tag = 0) const {
-    grpc::ChannelArguments args;
-    args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-    args.SetInt("cuik.bench.channel", tag);
-    args.SetMaxReceiveMessageSize(256 << 20);
-    auto channel = grpc::CreateCustomChannel(address_, grpc::InsecureChannelCredentials(), args);
-    if (!channel->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(10)))
-      throw std::runtime_error("cannot connect to the coordinator at " + address_);
-    return channel;
-  }
-
- private:
-  int metrics_port_;
-  std::unique_ptr<Child> child_;
-  std::string address_;
-};
 
 // ---- problems -----------------------------------------------------------------------------------
 
@@ -307,6 +121,8 @@ struct RunRow {
   double coordinator_cpu = -1;  // seconds, coordinator process only, submit to finished
   double submit_cpu = -1;       // of which in SubmitJob (parse and prepare)
   double tasks = -1;
+  double calls = -1;     // CompleteTasks calls (-1: the coordinator does not count them)
+  double explored = -1;  // seconds the workers' threads spent exploring (from their drain logs)
   std::string note;
 };
 
@@ -358,9 +174,9 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   std::vector<std::unique_ptr<Child>> pool;
   for (int i = 0; i < workers; ++i)
     pool.push_back(std::make_unique<Child>(
-        std::vector<std::string>{CUIK_BINARY_DIR "/worker/cuik-worker", "--coordinator",
+        std::vector<std::string>{g_bin_dir + "/worker/cuik-worker", "--coordinator",
                                  coordinator.address(), "--threads", "1", "--id",
-                                 "w" + std::to_string(i), "--log-level", "warn"},
+                                 "w" + std::to_string(i), "--log-level", "info"},
         dir + "/worker" + std::to_string(i) + ".log"));
   cuik::JobClient client(coordinator.Connect(), "");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers dial in
@@ -372,8 +188,22 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   row.coordinator_cpu = coordinator.CpuSeconds() - cpu0;
   row.submit_cpu = cpu_submitted - cpu0;
   row.tasks = coordinator.Metric("cuik_tasks_completed_total");
+  row.calls = coordinator.Metric("cuik_complete_calls_total");
   for (auto& w : pool)
     if (!w->Alive()) row.note += "a worker died; ";
+  // Drained workers log how long their threads explored ("explored for X s").
+  row.explored = 0;
+  for (int i = 0; i < workers; ++i) {
+    if (!pool[i]->Terminate(10)) row.note += "a worker did not drain; ";
+    const std::string log =
+        cuik::ReadTextFile(dir + "/worker" + std::to_string(i) + ".log", 1 << 20);
+    const size_t at = log.rfind("explored for ");
+    if (at == std::string::npos) {
+      row.explored = -1;
+      break;
+    }
+    row.explored += std::stod(log.substr(at + 13));
+  }
   if (workers > static_cast<int>(std::thread::hardware_concurrency()))
     row.note +=
         "more workers than the " + std::to_string(std::thread::hardware_concurrency()) + " cores";
@@ -405,9 +235,11 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
   std::printf(
       "coord s: coordinator CPU from submit to finished; submit s: of which in SubmitJob (parse, "
       "prepare);\n"
-      "us/task: the rest per completed task (includes storing and streaming the solutions)\n");
-  std::printf("%-40s %8s %8s %5s %9s %7s %8s %8s %7s %9s  %s\n", "run", "wall s", "boxes", "sols",
-              "boxes/s", "ratio", "coord s", "submit s", "tasks", "us/task", "note");
+      "us/task: the rest per completed task (includes storing and streaming the solutions);\n"
+      "tasks/s/core: its inverse; tasks/call: completed tasks per CompleteTasks call\n");
+  std::printf("%-40s %8s %8s %5s %9s %7s %8s %8s %7s %9s %12s %10s  %s\n", "run", "wall s", "boxes",
+              "sols", "boxes/s", "ratio", "coord s", "submit s", "tasks", "us/task", "tasks/s/core",
+              "tasks/call", "note");
   double base_rate = 0;
   for (auto& run : runs) {
     RunRow best;
@@ -420,14 +252,83 @@ void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, in
     std::printf("%-40s %8.3f %8llu %5llu %9.0f %7.2f", best.what.c_str(), best.wall,
                 static_cast<unsigned long long>(best.boxes),
                 static_cast<unsigned long long>(best.solutions), rate, rate / base_rate);
-    if (best.coordinator_cpu >= 0)
-      std::printf(" %8.2f %8.2f %7.0f %9.1f", best.coordinator_cpu, best.submit_cpu, best.tasks,
-                  1e6 * (best.coordinator_cpu - best.submit_cpu) / best.tasks);
-    else
-      std::printf(" %8s %8s %7s %9s", "-", "-", "-", "-");
+    if (best.coordinator_cpu >= 0) {
+      const double task_cpu = (best.coordinator_cpu - best.submit_cpu) / best.tasks;
+      std::printf(" %8.2f %8.2f %7.0f %9.1f %12.0f", best.coordinator_cpu, best.submit_cpu,
+                  best.tasks, 1e6 * task_cpu, 1 / task_cpu);
+      if (best.calls > 0)
+        std::printf(" %10.1f", best.tasks / best.calls);
+      else
+        std::printf(" %10s", "-");
+    } else {
+      std::printf(" %8s %8s %7s %9s %12s %10s", "-", "-", "-", "-", "-", "-");
+    }
     std::printf("  %s\n", best.note.c_str());
     std::fflush(stdout);
   }
+}
+
+// ---- part 1b: paired rounds ---------------------------------------------------------------------
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Prints median [min, max] of v.
+void PrintSpread(const char* what, const std::vector<double>& v) {
+  std::printf("%-44s median %6.3f  [%6.3f, %6.3f]  (%zu rounds)\n", what, Median(v),
+              *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
+              v.size());
+}
+
+/// On a shared machine the load drifts between runs: each round runs every configuration back to
+/// back, and the ratios are taken within a round.
+void PartPairs(TaskSettings task, int rounds) {
+  const cuik::ProblemTexts texts =
+      LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
+  const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
+  std::printf(
+      "\n== 1b. Paired rounds: welding2D --set SIGMA=0.1; tasks of %u boxes / %u ms; wall s of "
+      "SolveLocally 1 thread, EmbeddedService 1 thread, 1 and 2 worker processes x 1 thread ==\n",
+      task.boxes, task.ms);
+  std::printf(
+      "busy: the share of the job's wall time the worker threads spent exploring (1 - idle)\n");
+  std::printf("%5s %9s %9s %9s %9s %9s %9s %8s %8s  %s\n", "round", "local", "embedded", "1 worker",
+              "2 workers", "1w/emb", "2w/1w", "1w busy", "2w busy", "load");
+  std::vector<double> one_vs_embedded, two_vs_one, embedded_vs_local, walls[4], busy[2];
+  for (int r = 0; r < rounds; ++r) {
+    double load[3] = {0, 0, 0};
+    getloadavg(load, 3);
+    double w[4], b[2];
+    w[0] = RunLocal(ready, 1).wall;
+    w[1] = RunEmbedded(texts, 1, task).wall;
+    for (int k = 1; k <= 2; ++k) {
+      TempDir dir;
+      const RunRow row = RunProcesses(texts, k, task, dir.path);
+      if (!row.note.empty()) std::printf("      (%s)\n", row.note.c_str());
+      w[1 + k] = row.wall;
+      b[k - 1] = row.explored / (k * row.wall);
+      busy[k - 1].push_back(b[k - 1]);
+    }
+    for (int i = 0; i < 4; ++i) walls[i].push_back(w[i]);
+    one_vs_embedded.push_back(w[2] / w[1]);
+    two_vs_one.push_back(w[3] / w[2]);
+    embedded_vs_local.push_back(w[1] / w[0]);
+    std::printf("%5d %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f %8.3f  %.2f\n", r + 1, w[0], w[1],
+                w[2], w[3], w[2] / w[1], w[3] / w[2], b[0], b[1], load[0]);
+    std::fflush(stdout);
+  }
+  PrintSpread("wall, SolveLocally 1 thread (s)", walls[0]);
+  PrintSpread("wall, EmbeddedService 1 thread (s)", walls[1]);
+  PrintSpread("wall, 1 worker process (s)", walls[2]);
+  PrintSpread("wall, 2 worker processes (s)", walls[3]);
+  PrintSpread("1 worker / embedded (same round)", one_vs_embedded);
+  PrintSpread("2 workers / 1 worker (same round)", two_vs_one);
+  PrintSpread("embedded / local (same round)", embedded_vs_local);
+  PrintSpread("1 worker: busy share of the wall time", busy[0]);
+  PrintSpread("2 workers: busy share of the wall time", busy[1]);
 }
 
 // ---- part 2: overhead per task ------------------------------------------------------------------
@@ -630,6 +531,7 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
 
 struct ScaleFigures {
   double tasks_per_s = 0, coord_cpu_us = 0, coord_util = 0, bench_util = 0, empty_leases_per_s = 0;
+  double writes_per_commit = -1;  // store writes per transaction (-1: not exported)
 };
 
 /// n simulated workers, each a thread with its own channel: lease 1 task, "work" task_ms (a sleep:
@@ -680,12 +582,20 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
   std::this_thread::sleep_for(std::chrono::duration<double>(warmup_s));
   const uint64_t done0 = completed, empty0 = empty;
   const double cpu0 = coordinator.CpuSeconds(), self0 = SelfCpuSeconds();
+  const double writes0 = coordinator.Metric("cuik_store_writes_total");
+  const double commits0 = coordinator.Metric("cuik_store_commits_total");
   const auto t0 = Clock::now();
   std::this_thread::sleep_for(std::chrono::duration<double>(window_s));
   const double wall = Since(t0);
+  const double writes = coordinator.Metric("cuik_store_writes_total") - writes0;
+  const double commits = coordinator.Metric("cuik_store_commits_total") - commits0;
   const double done = static_cast<double>(completed - done0), cpu = coordinator.CpuSeconds() - cpu0;
-  ScaleFigures f{done / wall, 1e6 * cpu / done, cpu / wall, (SelfCpuSeconds() - self0) / wall,
-                 (empty - empty0) / wall};
+  ScaleFigures f{done / wall,
+                 1e6 * cpu / done,
+                 cpu / wall,
+                 (SelfCpuSeconds() - self0) / wall,
+                 (empty - empty0) / wall,
+                 writes0 >= 0 && commits > 0 ? writes / commits : -1};
   stop = true;
   for (auto& t : threads) t.join();
   return f;
@@ -700,15 +610,20 @@ void PartScale(const std::vector<int>& ns, const std::vector<double>& task_ms, i
       "(2 children per task down to depth %d, no pruning); %.1f s window after 0.5 s warm-up; %u "
       "cores shared by all ==\n",
       durable ? "disk" : "memory", depth, window_s, std::thread::hardware_concurrency());
-  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s\n", "N", "task ms", "tasks/s", "coord cpu us",
-              "coord cores", "bench cores", "ideal tasks/s", "empty leases/s");
+  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s %14s\n", "N", "task ms", "tasks/s",
+              "coord cpu us", "coord cores", "bench cores", "ideal tasks/s", "empty leases/s",
+              "writes/commit");
   for (double ms : task_ms)
     for (int n : ns) {
       const ScaleFigures f = RunScale(n, ms, depth, durable, 0.5, window_s);
-      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f\n", n, ms, f.tasks_per_s,
+      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f", n, ms, f.tasks_per_s,
                   f.coord_cpu_us, f.coord_util, f.bench_util,
                   ms > 0 ? std::to_string(static_cast<int>(n * 1000 / ms)).c_str() : "-",
                   f.empty_leases_per_s);
+      if (f.writes_per_commit > 0)
+        std::printf(" %14.2f\n", f.writes_per_commit);
+      else
+        std::printf(" %14s\n", "-");
       std::fflush(stdout);
     }
 }
@@ -724,8 +639,8 @@ int main(int argc, char** argv) {
   int repeat = 2, depth = 14, scale_depth = 30, finished_jobs = 1000;
   double window = 2;
   std::vector<std::string> scale_stores = {"disk", "memory"};
-  app.add_option("--part", part, "all, throughput, overhead or scale")
-      ->check(CLI::IsMember({"all", "throughput", "overhead", "scale"}))
+  app.add_option("--part", part, "all, throughput, pairs, overhead or scale")
+      ->check(CLI::IsMember({"all", "throughput", "pairs", "overhead", "scale"}))
       ->capture_default_str();
   app.add_option("--workers", workers, "Worker process counts for part 1")
       ->delimiter(',')
@@ -733,6 +648,9 @@ int main(int argc, char** argv) {
   app.add_option("--task-boxes", task.boxes, "Part 1: boxes per task")->capture_default_str();
   app.add_option("--task-ms", task.ms, "Part 1: milliseconds per task")->capture_default_str();
   app.add_option("--repeat", repeat, "Part 1: runs per row (the fastest is shown)")
+      ->capture_default_str();
+  int rounds = 5;
+  app.add_option("--rounds", rounds, "Part pairs: rounds of local, embedded, 1 and 2 workers")
       ->capture_default_str();
   app.add_option("--depth", depth, "Part 2: depth limit of the synthetic tree (2^(d+1)-1 tasks)")
       ->capture_default_str();
@@ -755,6 +673,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"disk", "memory"}))
       ->capture_default_str();
+  app.add_option("--bin-dir", g_bin_dir,
+                 "Tree with server/cuik-coordinator and worker/cuik-worker (compare builds)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);
   for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGSEGV, SIGABRT}) signal(sig, OnFatalSignal);
@@ -766,6 +687,7 @@ int main(int argc, char** argv) {
   int status = 0;
   try {
     if (part == "all" || part == "throughput") PartThroughput(workers, task, repeat);
+    if (part == "pairs") PartPairs(task, rounds);
     if (part == "all" || part == "overhead") PartOverhead(depth, batches, finished_jobs);
     if (part == "all" || part == "scale")
       for (const std::string& store : scale_stores)
