@@ -63,17 +63,24 @@ WatchedJob JobClient::Watch(const std::string& job_id, const std::function<void(
     v1::WatchJobRequest req;
     req.set_job_id(job_id);
     req.set_from_solution(skipped + out.solutions.size());
+    req.set_batch_solutions(batch_solutions_);
     auto reader = stub_->WatchJob(&ctx, req);
     v1::JobEvent event;
     bool finished = false;
+    // Keeps a solution unless we already have it (a re-attached stream may repeat the last).
+    auto take = [&](const v1::Solution& solution) {
+      if (solution.sequence() != skipped + out.solutions.size()) return;
+      SolutionBox s;
+      FromProto(solution, &s);
+      if (on_solution) on_solution(s);
+      out.solutions.push_back(std::move(s));
+    };
     while (reader->Read(&event)) {
       failing = false;
       if (event.has_solution()) {
-        if (event.solution().sequence() != skipped + out.solutions.size()) continue;  // already have it
-        SolutionBox s;
-        FromProto(event.solution(), &s);
-        if (on_solution) on_solution(s);
-        out.solutions.push_back(std::move(s));
+        take(event.solution());
+      } else if (event.has_solutions()) {
+        for (const v1::Solution& solution : event.solutions().solutions()) take(solution);
       } else if (event.has_progress()) {
         if (on_progress) on_progress(event.progress());
       } else if (event.has_finished()) {

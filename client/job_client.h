@@ -53,6 +53,9 @@ class JobClient {
   void Delete(const std::string& job_id);
   /// Cancels.
   v1::JobInfo Cancel(const std::string& job_id);
+  /// Whether Watch asks for solutions in batches (default true; false gives one event each, as
+  /// clients before batch_solutions did: kept for comparisons).
+  void set_batch_solutions(bool batch) { batch_solutions_ = batch; }
 
  private:
   void Authorize(grpc::ClientContext& ctx) const;
@@ -60,6 +63,7 @@ class JobClient {
   std::shared_ptr<grpc::Channel> channel_;
   std::unique_ptr<v1::JobService::Stub> stub_;
   std::string token_;
+  bool batch_solutions_ = true;
 };
 
 /// A user-facing message for a failed call to target.

@@ -55,6 +55,7 @@ struct WatchCursor {
   uint64_t next_solution = 0;        ///< first solution sequence not yet sent
   bool accepted_sent = false;        ///< the `accepted` event went out
   bool finished_sent = false;        ///< the `finished` event went out (stream over)
+  bool batch_solutions = false;      ///< send `solutions` batches instead of single `solution`s
   std::chrono::steady_clock::time_point last_progress{};  ///< when the last `progress` went out
 };
 

@@ -27,10 +27,19 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
     const std::vector<SolutionBox>& sols = job.search ? job.search->solutions() : kNone;
     const uint64_t durable = log_.durable_ticket();
     const size_t visible = VisibleSolutions(job, durable);
-    while (cursor.next_solution < visible && out->size() < kMaxSolutionsPerCall) {
-      *out->emplace_back().mutable_solution() =
-          ToProto(sols[cursor.next_solution], cursor.next_solution);
-      ++cursor.next_solution;
+    if (cursor.batch_solutions) {
+      v1::SolutionBatch* batch = nullptr;
+      for (size_t n = 0; cursor.next_solution < visible && n < kMaxSolutionsPerCall; ++n) {
+        if (!batch) batch = out->emplace_back().mutable_solutions();
+        *batch->add_solutions() = ToProto(sols[cursor.next_solution], cursor.next_solution);
+        ++cursor.next_solution;
+      }
+    } else {
+      while (cursor.next_solution < visible && out->size() < kMaxSolutionsPerCall) {
+        *out->emplace_back().mutable_solution() =
+            ToProto(sols[cursor.next_solution], cursor.next_solution);
+        ++cursor.next_solution;
+      }
     }
     if (job.Done() && job.done_ticket <= durable && cursor.next_solution >= visible &&
         !cursor.finished_sent) {

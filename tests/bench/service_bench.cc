@@ -381,7 +381,7 @@ DriveFigures DriveManager(cuik::JobManager& m, int depth, int batch) {
 /// Drives the synthetic job over gRPC; with leaf_solutions, leaves are solutions and a client
 /// watches the job (receiving every solution) until it finishes.
 DriveFigures DriveStub(const std::shared_ptr<grpc::Channel>& channel, int depth, int batch,
-                       bool leaf_solutions = false) {
+                       bool leaf_solutions = false, bool batched_feed = true) {
   auto stub = cuik::v1::WorkService::NewStub(channel);
   auto jobs = cuik::v1::JobService::NewStub(channel);
   grpc::ClientContext submit_ctx;
@@ -393,6 +393,7 @@ DriveFigures DriveStub(const std::shared_ptr<grpc::Channel>& channel, int depth,
   if (leaf_solutions)
     watcher = std::thread([&] {
       cuik::JobClient client(channel, "");
+      client.set_batch_solutions(batched_feed);
       watched = client.Watch(submitted.job().job_id(), nullptr, nullptr).solutions.size();
     });
   DriveFigures f = DriveSynthetic(
@@ -517,13 +518,17 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
           coordinator.CpuSeconds() - cpu0, "coordinator process");
     }
   }
-  for (int batch : batches) {  // solutions cost: stored, then streamed to a watching client
-    TempDir dir;
-    Coordinator coordinator(dir.path, true, {});
-    const double cpu0 = coordinator.CpuSeconds();
-    const DriveFigures f = DriveStub(coordinator.Connect(), depth, batch, true);
-    PrintOverheadRow("TCP, disk, leaves are solutions, 1 watcher", batch, f,
-                     coordinator.CpuSeconds() - cpu0, "coordinator process");
+  // Solutions cost: stored, then streamed to a watching client, one event each or in batches.
+  for (const bool batched_feed : {false, true}) {
+    for (int batch : batches) {
+      TempDir dir;
+      Coordinator coordinator(dir.path, true, {});
+      const double cpu0 = coordinator.CpuSeconds();
+      const DriveFigures f = DriveStub(coordinator.Connect(), depth, batch, true, batched_feed);
+      PrintOverheadRow(std::string("TCP, disk, leaf solutions, watcher: ") +
+                           (batched_feed ? "batched" : "singles"),
+                       batch, f, coordinator.CpuSeconds() - cpu0, "coordinator process");
+    }
   }
 }
 

@@ -150,21 +150,29 @@ class HandWorker {
 };
 
 // Every event of a finished job from solution `from` on, checking the feed's shape.
+// With batch, the feed is read as `solutions` batches (WatchJobRequest.batch_solutions).
 inline std::vector<SolutionBox> FeedSolutions(JobManager& manager, const std::string& id,
-                                              uint64_t from = 0, v1::JobInfo* finished = nullptr) {
+                                              uint64_t from = 0, v1::JobInfo* finished = nullptr,
+                                              bool batch = false) {
   WatchCursor cursor;
   cursor.next_solution = from;
+  cursor.batch_solutions = batch;
   std::vector<v1::JobEvent> events;
   while (!cursor.finished_sent) manager.NextEvents(id, cursor, 0.05, &events);
   std::vector<SolutionBox> out;
   EXPECT_TRUE(events.front().has_accepted());
   EXPECT_TRUE(events.back().has_finished());
-  for (const v1::JobEvent& e : events) {
-    if (!e.has_solution()) continue;
-    EXPECT_EQ(e.solution().sequence(), from + out.size());
+  auto take = [&](const v1::Solution& solution) {
+    EXPECT_EQ(solution.sequence(), from + out.size());
     SolutionBox s;
-    EXPECT_TRUE(FromProto(e.solution(), &s));
+    EXPECT_TRUE(FromProto(solution, &s));
     out.push_back(std::move(s));
+  };
+  for (const v1::JobEvent& e : events) {
+    EXPECT_FALSE(batch ? e.has_solution() : e.has_solutions());
+    if (e.has_solution()) take(e.solution());
+    if (e.has_solutions())
+      for (const v1::Solution& solution : e.solutions().solutions()) take(solution);
   }
   if (finished) *finished = events.back().finished();
   return out;
