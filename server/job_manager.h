@@ -103,7 +103,9 @@ class JobManager {
   /// The problem behind a content hash; throws kNotFound.
   v1::Problem ProblemByHash(const std::string& hash);
 
-  /// Appends the events due for cursor to out, waiting up to timeout_s for something new.
+  /// Appends the events due for cursor to out, waiting up to timeout_s for something new. With
+  /// cursor.batch_solutions, solutions that arrive within a short coalescing window (20 ms) after
+  /// the first join its batch: one message and one wake-up for many commits.
   /// Throws kNotFound for an unknown job.
   void NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s, std::vector<v1::JobEvent>* out);
   /// Wakes all waiters and makes them return (server shutdown).

@@ -1,12 +1,18 @@
 // JobManager's read side: the event feed watchers follow (durable results only) and the
 // counters behind `cuik jobs --stats` and the metrics.
 #include <algorithm>
+#include <thread>
 
 #include "proto/convert.h"
 #include "server/job_manager.h"
 #include "server/managed_job.h"
 
 namespace cuik {
+
+namespace {
+// How long a batched feed waits after the first new solution for others to join its message.
+constexpr auto kCoalesceWindow = std::chrono::milliseconds(20);
+}  // namespace
 
 void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s,
                             std::vector<v1::JobEvent>* out) {
@@ -28,8 +34,11 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
     const uint64_t durable = log_.durable_ticket();
     const size_t visible = VisibleSolutions(job, durable);
     if (cursor.batch_solutions) {
-      v1::SolutionBatch* batch = nullptr;
-      for (size_t n = 0; cursor.next_solution < visible && n < kMaxSolutionsPerCall; ++n) {
+      // Joins the batch collected just before (coalescing), if it is the last event.
+      v1::SolutionBatch* batch =
+          !out->empty() && out->back().has_solutions() ? out->back().mutable_solutions() : nullptr;
+      while (cursor.next_solution < visible &&
+             (!batch || batch->solutions_size() < static_cast<int>(kMaxSolutionsPerCall))) {
         if (!batch) batch = out->emplace_back().mutable_solutions();
         *batch->add_solutions() = ToProto(sols[cursor.next_solution], cursor.next_solution);
         ++cursor.next_solution;
@@ -60,6 +69,14 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
       cursor.last_progress = LeaseClock::now();
       return;
     }
+    collect();
+  }
+  if (cursor.batch_solutions && !cursor.finished_sent && !out->empty() &&
+      out->back().has_solutions() && !shutting_down_) {
+    // Without waking on each commit (a sleep, not the condition variable): more solutions join.
+    lock.unlock();
+    std::this_thread::sleep_for(kCoalesceWindow);
+    lock.lock();
     collect();
   }
 }
