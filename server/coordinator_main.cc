@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
       ->envname("CUIK_MAX_PENDING_BOXES")->capture_default_str();
   app.add_option("--max-job-seconds", options.max_job_seconds, "Per-job wall-time limit (0: none)")
       ->envname("CUIK_MAX_JOB_SECONDS")->capture_default_str();
+  app.add_option("--max-complete-rate", options.max_complete_rate,
+                 "CompleteTasks calls/s the worker pool should stay under: beyond, workers are asked "
+                 "to batch longer (0: never ask)")
+      ->envname("CUIK_MAX_COMPLETE_RATE")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--port-file", port_file, "Write the bound gRPC port to this file (for --listen HOST:0)")
       ->envname("CUIK_PORT_FILE");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->envname("CUIK_LOG_LEVEL")->capture_default_str();

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -486,6 +487,19 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
   lock.unlock();
   if (last >= first_ticket) WaitDurableOrDie(last);  // nothing to wait for when all were dropped
   return accepted;
+}
+
+uint32_t JobManager::LingerHintMs() {
+  // Each active worker calls about once per linger, so W workers lingering L ms make 1000 W / L
+  // calls a second: L = 1000 W / rate keeps the pool under the rate.
+  constexpr double kMaxLingerMs = 250;  // beyond it, results would wait longer than tasks take
+  if (options_.max_complete_rate <= 0) return 0;
+  std::lock_guard lock(mutex_);
+  const auto recent = LeaseClock::now() - std::chrono::seconds(10);
+  const auto active = std::count_if(workers_.begin(), workers_.end(),
+                                    [&](const auto& w) { return w.second.last_seen >= recent; });
+  const double ms = 1000.0 * static_cast<double>(active) / options_.max_complete_rate;
+  return ms < 1 ? 0 : static_cast<uint32_t>(std::ceil(std::min(ms, kMaxLingerMs)));
 }
 
 std::vector<uint64_t> JobManager::Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases,

@@ -48,6 +48,7 @@ struct ManagerOptions {
   uint64_t max_pending_boxes = 20'000'000;  ///< per job; beyond it the job fails
   double max_job_seconds = 0;         ///< per job wall time (0 = unlimited)
   int max_jobs = 10000;               ///< unfinished jobs at once
+  double max_complete_rate = 2000;    ///< CompleteTasks calls/s the pool should stay under (0: no hint)
 };
 
 /// Where a watcher is in a job's event feed.
@@ -97,6 +98,9 @@ class JobManager {
   /// many new tasks into *leased, without waiting for work.
   std::vector<bool> Complete(const std::string& worker, const google::protobuf::RepeatedPtrField<v1::TaskResult>& results,
                              uint32_t lease_tasks = 0, std::vector<v1::Task>* leased = nullptr);
+  /// The linger (ms) to ask of workers so that the active ones (seen in the last 10 s) together
+  /// call CompleteTasks at most max_complete_rate times a second; 0 while they are few.
+  uint32_t LingerHintMs();
   /// Extends leases; returns those the worker should abandon.
   std::vector<uint64_t> Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases,
                                   uint32_t threads = 0, uint32_t busy_threads = 0);

@@ -109,6 +109,7 @@ grpc::Status WorkServiceImpl::CompleteTasks(grpc::ServerContext* ctx, const v1::
     const uint32_t more = std::min<uint32_t>(req->lease_tasks(), 256);
     for (bool ok : manager_.Complete(req->worker_id(), req->results(), more, &tasks)) resp->add_accepted(ok);
     for (v1::Task& t : tasks) *resp->add_tasks() = std::move(t);
+    resp->set_linger_ms(manager_.LingerHintMs());
   });
 }
 

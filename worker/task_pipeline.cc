@@ -25,10 +25,19 @@ int TaskPipeline::TargetLocked() const {
   // A result lingers, then waits for the delivery under way before its own goes out: two round
   // trips and the linger, during which every thread keeps finishing tasks at the measured rate.
   const double finished_per_delivery =
-      threads * (2 * rtt_seconds_ + options_.linger_seconds) / task_seconds_;
+      threads * (2 * rtt_seconds_ + LingerLocked()) / task_seconds_;
   const double extra =
       std::min<double>(options_.max_prefetch, 1 + std::ceil(finished_per_delivery));
   return threads + std::max(1, static_cast<int>(extra));
+}
+
+double TaskPipeline::LingerLocked() const {
+  return std::max(options_.linger_seconds, coordinator_linger_);
+}
+
+double TaskPipeline::linger_seconds() {
+  std::lock_guard lock(mutex_);
+  return LingerLocked();
 }
 
 int TaskPipeline::Target() {
@@ -134,7 +143,7 @@ bool TaskPipeline::MayLingerLocked() const {
 bool TaskPipeline::TakeResults(std::vector<v1::TaskResult>* batch) {
   std::unique_lock lock(mutex_);
   const auto linger = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(options_.linger_seconds));
+      std::chrono::duration<double>(LingerLocked()));
   do {
     results_cv_.wait(lock, [&] { return !outbox_.empty() || DrainedLocked(); });
     if (outbox_.empty()) return false;
@@ -151,9 +160,10 @@ bool TaskPipeline::TakeResults(std::vector<v1::TaskResult>* batch) {
   return true;
 }
 
-void TaskPipeline::Delivered(double rtt_seconds) {
+void TaskPipeline::Delivered(double rtt_seconds, double coordinator_linger_seconds) {
   {
     std::lock_guard lock(mutex_);
+    coordinator_linger_ = std::clamp(coordinator_linger_seconds, 0.0, 0.25);
     in_flight_.clear();
     delivering_ = false;
     Average(&rtt_seconds_, rtt_seconds);

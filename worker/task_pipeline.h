@@ -66,7 +66,11 @@ class TaskPipeline {
   /// asked for at the last call (others may be waiting for these boxes), or the drain began.
   bool TakeResults(std::vector<v1::TaskResult>* batch);
   /// The batch taken last was delivered (or given up) after rtt_seconds; its leases are released.
-  void Delivered(double rtt_seconds);
+  /// coordinator_linger_seconds: the linger the coordinator asked for in its reply (0: none);
+  /// results then wait up to the longer of it and linger_seconds.
+  void Delivered(double rtt_seconds, double coordinator_linger_seconds = 0);
+  /// The linger in force: linger_seconds or the coordinator's longer one.
+  double linger_seconds();
 
   /// Every lease held: queued, running, waiting in the outbox or being delivered.
   std::vector<uint64_t> Held();
@@ -85,6 +89,7 @@ class TaskPipeline {
 
  private:
   int TargetLocked() const;
+  double LingerLocked() const;
   int DeficitLocked() const;
   bool DrainedLocked() const;
   bool MayLingerLocked() const;
@@ -106,6 +111,7 @@ class TaskPipeline {
   bool stopping_ = false;
   double task_seconds_ = 0;  // moving averages (0: nothing measured yet)
   double rtt_seconds_ = 0;
+  double coordinator_linger_ = 0;  // seconds, from the last reply
 };
 
 }  // namespace cuik

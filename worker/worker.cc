@@ -131,13 +131,15 @@ void Worker::SendLoop(TaskPipeline& pipeline) {
   while (pipeline.TakeResults(&batch)) {
     const auto t0 = Clock::now();
     const uint32_t want = pipeline.Reserve();  // 0 while draining: take no new work
-    std::vector<v1::Task> tasks = Deliver(batch, want);
-    pipeline.Delivered(Since(t0));
+    double linger_s = 0;
+    std::vector<v1::Task> tasks = Deliver(batch, want, &linger_s);
+    pipeline.Delivered(Since(t0), linger_s);
     pipeline.Received(want, std::move(tasks));
   }
 }
 
-std::vector<v1::Task> Worker::Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want) {
+std::vector<v1::Task> Worker::Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want,
+                                      double* linger_seconds) {
   v1::CompleteTasksRequest req;
   req.set_worker_id(options_.worker_id);
   for (const v1::TaskResult& r : batch) *req.add_results() = r;
@@ -155,6 +157,7 @@ std::vector<v1::Task> Worker::Deliver(const std::vector<v1::TaskResult>& batch, 
         const bool empty = req.results(i).counters().boxes_processed() == 0;
         ++(!ok ? counters_.rejected : empty ? counters_.returned : counters_.tasks);
       }
+      *linger_seconds = resp.linger_ms() / 1000.0;
       return {resp.tasks().begin(), resp.tasks().end()};
     }
     ++counters_.rpc_errors;

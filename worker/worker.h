@@ -68,8 +68,10 @@ class Worker {
   void HeartbeatLoop(TaskPipeline& pipeline, const std::atomic<bool>& done);
   // Explores one task; nullopt when it was abandoned or could not run.
   std::optional<v1::TaskResult> Explore(const StartedTask& started, const std::atomic<bool>& stop, StepCache& steps);
-  // Delivers a batch (retrying) and asks for `want` tasks; the tasks granted.
-  std::vector<v1::Task> Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want);
+  // Sends batch (retrying), leasing up to want tasks in the same call; the coordinator's linger request
+  // goes to *linger_seconds (0 when it asked none or the call failed).
+  std::vector<v1::Task> Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want,
+                                double* linger_seconds);
   void Authorize(grpc::ClientContext& ctx) const;
   void Backoff(int attempt, const std::atomic<bool>& stop) const;
 

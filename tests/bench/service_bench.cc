@@ -45,6 +45,7 @@
 #include "server/job_manager.h"
 #include "server/services.h"
 #include "service_bench_processes.h"
+#include "service_bench_sim_worker.h"
 #include "solve/local_driver.h"
 
 namespace {
@@ -537,29 +538,25 @@ void PartOverhead(int depth, const std::vector<int>& batches, int finished_jobs)
 struct ScaleFigures {
   double tasks_per_s = 0, coord_cpu_us = 0, coord_util = 0, bench_util = 0, empty_leases_per_s = 0;
   double writes_per_commit = -1;  // store writes per transaction (-1: not exported)
+  double tasks_per_call = 0;      // completed tasks per CompleteTasks call
+  uint32_t linger_ms = 0;         // the coordinator's last linger request
 };
 
-/// n simulated workers, each a thread with its own channel: lease 1 task, "work" task_ms (a sleep:
-/// the compute happens elsewhere), complete. Measured over window_s after warmup_s.
-ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double warmup_s,
-                      double window_s) {
-  TempDir dir;
-  Coordinator coordinator(dir.path, durable, {});
-  std::vector<std::shared_ptr<grpc::Channel>> channels;
-  for (int i = 0; i < n; ++i) channels.push_back(coordinator.Connect(i + 1));
-  {
-    auto jobs = cuik::v1::JobService::NewStub(channels[0]);
-    grpc::ClientContext ctx;
-    cuik::v1::SubmitJobResponse resp;
-    if (!jobs->SubmitJob(&ctx, SyntheticRequest(), &resp).ok())
-      throw std::runtime_error("SubmitJob failed");
-  }
-  std::atomic<bool> stop{false};
-  std::atomic<uint64_t> completed{0}, empty{0};
+/// How the simulated workers of part 3 call the coordinator.
+enum class SimMode {
+  kOneTask,    ///< lease 1 task, "work", complete it: one round trip per task
+  kPipelined,  ///< the real worker's pipeline: prefetch, batches, the coordinator's linger
+};
+
+/// Starts n simple simulated workers (kOneTask): each a thread that leases 1 task, "works"
+/// task_ms (a sleep: the compute happens elsewhere) and completes it, until stop.
+std::vector<std::thread> StartOneTaskWorkers(
+    const std::vector<std::shared_ptr<grpc::Channel>>& channels, double task_ms, int depth,
+    const std::atomic<bool>& stop, cuik::bench::SimCounters& counters) {
   std::vector<std::thread> threads;
-  for (int i = 0; i < n; ++i)
-    threads.emplace_back([&, i] {
-      auto stub = cuik::v1::WorkService::NewStub(channels[i]);
+  for (size_t i = 0; i < channels.size(); ++i)
+    threads.emplace_back([&, i, channel = channels[i]] {
+      auto stub = cuik::v1::WorkService::NewStub(channel);
       const std::string id = "sim" + std::to_string(i);
       while (!stop.load()) {
         grpc::ClientContext lctx;
@@ -570,7 +567,7 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
         cuik::v1::LeaseTasksResponse lresp;
         if (!stub->LeaseTasks(&lctx, lreq, &lresp).ok()) return;
         if (lresp.tasks_size() == 0) {
-          ++empty;
+          ++counters.empty;
           continue;
         }
         if (task_ms > 0)
@@ -581,11 +578,43 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
         *creq.add_results() = SyntheticResult(lresp.tasks(0), depth);
         cuik::v1::CompleteTasksResponse cresp;
         if (!stub->CompleteTasks(&cctx, creq, &cresp).ok()) return;
-        ++completed;
+        ++counters.calls;
+        ++counters.completed;
       }
     });
+  return threads;
+}
+
+/// n simulated workers, each with its own channel, against one coordinator; measured over
+/// window_s after warmup_s.
+ScaleFigures RunScale(SimMode mode, int n, double task_ms, int depth, bool durable,
+                      double complete_rate, double warmup_s, double window_s) {
+  TempDir dir;
+  Coordinator coordinator(dir.path, durable, {},
+                          {"--max-complete-rate", std::to_string(complete_rate)});
+  std::vector<std::shared_ptr<grpc::Channel>> channels;
+  for (int i = 0; i < n; ++i) channels.push_back(coordinator.Connect(i + 1));
+  {
+    auto jobs = cuik::v1::JobService::NewStub(channels[0]);
+    grpc::ClientContext ctx;
+    cuik::v1::SubmitJobResponse resp;
+    if (!jobs->SubmitJob(&ctx, SyntheticRequest(), &resp).ok())
+      throw std::runtime_error("SubmitJob failed");
+  }
+  std::atomic<bool> stop{false};
+  cuik::bench::SimCounters counters;
+  std::vector<std::thread> threads;
+  std::vector<std::unique_ptr<cuik::bench::PipelinedSimWorker>> sims;
+  if (mode == SimMode::kOneTask) {
+    threads = StartOneTaskWorkers(channels, task_ms, depth, stop, counters);
+  } else {
+    for (int i = 0; i < n; ++i)
+      sims.push_back(std::make_unique<cuik::bench::PipelinedSimWorker>(
+          channels[i], "sim" + std::to_string(i), task_ms,
+          [depth](const cuik::v1::Task& t) { return SyntheticResult(t, depth); }, counters));
+  }
   std::this_thread::sleep_for(std::chrono::duration<double>(warmup_s));
-  const uint64_t done0 = completed, empty0 = empty;
+  const uint64_t done0 = counters.completed, empty0 = counters.empty, calls0 = counters.calls;
   const double cpu0 = coordinator.CpuSeconds(), self0 = SelfCpuSeconds();
   const double writes0 = coordinator.Metric("cuik_store_writes_total");
   const double commits0 = coordinator.Metric("cuik_store_commits_total");
@@ -594,43 +623,47 @@ ScaleFigures RunScale(int n, double task_ms, int depth, bool durable, double war
   const double wall = Since(t0);
   const double writes = coordinator.Metric("cuik_store_writes_total") - writes0;
   const double commits = coordinator.Metric("cuik_store_commits_total") - commits0;
-  const double done = static_cast<double>(completed - done0), cpu = coordinator.CpuSeconds() - cpu0;
-  ScaleFigures f{done / wall,
-                 1e6 * cpu / done,
-                 cpu / wall,
-                 (SelfCpuSeconds() - self0) / wall,
-                 (empty - empty0) / wall,
-                 writes0 >= 0 && commits > 0 ? writes / commits : -1};
+  const double done = static_cast<double>(counters.completed - done0);
+  const double cpu = coordinator.CpuSeconds() - cpu0;
+  ScaleFigures f;
+  f.tasks_per_s = done / wall;
+  f.coord_cpu_us = 1e6 * cpu / done;
+  f.coord_util = cpu / wall;
+  f.bench_util = (SelfCpuSeconds() - self0) / wall;
+  f.empty_leases_per_s = static_cast<double>(counters.empty - empty0) / wall;
+  f.writes_per_commit = writes0 >= 0 && commits > 0 ? writes / commits : -1;
+  f.tasks_per_call = done / std::max(1.0, static_cast<double>(counters.calls - calls0));
+  f.linger_ms = counters.linger_ms;
   stop = true;
   for (auto& t : threads) t.join();
+  sims.clear();  // drains each
   return f;
 }
 
-void PartScale(const std::vector<int>& ns, const std::vector<double>& task_ms, int depth,
-               bool durable, double window_s) {
+void PartScale(SimMode mode, const std::vector<int>& ns, const std::vector<double>& task_ms,
+               const std::vector<double>& rates, int depth, bool durable, double window_s) {
   std::printf(
       "\n== 3. Scale: N simulated workers = threads of this process, each with its own channel and "
-      "TCP "
-      "connection, 1 task per lease, against one cuik-coordinator (%s store); synthetic job "
-      "(2 children per task down to depth %d, no pruning); %.1f s window after 0.5 s warm-up; %u "
-      "cores shared by all ==\n",
+      "TCP connection, %s, against one cuik-coordinator (%s store); synthetic job (2 children per "
+      "task down to depth %d, no pruning); %.1f s window after 0.5 s warm-up; %u cores shared by "
+      "all; rate: the coordinator's --max-complete-rate ==\n",
+      mode == SimMode::kOneTask ? "1 task per lease and call"
+                                : "the worker's pipeline (batches, prefetch, linger requests)",
       durable ? "disk" : "memory", depth, window_s, std::thread::hardware_concurrency());
-  std::printf("%6s %9s %10s %12s %14s %12s %12s %12s %14s\n", "N", "task ms", "tasks/s",
-              "coord cpu us", "coord cores", "bench cores", "ideal tasks/s", "empty leases/s",
-              "writes/commit");
-  for (double ms : task_ms)
-    for (int n : ns) {
-      const ScaleFigures f = RunScale(n, ms, depth, durable, 0.5, window_s);
-      std::printf("%6d %9.1f %10.0f %12.1f %14.2f %12.2f %12s %12.1f", n, ms, f.tasks_per_s,
-                  f.coord_cpu_us, f.coord_util, f.bench_util,
-                  ms > 0 ? std::to_string(static_cast<int>(n * 1000 / ms)).c_str() : "-",
-                  f.empty_leases_per_s);
-      if (f.writes_per_commit > 0)
-        std::printf(" %14.2f\n", f.writes_per_commit);
-      else
-        std::printf(" %14s\n", "-");
-      std::fflush(stdout);
-    }
+  std::printf("%6s %6s %9s %10s %12s %12s %12s %12s %12s %12s %10s %10s %13s\n", "rate", "N", "task ms",
+              "tasks/s", "coord cpu us", "tasks/s/core", "coord cores", "bench cores",
+              "ideal tasks/s", "empty/s", "tasks/call", "linger ms", "writes/commit");
+  for (double rate : rates)
+    for (double ms : task_ms)
+      for (int n : ns) {
+        const ScaleFigures f = RunScale(mode, n, ms, depth, durable, rate, 0.5, window_s);
+        std::printf("%6.0f %6d %9.1f %10.0f %12.1f %12.0f %12.2f %12.2f %12s %12.1f %10.1f %10u %13.2f\n",
+                    rate, n, ms, f.tasks_per_s, f.coord_cpu_us, 1e6 / f.coord_cpu_us, f.coord_util,
+                    f.bench_util,
+                    ms > 0 ? std::to_string(static_cast<int>(n * 1000 / ms)).c_str() : "-",
+                    f.empty_leases_per_s, f.tasks_per_call, f.linger_ms, f.writes_per_commit);
+        std::fflush(stdout);
+      }
 }
 
 }  // namespace
@@ -644,6 +677,8 @@ int main(int argc, char** argv) {
   int repeat = 2, depth = 14, scale_depth = 30, finished_jobs = 1000;
   double window = 2;
   std::vector<std::string> scale_stores = {"disk", "memory"};
+  std::vector<std::string> scale_modes = {"pipelined", "one-task"};
+  std::vector<double> scale_rates = {2000};
   app.add_option("--part", part, "all, throughput, pairs, overhead or scale")
       ->check(CLI::IsMember({"all", "throughput", "pairs", "overhead", "scale"}))
       ->capture_default_str();
@@ -678,6 +713,15 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"disk", "memory"}))
       ->capture_default_str();
+  app.add_option("--scale-modes", scale_modes,
+                 "Part 3: simulated workers: pipelined (the real worker's batching) or one-task")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"pipelined", "one-task"}))
+      ->capture_default_str();
+  app.add_option("--scale-rates", scale_rates,
+                 "Part 3: the coordinator's --max-complete-rate (0: no linger requests)")
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--bin-dir", g_bin_dir,
                  "Tree with server/cuik-coordinator and worker/cuik-worker (compare builds)")
       ->capture_default_str();
@@ -695,8 +739,10 @@ int main(int argc, char** argv) {
     if (part == "pairs") PartPairs(task, rounds);
     if (part == "all" || part == "overhead") PartOverhead(depth, batches, finished_jobs);
     if (part == "all" || part == "scale")
-      for (const std::string& store : scale_stores)
-        PartScale(scale_n, scale_task_ms, scale_depth, store == "disk", window);
+      for (const std::string& mode : scale_modes)
+        for (const std::string& store : scale_stores)
+          PartScale(mode == "pipelined" ? SimMode::kPipelined : SimMode::kOneTask, scale_n,
+                    scale_task_ms, scale_rates, scale_depth, store == "disk", window);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cuik_service_bench: %s\n", e.what());
     status = 1;

@@ -194,17 +194,19 @@ struct TaskSettings {
 /// A cuik-coordinator process on 127.0.0.1 with its job store under dir (or in memory).
 class Coordinator {
  public:
-  Coordinator(const std::string& dir, bool durable, TaskSettings task)
+  /// extra: more command-line arguments.
+  Coordinator(const std::string& dir, bool durable, TaskSettings task,
+              const std::vector<std::string>& extra = {})
       : metrics_port_(FreeTcpPort()) {
     const std::string port_file = dir + "/port";
     fs::remove(port_file);
-    child_ = std::make_unique<Child>(
-        std::vector<std::string>{
+    std::vector<std::string> args{
             g_bin_dir + "/server/cuik-coordinator", "--listen", "127.0.0.1:0", "--data",
             durable ? dir + "/data" : "", "--port-file", port_file, "--task-boxes",
             std::to_string(task.boxes), "--task-ms", std::to_string(task.ms), "--metrics-listen",
-            "127.0.0.1:" + std::to_string(metrics_port_), "--log-level", "warn"},
-        dir + "/coordinator.log");
+            "127.0.0.1:" + std::to_string(metrics_port_), "--log-level", "warn"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    child_ = std::make_unique<Child>(args, dir + "/coordinator.log");
     for (int i = 0; i < 200 && !fs::exists(port_file); ++i) {
       if (!child_->Alive())
         throw std::runtime_error("cuik-coordinator exited; see " + dir + "/coordinator.log");

@@ -281,6 +281,23 @@ TEST_F(JobManagerTest, EventFeedDeliversEverySolutionOnce) {
   ExpectSameBoxes(all, LocalSolutions("fourbar/fourbar"), ReadyFromTexts(texts));
 }
 
+TEST_F(JobManagerTest, LingerHintGrowsWithTheActiveWorkers) {
+  options_.max_complete_rate = 100;  // calls per second for the whole pool
+  JobManager m(options_);
+  EXPECT_EQ(m.LingerHintMs(), 0u) << "no worker yet";
+  m.Submit(Request(ExampleTexts("fourbar/fourbar")), "alice");
+  m.Heartbeat("w0", {});
+  EXPECT_EQ(m.LingerHintMs(), 10u) << "1 worker x 1000 / 100 calls/s";
+  for (int i = 1; i < 5; ++i) m.Heartbeat("w" + std::to_string(i), {});
+  EXPECT_EQ(m.LingerHintMs(), 50u);
+  for (int i = 5; i < 100; ++i) m.Heartbeat("w" + std::to_string(i), {});
+  EXPECT_EQ(m.LingerHintMs(), 250u) << "capped";
+  options_.max_complete_rate = 0;
+  JobManager off(options_);
+  off.Heartbeat("w0", {});
+  EXPECT_EQ(off.LingerHintMs(), 0u) << "0 disables the hint";
+}
+
 TEST_F(JobManagerTest, HigherPriorityJobLeasesFirst) {
   options_.lease_seconds = 5;
   JobManager m(options_);

@@ -211,6 +211,25 @@ TEST(TaskPipeline, NoLingerWhenTheCoordinatorRanShortOfTasks) {
   p.Delivered(0.001);
 }
 
+TEST(TaskPipeline, CoordinatorCanAskForALongerLinger) {
+  TaskPipeline p({.threads = 1, .prefetch = 4, .max_batch = 8, .linger_seconds = 0.001});
+  EXPECT_DOUBLE_EQ(p.linger_seconds(), 0.001);
+  p.Received(p.Reserve(), Tasks(1, 5));
+  RunOne(p);
+  std::vector<v1::TaskResult> batch;
+  ASSERT_TRUE(p.TakeResults(&batch));
+  p.Delivered(0.001, 0.2);  // the reply asked for 200 ms
+  EXPECT_DOUBLE_EQ(p.linger_seconds(), 0.2);
+  RunOne(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(p.TakeResults(&batch));
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, milliseconds(150)) << "the longer linger holds";
+  p.Delivered(0.001, 0);  // the coordinator no longer asks: back to the worker's own
+  EXPECT_DOUBLE_EQ(p.linger_seconds(), 0.001);
+  p.Delivered(0.001, 60);
+  EXPECT_DOUBLE_EQ(p.linger_seconds(), 0.25) << "an absurd request is capped";
+}
+
 // Measures one task of `task_seconds` and one round trip of `rtt_seconds`.
 void Measure(TaskPipeline& p, double task_seconds, double rtt_seconds) {
   p.Received(p.Reserve(), Tasks(1, 1));
