@@ -16,6 +16,9 @@ void RegisterNewtonCommand(CLI::App& app, int* exit_code);
 /// `cuik equations|fk|check`: commands on `.world` files.
 void RegisterWorldCommands(CLI::App& app, int* exit_code);
 
+/// `cuik singular-equations|add-jacobian|workspace|singularities`: singular sets.
+void RegisterSingularCommands(CLI::App& app, int* exit_code);
+
 /// `cuik submit|watch|result|jobs|cancel`: remote job commands.
 void RegisterRemoteCommands(CLI::App& app, int* exit_code);
 

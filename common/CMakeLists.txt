@@ -29,6 +29,7 @@ cuik_library(cuik_io      FOLDERS io problem           DEPS cuik_solve cuik_inpu
 cuik_library(cuik_world   FOLDERS world                DEPS cuik_input cuik_core Eigen3::Eigen)
 cuik_library(cuik_kinematics FOLDERS kinematics        DEPS cuik_world cuik_io cuik_numeric cuik_core Eigen3::Eigen)
 cuik_library(cuik_collide FOLDERS collide              DEPS cuik_world fcl Eigen3::Eigen)
+cuik_library(cuik_singular FOLDERS singular           DEPS cuik_kinematics cuik_numeric cuik_core Eigen3::Eigen)
 
 # Everything the core offers, for the CLI and the tests.
 add_library(cuik_common INTERFACE)

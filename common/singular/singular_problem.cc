@@ -1,0 +1,88 @@
+#include "singular/singular_problem.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "singular/regular_rows.h"
+
+namespace cuik::singular {
+namespace {
+
+constexpr int kSamples = 6;
+
+std::string Names(const System& s, const std::vector<int>& vars) {
+  std::string out;
+  for (int v : vars) out += (out.empty() ? "" : ", ") + s.variables[v].name;
+  return out;
+}
+
+// Extends p.base, differentiating its independent rows and keeping `keep` (those that vary
+// independently on the solution set; the others are differentiated too, and noted).
+void Extend(SingularProblem& p, const std::vector<int>& keep, uint64_t seed) {
+  const System& sys = p.base.system();
+  const auto samples = SampleSolutions(sys, kSamples, seed);
+  const std::vector<int> all = DifferentiableRows(sys);
+  std::vector<int> rows = all, kept = keep;
+  if (samples.empty()) {
+    p.notes.push_back("no point of the solution set was found by Newton: every equation is "
+                      "differentiated and every coordinate kept (redundant equations would make "
+                      "every point singular)");
+  } else {
+    rows = IndependentRows(sys, all, samples);
+    if (rows.size() < all.size())
+      p.notes.push_back(std::to_string(all.size() - rows.size()) +
+                        " equations are dependent on the others at generic points and get no "
+                        "multiplier (they are still solved)");
+    kept = IndependentCoordinates(sys, rows, keep, samples);
+    std::vector<int> dropped;
+    for (int v : keep)
+      if (std::find(kept.begin(), kept.end(), v) == kept.end()) dropped.push_back(v);
+    if (!dropped.empty())
+      p.notes.push_back("not independent on the solution set (constant or determined by the "
+                        "others), so differentiated: " + Names(sys, dropped));
+  }
+  p.extension = AddJacobian(sys, kept, rows);
+  p.extension.system.source_file = sys.source_file;
+}
+
+}  // namespace
+
+SingularProblem WorkspaceProblem(const kinematics::Mechanism& mechanism, const Params& params,
+                                 const std::string& link, const Eigen::Vector3d& point,
+                                 uint64_t seed) {
+  SingularProblem p;
+  p.base = SingularEquations(mechanism, params);
+  const std::array<int, 3> xyz = AddPointPosition(mechanism, link, point, p.base);
+  p.coordinates.assign(xyz.begin(), xyz.end());
+  Extend(p, p.coordinates, seed);
+  return p;
+}
+
+SingularProblem SingularityProblem(const kinematics::Mechanism& mechanism, const Params& params,
+                                   const std::vector<std::string>& inputs,
+                                   const std::vector<std::string>& outputs, SingularityKind kind,
+                                   uint64_t seed) {
+  if (inputs.empty() || outputs.empty())
+    throw std::invalid_argument("singularities need --inputs and --outputs");
+  SingularProblem p;
+  p.base = SingularEquations(mechanism, params);
+  std::vector<int> in, out;
+  for (const std::string& t : inputs) in.push_back(AddCoordinate(mechanism, ParseCoordinate(t), p.base));
+  for (const std::string& t : outputs) out.push_back(AddCoordinate(mechanism, ParseCoordinate(t), p.base));
+  for (int v : in)
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      throw std::invalid_argument("'" + p.base.system().variables[v].name +
+                                  "' is both an input and an output");
+  p.coordinates = in;
+  p.coordinates.insert(p.coordinates.end(), out.begin(), out.end());
+  Extend(p, kind == SingularityKind::kForward ? in : out, seed);
+  return p;
+}
+
+std::string NotesAsComments(const std::vector<std::string>& notes) {
+  std::string out;
+  for (const std::string& n : notes) out += "% " + n + "\n";
+  return out;
+}
+
+}  // namespace cuik::singular
