@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "prepare/prepare.h"
 #include "singular/regular_rows.h"
 
 namespace cuik::singular {
@@ -16,10 +17,52 @@ std::string Names(const System& s, const std::vector<int>& vars) {
   return out;
 }
 
-// Extends p.base, differentiating its independent rows and keeping `keep` (those that vary
-// independently on the solution set; the others are differentiated too, and noted).
-void Extend(SingularProblem& p, const std::vector<int>& keep, uint64_t seed) {
-  const System& sys = p.base.system();
+// The base system simplified as the solver would (substitutions, no dummies), so that no
+// multiplier is spent on equations that only define eliminated variables (ALGORITHMS.md §6.5:
+// the original differentiates its simplified system too). Coordinates that were eliminated come
+// back as variables with their affine equation; coords becomes their indices in the result.
+System Simplified(const System& base, const Params& params, std::vector<int>& coords,
+                  std::vector<std::string>& notes) {
+  Params p = params;
+  p.dummify = 0;
+  const PreparedSystem prepared = Prepare(base, p);
+  if (prepared.inconsistent)
+    throw std::invalid_argument("the equations have no solution: " + prepared.inconsistency);
+  System s = prepared.system;
+  s.source_file = base.source_file;
+  const VariableMap& map = prepared.map;
+  for (int& v : coords) {
+    const VariableImage& image = map.images()[v];
+    if (image.free) throw std::invalid_argument("'" + base.variables[v].name + "' is unconstrained");
+    if (image.terms.size() == 1 && image.terms[0].second == 1.0 && image.constant == 0.0 &&
+        map.sources()[image.terms[0].first].original == v) {
+      v = image.terms[0].first;
+      continue;
+    }
+    Variable x = base.variables[v];
+    s.variables.push_back(x);
+    const int id = static_cast<int>(s.variables.size()) - 1;
+    Equation eq;
+    eq.role = EquationRole::kCoord;
+    eq.terms.push_back(Monomial{1.0, {Factor{id}}});
+    for (const auto& [var, coefficient] : image.terms) eq.terms.push_back(Monomial{-coefficient, {Factor{var}}});
+    eq.rhs = image.constant;
+    eq.Normalize();
+    s.equations.push_back(std::move(eq));
+    v = id;
+  }
+  notes.push_back("simplified from " + std::to_string(base.variables.size()) + " variables and " +
+                  std::to_string(base.equations.size()) + " equations to " +
+                  std::to_string(s.variables.size()) + " and " + std::to_string(s.equations.size()) +
+                  " before adding the multipliers");
+  return s;
+}
+
+// Extends p.base, differentiating the independent rows of its simplified system and keeping
+// the coordinates `keep` that vary independently on the solution set (the others are
+// differentiated too, and noted).
+void Extend(SingularProblem& p, const Params& params, std::vector<int> keep, uint64_t seed) {
+  const System sys = Simplified(p.base.system(), params, keep, p.notes);
   const auto samples = SampleSolutions(sys, kSamples, seed);
   const std::vector<int> all = DifferentiableRows(sys);
   std::vector<int> rows = all, kept = keep;
@@ -42,7 +85,6 @@ void Extend(SingularProblem& p, const std::vector<int>& keep, uint64_t seed) {
                         "others), so differentiated: " + Names(sys, dropped));
   }
   p.extension = AddJacobian(sys, kept, rows);
-  p.extension.system.source_file = sys.source_file;
 }
 
 }  // namespace
@@ -54,7 +96,7 @@ SingularProblem WorkspaceProblem(const kinematics::Mechanism& mechanism, const P
   p.base = SingularEquations(mechanism, params);
   const std::array<int, 3> xyz = AddPointPosition(mechanism, link, point, p.base);
   p.coordinates.assign(xyz.begin(), xyz.end());
-  Extend(p, p.coordinates, seed);
+  Extend(p, params, p.coordinates, seed);
   return p;
 }
 
@@ -75,7 +117,7 @@ SingularProblem SingularityProblem(const kinematics::Mechanism& mechanism, const
                                   "' is both an input and an output");
   p.coordinates = in;
   p.coordinates.insert(p.coordinates.end(), out.begin(), out.end());
-  Extend(p, kind == SingularityKind::kForward ? in : out, seed);
+  Extend(p, params, kind == SingularityKind::kForward ? in : out, seed);
   return p;
 }
 
