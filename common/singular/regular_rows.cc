@@ -71,9 +71,13 @@ std::vector<int> IndependentRows(const System& system, const std::vector<int>& c
     const int rank = NumericalRank(JacobianAt(system, candidates, samples[s]));
     if (rank > best_rank) best = static_cast<int>(s), best_rank = rank;
   }
+  std::vector<int> ordered;
+  for (int coord = 1; coord >= 0; --coord)
+    for (int r : candidates)
+      if ((system.equations[r].role == EquationRole::kCoord) == (coord == 1)) ordered.push_back(r);
   std::vector<int> rows;
-  for (int r : GreedyRows(JacobianAt(system, candidates, samples[best]), 1e-8))
-    rows.push_back(candidates[r]);
+  for (int r : GreedyRows(JacobianAt(system, ordered, samples[best]), 1e-8)) rows.push_back(ordered[r]);
+  std::sort(rows.begin(), rows.end());
   return rows;
 }
 

@@ -23,8 +23,12 @@ std::vector<std::vector<double>> SampleSolutions(const System& system, int count
 int NumericalRank(const Eigen::MatrixXd& m, double tolerance = 1e-8);
 
 /// The rows (a subset of candidates, in order) that are linearly independent at the sample
-/// where the candidates' Jacobian has the largest rank: rows dependent on earlier ones are
-/// left out. With no sample, all candidates.
+/// where the candidates' Jacobian has the largest rank: COORD rows are taken first, then the
+/// others in order, and rows dependent on those taken are left out. With no sample, all
+/// candidates. COORD rows go first because they define added coordinates (e.g. cos(a) = u_x,
+/// sin(a) = u_y): the row they make redundant (|u|^2 = 1) is then the one dropped, whereas
+/// dropping one of them would leave rows that become parallel where u_x = 0, a spurious
+/// singularity.
 std::vector<int> IndependentRows(const System& system, const std::vector<int>& candidates,
                                  const std::vector<std::vector<double>>& samples);
 

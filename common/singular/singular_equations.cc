@@ -195,6 +195,8 @@ std::array<int, 3> AddPointPosition(const kinematics::Mechanism& mechanism, cons
   System& sys = s.system();
   const bool origin = point.isZero(0.0);
   if (origin && f.links[l].origin[0] >= 0) return f.links[l].origin;
+  for (const SingularSystem::Point& added : s.points)
+    if (added.link == l && added.point == point) return added.ids;
   const PointBuilder builder(mechanism, f);
   const Vec3Poly position = builder.Origin(l) + builder.Rotate(l, point);
   const double bound = kinematics::MaxCoordinate(mechanism) + point.norm();
@@ -210,6 +212,7 @@ std::array<int, 3> AddPointPosition(const kinematics::Mechanism& mechanism, cons
     ids[c] = FindOrAdd(sys, prefix + kAxis[c], Interval(-bound, bound));
     if (!existed) AddEquation(sys, position[c] - Polynomial::Variable(ids[c]), EquationRole::kCoord);
   }
+  s.points.push_back({l, point, ids});
   return ids;
 }
 

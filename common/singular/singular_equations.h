@@ -36,6 +36,13 @@ struct SingularSystem {
   kinematics::GeneratedSystem generated;  ///< FLINKS formulation (limits re-encoded)
   System& system() { return generated.system; }  ///< the equations
   std::vector<int> limit_variables;       ///< the variables whose zero is a limit
+  /// A link point whose position variables were added.
+  struct Point {
+    int link = 0;                 ///< link index
+    Eigen::Vector3d point;        ///< link frame
+    std::array<int, 3> ids;       ///< x, y, z variables
+  };
+  std::vector<Point> points;  ///< added positions (reused when asked again)
 };
 
 /// FLINKS equations of mechanism (with the world's `[EQUATIONS]` file) where every limited

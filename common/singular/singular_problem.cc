@@ -22,7 +22,7 @@ std::string Names(const System& s, const std::vector<int>& vars) {
 // the original differentiates its simplified system too). Coordinates that were eliminated come
 // back as variables with their affine equation; coords becomes their indices in the result.
 System Simplified(const System& base, const Params& params, std::vector<int>& coords,
-                  std::vector<std::string>& notes) {
+                  std::vector<int>& reported, std::vector<std::string>& notes) {
   Params p = params;
   p.dummify = 0;
   const PreparedSystem prepared = Prepare(base, p);
@@ -31,7 +31,11 @@ System Simplified(const System& base, const Params& params, std::vector<int>& co
   System s = prepared.system;
   s.source_file = base.source_file;
   const VariableMap& map = prepared.map;
-  for (int& v : coords) {
+  std::vector<int*> all;
+  for (int& v : coords) all.push_back(&v);
+  for (int& v : reported) all.push_back(&v);
+  for (int* pv : all) {
+    int& v = *pv;
     const VariableImage& image = map.images()[v];
     if (image.free) throw std::invalid_argument("'" + base.variables[v].name + "' is unconstrained");
     if (image.terms.size() == 1 && image.terms[0].second == 1.0 && image.constant == 0.0 &&
@@ -58,13 +62,35 @@ System Simplified(const System& base, const Params& params, std::vector<int>& co
   return s;
 }
 
+// The rows that only define the reported coordinates (COORD rows holding them), when those
+// variables occur nowhere else: such rows are solved but need no multiplier, which keeps, e.g.,
+// the trigonometric rows of an input angle out of the inverse-singularity equations.
+std::vector<int> ReportRows(const System& sys, const std::vector<int>& reported) {
+  std::vector<int> rows;
+  for (size_t e = 0; e < sys.equations.size(); ++e) {
+    bool holds = false;
+    for (const Monomial& m : sys.equations[e].terms)
+      for (const Factor& f : m.factors)
+        holds |= std::find(reported.begin(), reported.end(), f.var) != reported.end();
+    if (!holds) continue;
+    if (sys.equations[e].role != EquationRole::kCoord) return {};
+    rows.push_back(static_cast<int>(e));
+  }
+  return rows;
+}
+
 // Extends p.base, differentiating the independent rows of its simplified system and keeping
 // the coordinates `keep` that vary independently on the solution set (the others are
-// differentiated too, and noted).
-void Extend(SingularProblem& p, const Params& params, std::vector<int> keep, uint64_t seed) {
-  const System sys = Simplified(p.base.system(), params, keep, p.notes);
+// differentiated too, and noted); `reported` are only computed.
+void Extend(SingularProblem& p, const Params& params, std::vector<int> keep,
+            std::vector<int> reported, uint64_t seed) {
+  const System sys = Simplified(p.base.system(), params, keep, reported, p.notes);
   const auto samples = SampleSolutions(sys, kSamples, seed);
-  const std::vector<int> all = DifferentiableRows(sys);
+  std::vector<int> all = DifferentiableRows(sys);
+  const std::vector<int> report_rows = ReportRows(sys, reported);
+  std::erase_if(all, [&](int r) {
+    return std::find(report_rows.begin(), report_rows.end(), r) != report_rows.end();
+  });
   std::vector<int> rows = all, kept = keep;
   if (samples.empty()) {
     p.notes.push_back("no point of the solution set was found by Newton: every equation is "
@@ -96,7 +122,7 @@ SingularProblem WorkspaceProblem(const kinematics::Mechanism& mechanism, const P
   p.base = SingularEquations(mechanism, params);
   const std::array<int, 3> xyz = AddPointPosition(mechanism, link, point, p.base);
   p.coordinates.assign(xyz.begin(), xyz.end());
-  Extend(p, params, p.coordinates, seed);
+  Extend(p, params, p.coordinates, {}, seed);
   return p;
 }
 
@@ -117,7 +143,8 @@ SingularProblem SingularityProblem(const kinematics::Mechanism& mechanism, const
                                   "' is both an input and an output");
   p.coordinates = in;
   p.coordinates.insert(p.coordinates.end(), out.begin(), out.end());
-  Extend(p, params, kind == SingularityKind::kForward ? in : out, seed);
+  const bool forward = kind == SingularityKind::kForward;
+  Extend(p, params, forward ? in : out, forward ? out : in, seed);
   return p;
 }
 
