@@ -84,6 +84,7 @@ JacobianExtension AddJacobian(const System& system, const std::vector<int>& kept
   out.system = system;
   out.rows = rows;
   out.kept = kept;
+  out.base_equations = static_cast<int>(system.equations.size());
   std::set<int> used;
   for (int r : rows) {
     if (r < 0 || r >= static_cast<int>(system.equations.size()))

@@ -18,6 +18,7 @@ struct JacobianExtension {
   std::vector<int> multipliers;  ///< variable index of lambda_i, one per differentiated row
   std::vector<int> rows;        ///< equation index (in the input) that lambda_i multiplies
   std::vector<int> kept;        ///< variable indices that were not differentiated
+  int base_equations = 0;       ///< equations [0, base_equations) are the input's
 };
 
 /// Symbolic d m / d x_var as a sum of monomials (product rule over the factors of x_var).
