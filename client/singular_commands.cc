@@ -188,9 +188,10 @@ void AddCommon(CLI::App& cmd, SingularOptions& o, const char* what) {
 }
 
 void AddSolveFlags(CLI::App& cmd, SingularOptions& o) {
-  cmd.add_option("-j,--threads", o.solve.threads, "Worker threads (default 1)")->check(CLI::PositiveNumber);
+  cmd.add_option("-j,--threads", o.solve.threads, "Threads of the embedded worker (default 1)")->check(CLI::PositiveNumber);
   cmd.add_option("--seed", o.solve.seed, "Random seed (sampling and split choices)")->capture_default_str();
   cmd.add_flag("--threads-only", o.solve.threads_only, "Plain threaded search, without the embedded service");
+  AddServerOptions(cmd, o.solve.server, /*required=*/false);
 }
 
 }  // namespace

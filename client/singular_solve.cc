@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "client/embedded_service.h"
@@ -53,13 +54,20 @@ SingularRun SolveSingular(const singular::SingularProblem& problem, ProblemTexts
       driver.seed = options.seed;
       run.result = SolveLocally(ready.prepared.system, ready.params, driver);
     } else {
-      EmbeddedService service(options.threads);
-      JobClient client(service.channel(), "");
+      std::unique_ptr<EmbeddedService> embedded;
+      std::shared_ptr<grpc::Channel> channel;
+      if (options.server.server.empty()) {
+        embedded = std::make_unique<EmbeddedService>(options.threads);
+        channel = embedded->channel();
+      } else {
+        channel = Connect(options.server);
+      }
+      JobClient client(channel, options.server.token);
       const v1::JobInfo job = client.Submit(texts, options.seed, 0);
       run.result = ResultOfJob(ready, client.Watch(job.job_id(), nullptr, nullptr));
     }
   }
-  run.result.statistics.threads = options.threads;
+  if (options.server.server.empty()) run.result.statistics.threads = options.threads;
   std::vector<int> columns;
   for (int v : problem.coordinates) {
     const std::string& name = problem.base.generated.system.variables[v].name;

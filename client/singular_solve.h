@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "client/connection.h"
 #include "client/problem_loader.h"
 #include "singular/singular_problem.h"
 #include "solve/solve_result.h"
@@ -19,6 +20,7 @@ struct SingularSolveOptions {
   int threads = 1;            ///< worker threads
   uint64_t seed = 1;          ///< split seed
   bool threads_only = false;  ///< plain threaded search instead of the embedded service
+  ServerOptions server;       ///< a remote coordinator (server empty: the embedded service)
 };
 
 /// A solved singular-set problem.
