@@ -41,7 +41,7 @@ std::vector<int> DifferentiableRows(const System& system);
 JacobianExtension AddJacobian(const System& system, const std::vector<int>& kept,
                               const std::vector<int>& rows);
 
-/// Variable indices of names (comma-free list); throws std::invalid_argument naming the first
+/// The indices of the variables called names; throws std::invalid_argument naming the first
 /// unknown one.
 std::vector<int> VariableIndices(const System& system, const std::vector<std::string>& names);
 
