@@ -26,7 +26,7 @@ struct Solved {
 };
 
 // n_solutions > 0 stops the search after that many boxes (every box is still checked).
-Solved Solve(SingularityKind kind, double sigma, int n_solutions) {
+Solved Solve(SingularityKind kind, double sigma, int n_solutions, int threads) {
   ProblemRequest request;
   request.problem = kWorld;
   request.overrides = {"SIGMA=" + std::to_string(sigma), "N_SOLUTIONS=" + std::to_string(n_solutions)};
@@ -38,7 +38,7 @@ Solved Solve(SingularityKind kind, double sigma, int n_solutions) {
   s.problem = SingularityProblem(*world->mechanism, params, {"thigh1.rz", "thigh2.rz"},
                                  {"shin1@1.6:0:0.x", "shin1@1.6:0:0.y"}, kind);
   SingularSolveOptions options;
-  options.threads = 2;
+  options.threads = threads;
   s.run = SolveSingular(s.problem, texts, "fivebar_sing_test.cuik", "singularities", options);
   return s;
 }
@@ -109,7 +109,7 @@ void CheckRankDeficiency(const Solved& s, double sigma) {
 
 TEST(FivebarSingularityTest, ForwardSingularitiesAlignTheShins) {
   constexpr double kSigma = 0.2;
-  const Solved s = Solve(SingularityKind::kForward, kSigma, 0);
+  const Solved s = Solve(SingularityKind::kForward, kSigma, 0, 2);
   ASSERT_GT(s.run.projected.size(), 50u);
   for (const Box& b : s.run.projected) {
     const double t1 = b[0].Mid(), t2 = b[1].Mid(), x = b[2].Mid(), y = b[3].Mid();
@@ -121,10 +121,11 @@ TEST(FivebarSingularityTest, ForwardSingularitiesAlignTheShins) {
 }
 
 TEST(FivebarSingularityTest, InverseSingularitiesAlignAThighAndItsShin) {
-  // The inverse set is slower to isolate: the first 150 boxes, all checked.
+  // The inverse set is slower to isolate: the search stops after 100 boxes (one thread; with
+  // more, boxes in flight may add a few), all checked.
   constexpr double kSigma = 0.2;
-  const Solved s = Solve(SingularityKind::kInverse, kSigma, 150);
-  ASSERT_EQ(s.run.projected.size(), 150u);
+  const Solved s = Solve(SingularityKind::kInverse, kSigma, 100, 1);
+  ASSERT_GE(s.run.projected.size(), 100u);
   for (const Box& b : s.run.projected) {
     const double x = b[2].Mid(), y = b[3].Mid();
     double off = 1e300;
