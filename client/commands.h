@@ -13,6 +13,9 @@ void RegisterSimplifyCommand(CLI::App& app, int* exit_code);
 /// `cuik newton problem[.cuik]`: refines the centres of problem.sol's boxes with Newton.
 void RegisterNewtonCommand(CLI::App& app, int* exit_code);
 
+/// `cuik atlas problem`: atlas by continuation from a start configuration; writes problem.atlas.
+void RegisterAtlasCommand(CLI::App& app, int* exit_code);
+
 /// `cuik equations|fk|check`: commands on `.world` files.
 void RegisterWorldCommands(CLI::App& app, int* exit_code);
 

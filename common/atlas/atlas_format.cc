@@ -1,0 +1,216 @@
+#include "atlas/atlas_format.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <charconv>
+#include <cstdlib>
+
+#include "diag/diagnostic.h"
+
+namespace cuik::atlas {
+namespace {
+
+void AppendNumbers(std::string& out, const double* v, int n) {
+  for (int i = 0; i < n; ++i) out += fmt::format(" {:.17g}", v[i]);
+  out += '\n';
+}
+
+// Whitespace-separated tokens with their positions; `%` starts a comment to the end of line.
+class Tokens {
+ public:
+  Tokens(const std::string& text, std::string file) : text_(text), file_(std::move(file)) {}
+
+  std::string Word() {
+    Skip();
+    if (pos_ >= text_.size()) Fail("unexpected end of file");
+    start_line_ = line_;
+    start_column_ = column_;
+    const size_t begin = pos_;
+    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) Advance();
+    return text_.substr(begin, pos_ - begin);
+  }
+  void Expect(const std::string& word) {
+    const std::string w = Word();
+    if (w != word) Fail("expected '" + word + "', found '" + w + "'");
+  }
+  double Number() {
+    const std::string w = Word();
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (w.empty() || *end != '\0') Fail("expected a number, found '" + w + "'");
+    return v;
+  }
+  int Integer(int lo, int hi) {
+    const std::string w = Word();
+    int v = 0;
+    const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || ptr != w.data() + w.size()) Fail("expected an integer, found '" + w + "'");
+    if (v < lo || v > hi) Fail(fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+    return v;
+  }
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw InputError({file_, start_line_, start_column_}, what);
+  }
+  bool AtEnd() {
+    Skip();
+    return pos_ >= text_.size();
+  }
+
+ private:
+  void Advance() {
+    if (text_[pos_] == '\n') {
+      ++line_;
+      column_ = 1;
+    } else {
+      ++column_;
+    }
+    ++pos_;
+  }
+  void Skip() {
+    while (pos_ < text_.size()) {
+      if (text_[pos_] == '%') {
+        while (pos_ < text_.size() && text_[pos_] != '\n') Advance();
+      } else if (std::isspace(static_cast<unsigned char>(text_[pos_]))) {
+        Advance();
+      } else {
+        break;
+      }
+    }
+  }
+
+  const std::string& text_;
+  std::string file_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int column_ = 1;
+  int start_line_ = 1;
+  int start_column_ = 1;
+};
+
+constexpr int kMaxCount = 100000000;
+
+}  // namespace
+
+std::string AtlasText(const Atlas& atlas, const std::vector<std::string>& variables) {
+  const ChartSettings& s = atlas.settings();
+  const int m = atlas.ambient_dim();
+  const int k = atlas.dim();
+  std::string out = "% Cuik atlas: charts of a k-manifold in R^m (docs/atlas-format.md)\n";
+  out += fmt::format("CUIK_ATLAS 1\nambient {} manifold {}\n", m, k);
+  out += fmt::format("settings R {:.17g} E {:.17g} CE {:.17g} EPSILON {:.17g}\n", s.radius,
+                     s.error, s.curvature, s.epsilon);
+  out += fmt::format("variables {}", variables.size());
+  for (const std::string& v : variables) out += " " + v;
+  out += fmt::format("\ncharts {}\n", atlas.size());
+  for (int id = 0; id < atlas.size(); ++id) {
+    const Chart& c = atlas.chart(id);
+    const bool open = !c.singular && c.polytope.open();
+    out += fmt::format("chart {} parent {} open {} frontier {} singular {}\n", id, c.parent,
+                       int{open}, int{c.frontier}, int{c.singular});
+    out += " centre";
+    AppendNumbers(out, c.frame.centre.data(), m);
+    for (int j = 0; j < k; ++j) {
+      out += " tangent";
+      AppendNumbers(out, c.frame.tangent.col(j).data(), m);
+    }
+    out += fmt::format(" rows {}", c.frame.rows.size());
+    for (int r : c.frame.rows) out += fmt::format(" {}", r);
+    out += fmt::format("\n neighbours {}", c.neighbours.size());
+    for (int n : c.neighbours) out += fmt::format(" {}", n);
+    out += fmt::format("\n faces {}\n", c.polytope.faces().size());
+    for (const ChartPolytope::Face& f : c.polytope.faces()) {
+      out += fmt::format("  face {:.17g} {}", f.offset, f.neighbour);
+      AppendNumbers(out, f.normal.data(), k);
+    }
+    out += fmt::format(" vertices {}\n", c.polytope.vertices().size());
+    for (const ChartPolytope::Vertex& v : c.polytope.vertices()) {
+      out += fmt::format("  vertex {} {}", int{v.expandable}, v.faces.size());
+      for (int f : v.faces) out += fmt::format(" {}", f);
+      AppendNumbers(out, v.t.data(), k);
+    }
+  }
+  out += "end\n";
+  return out;
+}
+
+AtlasFile ParseAtlasText(const std::string& text, const std::string& file) {
+  Tokens in(text, file);
+  in.Expect("CUIK_ATLAS");
+  in.Integer(1, 1);
+  in.Expect("ambient");
+  const int m = in.Integer(1, kMaxCount);
+  in.Expect("manifold");
+  ChartSettings s;
+  s.k = in.Integer(1, m);
+  in.Expect("settings");
+  in.Expect("R");
+  s.radius = in.Number();
+  in.Expect("E");
+  s.error = in.Number();
+  in.Expect("CE");
+  s.curvature = in.Number();
+  in.Expect("EPSILON");
+  s.epsilon = in.Number();
+  in.Expect("variables");
+  const int nv = in.Integer(0, kMaxCount);
+  if (nv != m && nv != 0) in.Fail(fmt::format("{} variable names for {} coordinates", nv, m));
+  AtlasFile result{{}, Atlas(m, s)};
+  for (int i = 0; i < nv; ++i) result.variables.push_back(in.Word());
+  in.Expect("charts");
+  const int n = in.Integer(0, kMaxCount);
+  const int k = s.k;
+  for (int id = 0; id < n; ++id) {
+    Chart c;
+    in.Expect("chart");
+    if (in.Integer(0, kMaxCount) != id) in.Fail(fmt::format("expected chart {}", id));
+    in.Expect("parent");
+    c.parent = in.Integer(-1, n - 1);
+    in.Expect("open");
+    in.Integer(0, 1);  // derived from the polytope
+    in.Expect("frontier");
+    c.frontier = in.Integer(0, 1) == 1;
+    in.Expect("singular");
+    c.singular = in.Integer(0, 1) == 1;
+    in.Expect("centre");
+    c.frame.centre.resize(m);
+    for (int i = 0; i < m; ++i) c.frame.centre(i) = in.Number();
+    c.frame.tangent.resize(m, k);
+    for (int j = 0; j < k; ++j) {
+      in.Expect("tangent");
+      for (int i = 0; i < m; ++i) c.frame.tangent(i, j) = in.Number();
+    }
+    in.Expect("rows");
+    const int nr = in.Integer(0, m);
+    for (int i = 0; i < nr; ++i) c.frame.rows.push_back(in.Integer(0, kMaxCount));
+    in.Expect("neighbours");
+    const int nn = in.Integer(0, n);
+    for (int i = 0; i < nn; ++i) c.neighbours.push_back(in.Integer(0, n - 1));
+    in.Expect("faces");
+    std::vector<ChartPolytope::Face> faces(in.Integer(0, kMaxCount));
+    for (ChartPolytope::Face& f : faces) {
+      in.Expect("face");
+      f.offset = in.Number();
+      f.neighbour = in.Integer(-1, n - 1);
+      f.normal.resize(k);
+      for (int i = 0; i < k; ++i) f.normal(i) = in.Number();
+    }
+    in.Expect("vertices");
+    std::vector<ChartPolytope::Vertex> vertices(in.Integer(0, kMaxCount));
+    for (ChartPolytope::Vertex& v : vertices) {
+      in.Expect("vertex");
+      v.expandable = in.Integer(0, 1) == 1;
+      const int nf = in.Integer(0, static_cast<int>(faces.size()));
+      for (int i = 0; i < nf; ++i) v.faces.push_back(in.Integer(0, static_cast<int>(faces.size()) - 1));
+      v.t.resize(k);
+      for (int i = 0; i < k; ++i) v.t(i) = in.Number();
+    }
+    if (!c.singular) c.polytope = ChartPolytope(k, s.radius, std::move(faces), std::move(vertices));
+    result.atlas.RestoreChart(std::move(c));
+  }
+  in.Expect("end");
+  if (!in.AtEnd()) in.Fail("text after 'end'");
+  return result;
+}
+
+}  // namespace cuik::atlas

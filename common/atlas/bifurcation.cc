@@ -1,0 +1,79 @@
+#include "atlas/bifurcation.h"
+
+#include <cmath>
+
+namespace cuik::atlas {
+
+bool DegreeChanges(const ManifoldEquations& equations, const ChartFrame& a,
+                   const Eigen::VectorXd& b_centre, ChartWorkspace& ws) {
+  const int sa = DegreeSign(equations, a, a.centre, ws);
+  const int sb = DegreeSign(equations, a, b_centre, ws);
+  return sa * sb < 0;
+}
+
+std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
+                                                 const ChartFrame& a,
+                                                 const Eigen::VectorXd& b_centre,
+                                                 const ChartSettings& settings,
+                                                 ChartWorkspace& ws) {
+  const Eigen::VectorXd tb = ManifoldToChart(a, b_centre);
+  const int s0 = DegreeSign(equations, a, a.centre, ws);
+  double lo = 0.0;
+  double hi = 1.0;
+  Eigen::VectorXd x = b_centre;  // warm start of every projection: the last point mapped
+  Eigen::VectorXd mid_point = b_centre;
+  const double length = tb.norm();
+  for (int it = 0; it < 60 && (hi - lo) * length > settings.epsilon; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const Eigen::VectorXd t = mid * tb;
+    if (!(ChartToManifold(equations, a, t, x, settings, ws) < settings.epsilon)) return std::nullopt;
+    mid_point = x;
+    const int s = DegreeSign(equations, a, x, ws);
+    if (s == 0) break;
+    (s == s0 ? lo : hi) = mid;
+  }
+  SingularPoint p;
+  p.x = mid_point;
+  const int b = static_cast<int>(a.rows.size());
+  const int k = static_cast<int>(a.tangent.cols());
+  equations.Evaluate(p.x, ws.f, ws.j);
+  for (int i = 0; i < b; ++i) ws.square.row(i) = ws.j.row(a.rows[i]);
+  ws.square.bottomRows(k) = a.tangent.transpose();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(ws.square, Eigen::ComputeFullV);
+  p.null_vector = svd.matrixV().rightCols(1);
+  return p;
+}
+
+bool ProjectToManifold(const ManifoldEquations& equations, Eigen::VectorXd& x,
+                       const ChartSettings& settings, ChartWorkspace& ws) {
+  ws.Reserve(equations, settings.k);
+  for (int it = 0;; ++it) {
+    equations.Evaluate(x, ws.f, ws.j);
+    const double residual = ws.f.norm();
+    if (!std::isfinite(residual)) return false;
+    if (residual < settings.epsilon) return true;
+    if (it >= settings.max_iterations) return false;
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(ws.j);
+    cod.setThreshold(settings.epsilon / 100);
+    x -= cod.solve(ws.f);
+  }
+}
+
+std::vector<ChartFrame> BranchCharts(const ManifoldEquations& equations, const SingularPoint& p,
+                                     const ChartSettings& settings, ChartWorkspace& ws) {
+  std::vector<ChartFrame> out;
+  for (double side : {1.0, -1.0}) {
+    for (double h = settings.radius / 2; h > settings.radius / 10; h /= 2) {
+      Eigen::VectorXd x = p.x + side * h * p.null_vector;
+      if (!ProjectToManifold(equations, x, settings, ws)) continue;
+      if ((x - p.x).norm() < h / 4) continue;  // fell back onto the singular point
+      std::optional<ChartFrame> frame = MakeChartFrame(equations, x, settings, ws);
+      if (!frame) continue;
+      out.push_back(std::move(*frame));
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace cuik::atlas

@@ -1,0 +1,44 @@
+// Bifurcations of the manifold met by the continuation (ALGORITHMS.md §6.6): the degree
+// sign(det([J_B; T^T])) with a common frame changes between two charts on opposite sides of a
+// singular point. The point is located by bisection along the segment between them in the first
+// chart's coordinates, and the branch through it that the atlas did not follow is reached along
+// the null vector of [J_B; T^T] there.
+#pragma once
+
+#include <Eigen/Dense>
+#include <optional>
+#include <vector>
+
+#include "atlas/chart.h"
+#include "atlas/manifold.h"
+
+namespace cuik::atlas {
+
+/// A located singular point.
+struct SingularPoint {
+  Eigen::VectorXd x;            ///< on the manifold, where det([J_B; T^T]) changes sign
+  Eigen::VectorXd null_vector;  ///< unit right null vector of [J_B(x); T^T]
+};
+
+/// True when the degrees of the charts at a.centre and b_centre differ, both measured with a's
+/// frame.
+bool DegreeChanges(const ManifoldEquations& equations, const ChartFrame& a,
+                   const Eigen::VectorXd& b_centre, ChartWorkspace& ws);
+
+/// Bisects s in [0, 1] along t(s) = s T_a^T (b_centre - c_a), each point mapped to the manifold
+/// with a's chart map, for the sign change of the degree. nullopt when a projection fails.
+std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
+                                                 const ChartFrame& a,
+                                                 const Eigen::VectorXd& b_centre,
+                                                 const ChartSettings& settings, ChartWorkspace& ws);
+
+/// Minimum-norm Newton (x <- x - J^+ F) from x until ||F|| < epsilon; false when it diverges.
+bool ProjectToManifold(const ManifoldEquations& equations, Eigen::VectorXd& x,
+                       const ChartSettings& settings, ChartWorkspace& ws);
+
+/// Points on the manifold near p.x on both sides along its null vector (steps R/2, R/4, R/8 are
+/// tried on each side), where charts of the other branch can be built. Deterministic.
+std::vector<ChartFrame> BranchCharts(const ManifoldEquations& equations, const SingularPoint& p,
+                                     const ChartSettings& settings, ChartWorkspace& ws);
+
+}  // namespace cuik::atlas
