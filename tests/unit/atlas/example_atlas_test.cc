@@ -3,6 +3,8 @@
 // writing a readable `.atlas` file.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -35,6 +37,7 @@ void ExpectClosedAtlasCovering(const AtlasProblem& p, const std::vector<std::vec
   AtlasOptions o = p.options;
   o.chart.k = ManifoldDimensionAt(*p.equations, start, o.chart.epsilon);
   ASSERT_EQ(o.chart.k, k);
+  ASSERT_FALSE(starts.empty());
   const AtlasBuild b = BuildAtlas(*p.equations, start, o);
   const Atlas& a = b.atlas;
   EXPECT_EQ(a.CountOpen(), 0);
@@ -62,7 +65,8 @@ TEST(ExampleAtlasTest, Welding2DCuikCoversEveryReferencePoint) {
   r.problem = kExamples + "welding2D/welding2D.cuik";
   const auto p = LoadAtlasProblem(r);
   std::vector<std::vector<double>> points;
-  for (const auto& ref : Expected("welding2D")["reference_points"]) points.push_back(PointOf(*p, ref));
+  const nlohmann::json expected = Expected("welding2D");
+  for (const auto& ref : expected["reference_points"]) points.push_back(PointOf(*p, ref));
   ExpectClosedAtlasCovering(*p, points, 2, 30);
 }
 
@@ -71,7 +75,8 @@ TEST(ExampleAtlasTest, Welding2DWorldCoversEveryReferenceConfiguration) {
   r.problem = kExamples + "welding2D/welding2D.world";
   const auto p = LoadAtlasProblem(r, /*with_collisions=*/false);
   std::vector<std::vector<double>> points;
-  for (const auto& q : Expected("welding2D_world")["reference_joints"])
+  const nlohmann::json expected = Expected("welding2D_world");
+  for (const auto& q : expected["reference_joints"])
     points.push_back(p->PointOfJoints(q.get<std::vector<double>>()));
   ExpectClosedAtlasCovering(*p, points, 2, 30);
 }
@@ -81,7 +86,8 @@ TEST(ExampleAtlasTest, FivebarCoversEveryReferenceConfiguration) {
   r.problem = kExamples + "fivebar/fivebar.world";
   const auto p = LoadAtlasProblem(r);
   std::vector<std::vector<double>> points;
-  for (const auto& q : Expected("fivebar")["reference_joints"])
+  const nlohmann::json expected = Expected("fivebar");
+  for (const auto& q : expected["reference_joints"])
     points.push_back(p->PointOfJoints(q.get<std::vector<double>>()));
   ExpectClosedAtlasCovering(*p, points, 2, 30);
 }
@@ -91,10 +97,11 @@ class AtlasCliTest : public CliTest {};
 TEST_F(AtlasCliTest, WritesAReadableAtlas) {
   const std::string cuik = ReadTextFile(kExamples + "welding2D/welding2D.cuik", 1 << 20);
   Write("w.cuik", cuik);
-  const auto ref = Expected("welding2D")["reference_points"][3];
+  const nlohmann::json expected = Expected("welding2D");
+  const nlohmann::json& ref = expected["reference_points"][3];
   std::string links;
   for (const char* v : {"u1_x", "u1_y", "u2_x", "u2_y", "u3_x", "u3_y", "x"})
-    links += std::to_string(ref.at(v).get<double>()) + " ";  // 6 digits: Newton finishes the job
+    links += fmt::format("{:.3f} ", ref.at(v).get<double>());  // 3 digits: Newton finishes the job
   Write("w.links", links + "\n");
   const CommandRun run = Cuik("atlas " + (dir_ / "w").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
