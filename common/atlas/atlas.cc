@@ -1,6 +1,57 @@
 #include "atlas/atlas.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
 namespace cuik::atlas {
+
+uint64_t Atlas::CellKey(const int64_t* cell) const {
+  uint64_t h = 1469598103934665603ULL;
+  for (size_t i = 0; i < grid_dims_.size(); ++i) h = (h ^ static_cast<uint64_t>(cell[i])) * 1099511628211ULL;
+  return h;
+}
+
+void Atlas::Insert(int id) {
+  const Chart& chart = charts_[id];
+  if (grid_dims_.empty()) {
+    // The coordinates along which the first chart's tangent space moves most spread the charts.
+    std::vector<int> order(m_);
+    std::iota(order.begin(), order.end(), 0);
+    const Eigen::VectorXd w = chart.frame.tangent.rowwise().squaredNorm();
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return w(a) > w(b); });
+    grid_dims_.assign(order.begin(), order.begin() + std::min(m_, 3));
+  }
+  int64_t cell[3];
+  const double side = 2 * settings_.radius;
+  for (size_t i = 0; i < grid_dims_.size(); ++i)
+    cell[i] = static_cast<int64_t>(std::floor(chart.frame.centre(grid_dims_[i]) / side));
+  grid_[CellKey(cell)].push_back(id);
+}
+
+template <typename Visit>
+void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const {
+  if (grid_dims_.empty()) return;
+  const int g = static_cast<int>(grid_dims_.size());
+  const double side = 2 * settings_.radius;
+  int64_t base[3];
+  for (int i = 0; i < g; ++i) base[i] = static_cast<int64_t>(std::floor(x(grid_dims_[i]) / side));
+  int count = 1;
+  for (int i = 0; i < g; ++i) count *= 3;
+  // Visit candidates in increasing id order so that results do not depend on the hash layout.
+  std::vector<int> ids;
+  for (int code = 0; code < count; ++code) {
+    int64_t cell[3];
+    int c = code;
+    for (int i = 0; i < g; ++i, c /= 3) cell[i] = base[i] + (c % 3) - 1;
+    const auto it = grid_.find(CellKey(cell));
+    if (it != grid_.end()) ids.insert(ids.end(), it->second.begin(), it->second.end());
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (int id : ids)
+    if (!visit(id)) return;
+}
 
 Atlas::Atlas(int m, const ChartSettings& settings) : m_(m), settings_(settings) {}
 
@@ -12,12 +63,12 @@ int Atlas::AddChart(ChartFrame frame, int parent) {
   chart.frame = std::move(frame);
   const Eigen::Map<const Eigen::VectorXd> c(chart.frame.centre.data(), m_);
   const double reach2 = 4 * settings_.radius * settings_.radius;
-  for (int j = 0; j < id; ++j) {
+  ForEachNear(c, [&](int j) {
     Chart& other = charts_[j];
-    if (other.singular) continue;
+    if (other.singular) return true;
     const Eigen::Map<const Eigen::VectorXd> cj(centres_.data() + static_cast<size_t>(j) * m_, m_);
-    if ((cj - c).squaredNorm() >= reach2) continue;
-    if (!AreNeighbours(chart.frame, other.frame, settings_)) continue;
+    if ((cj - c).squaredNorm() >= reach2) return true;
+    if (!AreNeighbours(chart.frame, other.frame, settings_)) return true;
     // Equal radii: the bisecting plane of the two centres, seen from each chart.
     const Eigen::VectorXd tj = ManifoldToChart(chart.frame, cj);
     const Eigen::VectorXd ti = ManifoldToChart(other.frame, c);
@@ -25,9 +76,11 @@ int Atlas::AddChart(ChartFrame frame, int parent) {
     other.polytope.Cut(ti, ti.squaredNorm() / 2, id);
     chart.neighbours.push_back(j);
     other.neighbours.push_back(id);
-  }
+    return true;
+  });
   centres_.insert(centres_.end(), chart.frame.centre.data(), chart.frame.centre.data() + m_);
   charts_.push_back(std::move(chart));
+  Insert(id);
   return id;
 }
 
@@ -39,6 +92,7 @@ int Atlas::AddSingularChart(ChartFrame frame, int parent) {
   chart.frame = std::move(frame);
   centres_.insert(centres_.end(), chart.frame.centre.data(), chart.frame.centre.data() + m_);
   charts_.push_back(std::move(chart));
+  Insert(id);
   return id;
 }
 
@@ -46,47 +100,62 @@ int Atlas::RestoreChart(Chart chart) {
   const int id = size();
   centres_.insert(centres_.end(), chart.frame.centre.data(), chart.frame.centre.data() + m_);
   charts_.push_back(std::move(chart));
+  Insert(id);
   return id;
 }
 
 int Atlas::FindChart(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   const double r = settings_.radius;
+  int in_polytope = -1;
   int in_ball = -1;
   double nearest = 0;
-  for (int j = 0; j < size(); ++j) {
+  ForEachNear(x, [&](int j) {
     const Chart& chart = charts_[j];
-    if (chart.singular) continue;
-    const Eigen::Map<const Eigen::VectorXd> cj(centres_.data() + static_cast<size_t>(j) * m_, m_);
-    const Eigen::VectorXd d = x - cj;
-    if (d.squaredNorm() > 4 * r * r) continue;
+    if (chart.singular) return true;
+    const Eigen::VectorXd d = x - chart.frame.centre;
+    if (d.squaredNorm() > 4 * r * r) return true;
     const Eigen::VectorXd t = chart.frame.tangent.transpose() * d;
     const double t2 = t.squaredNorm();
-    if (t2 > r * r * (1 + 1e-9)) continue;
-    if ((d - chart.frame.tangent * t).norm() > settings_.error) continue;
-    if (chart.polytope.Contains(t, 1e-9 * r)) return j;
+    if (t2 > r * r * (1 + 1e-9)) return true;
+    if ((d - chart.frame.tangent * t).norm() > settings_.error) return true;
+    if (chart.polytope.Contains(t, 1e-9 * r)) {
+      in_polytope = j;
+      return false;
+    }
     if (in_ball < 0 || t2 < nearest) {
       in_ball = j;
       nearest = t2;
     }
-  }
-  return in_ball;
+    return true;
+  });
+  return in_polytope >= 0 ? in_polytope : in_ball;
 }
 
 int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
   const double r = settings_.radius;
-  for (int j = 0; j < size(); ++j) {
+  int found = -1;
+  ForEachNear(frame.centre, [&](int j) {
     const Chart& chart = charts_[j];
-    if (chart.singular) continue;
-    if (ManifoldToChart(chart.frame, frame.centre).squaredNorm() > r * r) continue;
-    if (AreNeighbours(chart.frame, frame, settings_)) return j;
-  }
-  return -1;
+    if (chart.singular) return true;
+    if (ManifoldToChart(chart.frame, frame.centre).squaredNorm() > r * r) return true;
+    if (!AreNeighbours(chart.frame, frame, settings_)) return true;
+    found = j;
+    return false;
+  });
+  return found;
 }
 
 int Atlas::SingularChartNear(const Eigen::Ref<const Eigen::VectorXd>& x, double d) const {
-  for (int j = 0; j < size(); ++j)
-    if (charts_[j].singular && (charts_[j].frame.centre - x).norm() < d) return j;
-  return -1;
+  if (d > 2 * settings_.radius)  // beyond the grid's reach: scan everything
+    for (int j = 0; j < size(); ++j)
+      if (charts_[j].singular && (charts_[j].frame.centre - x).norm() < d) return j;
+  int found = -1;
+  ForEachNear(x, [&](int j) {
+    if (!charts_[j].singular || (charts_[j].frame.centre - x).norm() >= d) return true;
+    found = j;
+    return false;
+  });
+  return found;
 }
 
 int Atlas::CountOpen() const {

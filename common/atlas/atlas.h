@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "atlas/chart.h"
@@ -69,10 +71,20 @@ class Atlas {
   int CountSingular() const;
 
  private:
+  // Charts whose centres may lie within 2R of x: those in the 3^g grid cells (of side 2R, over g
+  // <= 3 coordinates) around x. A pre-filter only; callers test the real distance.
+  template <typename Visit>
+  void ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const;
+  void Insert(int id);
+  uint64_t CellKey(const int64_t* cell) const;
+
   int m_;
   ChartSettings settings_;
   std::vector<Chart> charts_;
   std::vector<double> centres_;  // m values per chart, contiguous for the neighbour scan
+  // The grid coordinates: chosen at the first chart, where its tangent space moves most.
+  std::vector<int> grid_dims_;
+  std::unordered_map<uint64_t, std::vector<int>> grid_;
 };
 
 }  // namespace cuik::atlas

@@ -76,7 +76,8 @@ double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& fra
     const double residual = ws.f.norm();
     if (!std::isfinite(residual)) return kInf;
     for (int i = 0; i < b; ++i) ws.rhs(i) = ws.f(frame.rows[i]);
-    ws.rhs.tail(k).noalias() = frame.tangent.transpose() * (x - frame.centre);
+    ws.step = x - frame.centre;  // scratch until the Newton step is solved
+    ws.rhs.tail(k).noalias() = frame.tangent.transpose() * ws.step;
     ws.rhs.tail(k) -= t;
     if (residual < settings.epsilon && ws.rhs.tail(k).norm() < settings.epsilon) return residual;
     if (it >= settings.max_iterations) return kInf;
@@ -95,10 +96,12 @@ Eigen::VectorXd ManifoldToChart(const ChartFrame& frame, const Eigen::Ref<const 
 
 namespace {
 
-// Distance from p to the tangent space of frame (the affine plane c + span T).
+// Distance from p to the tangent space of frame (the affine plane c + span T): with T
+// orthonormal, |d|^2 - |T^T d|^2 (no temporaries but the k-vector).
 double TangentDistance(const ChartFrame& frame, const Eigen::VectorXd& p) {
-  const Eigen::VectorXd d = p - frame.centre;
-  return (d - frame.tangent * (frame.tangent.transpose() * d)).norm();
+  const double d2 = (p - frame.centre).squaredNorm();
+  const double t2 = (frame.tangent.transpose() * (p - frame.centre)).squaredNorm();
+  return std::sqrt(std::max(0.0, d2 - t2));
 }
 
 }  // namespace

@@ -33,42 +33,45 @@ ChartPolytope::ChartPolytope(int k, double radius) : k_(k), radius_(radius) {
 bool ChartPolytope::Cut(const Eigen::VectorXd& normal, double offset, int neighbour) {
   const double tol = 1e-12 * std::max(1.0, radius_) * std::max(1.0, normal.norm());
   const int n = static_cast<int>(vertices_.size());
-  std::vector<double> side(n);
+  side_.resize(n);
   bool any_out = false;
   for (int i = 0; i < n; ++i) {
-    side[i] = normal.dot(vertices_[i].t) - offset;
-    any_out |= side[i] > tol;
+    side_[i] = normal.dot(vertices_[i].t) - offset;
+    any_out |= side_[i] > tol;
   }
   if (!any_out) return false;
   const int face = static_cast<int>(faces_.size());
   faces_.push_back({normal, offset, neighbour});
-  std::vector<Vertex> next;
-  next.reserve(n + 4);
+  // New vertices where edges (vertex pairs sharing k - 1 faces) cross the plane.
+  std::vector<Vertex> added;
+  std::vector<int> common;
   for (int i = 0; i < n; ++i) {
-    if (side[i] > tol) continue;
-    Vertex v = vertices_[i];
-    if (side[i] >= -tol) v.faces.push_back(face);  // on the plane (face ids grow: stays sorted)
-    next.push_back(std::move(v));
-  }
-  for (int i = 0; i < n; ++i) {
-    if (side[i] >= -tol) continue;  // strictly inside vertices only
+    if (side_[i] >= -tol) continue;  // strictly inside vertices only
     for (int j = 0; j < n; ++j) {
-      if (side[j] <= tol) continue;  // strictly outside
-      std::vector<int> common;
+      if (side_[j] <= tol) continue;  // strictly outside
+      common.clear();
       std::set_intersection(vertices_[i].faces.begin(), vertices_[i].faces.end(),
                             vertices_[j].faces.begin(), vertices_[j].faces.end(),
                             std::back_inserter(common));
       if (static_cast<int>(common.size()) < k_ - 1) continue;
-      const double a = side[i] / (side[i] - side[j]);
+      const double a = side_[i] / (side_[i] - side_[j]);
       Vertex v;
       v.t = vertices_[i].t + a * (vertices_[j].t - vertices_[i].t);
-      v.faces = std::move(common);
+      v.faces = common;
       v.faces.push_back(face);
-      // A kept edge end that was given up stays given up; the new vertex is new ground.
-      next.push_back(std::move(v));
+      added.push_back(std::move(v));
     }
   }
-  vertices_ = std::move(next);
+  // Drop the vertices outside (in place, keeping the order) and mark those on the plane.
+  int kept = 0;
+  for (int i = 0; i < n; ++i) {
+    if (side_[i] > tol) continue;
+    if (side_[i] >= -tol) vertices_[i].faces.push_back(face);  // face ids grow: stays sorted
+    if (kept != i) vertices_[kept] = std::move(vertices_[i]);
+    ++kept;
+  }
+  vertices_.resize(kept);
+  for (Vertex& v : added) vertices_.push_back(std::move(v));
   return true;
 }
 

@@ -65,6 +65,7 @@ class ChartPolytope {
   double radius_ = 0;
   std::vector<Vertex> vertices_;
   std::vector<Face> faces_;
+  std::vector<double> side_;  // scratch of Cut
 };
 
 }  // namespace cuik::atlas

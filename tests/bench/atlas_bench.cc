@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   int seeds = 20;
   std::string only;
   std::vector<std::string> overrides;
+  bool verbose = false;
+  app.add_flag("--verbose", verbose, "Print every seed's charts and time");
   app.add_option("--seeds", seeds, "Seeds per example");
   app.add_option("--only", only, "Run only this example");
   app.add_option("--set", overrides, "Parameter override for every example")->allow_extra_args(false);
@@ -75,6 +77,9 @@ int main(int argc, char** argv) {
       frontier += b.atlas.CountFrontier();
       singular += b.atlas.CountSingular();
       bifurcations += b.stats.bifurcations;
+      if (verbose)
+        std::printf("  %s seed %d: %d charts, %d frontier, %d singular, %.4f s\n", e.name.c_str(), seed,
+                    b.atlas.size(), b.atlas.CountFrontier(), b.atlas.CountSingular(), b.stats.seconds);
     }
     std::vector<double> sorted = times;
     std::sort(sorted.begin(), sorted.end());
