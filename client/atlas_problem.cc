@@ -105,6 +105,10 @@ std::unique_ptr<AtlasProblem> LoadAtlasProblem(const ProblemRequest& request, bo
   p->prepared = Prepare(p->loaded.ready.original, params);
   if (p->prepared.inconsistent)
     throw InputError({p->loaded.cuik_path(), 0, 0}, "no solution: " + p->prepared.inconsistency);
+  if (p->prepared.system.HasMatrixEquations())
+    throw InputError(p->prepared.system.matrix_equations.front().where,
+                     "matrix (loop) equations are not supported by the atlas yet: use a scalar "
+                     "representation (LINKS/FLINKS) of the mechanism");
   p->equations = std::make_unique<atlas::ManifoldEquations>(p->prepared.system);
   p->options = atlas::AtlasOptionsFromParams(params);
   const WorldProblem* w = p->loaded.world.get();

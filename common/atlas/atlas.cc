@@ -6,10 +6,10 @@
 
 namespace cuik::atlas {
 
-uint64_t Atlas::CellKey(const int64_t* cell) const {
+size_t Atlas::CellHash::operator()(const Cell& c) const {
   uint64_t h = 1469598103934665603ULL;
-  for (size_t i = 0; i < grid_dims_.size(); ++i) h = (h ^ static_cast<uint64_t>(cell[i])) * 1099511628211ULL;
-  return h;
+  for (int64_t v : c) h = (h ^ static_cast<uint64_t>(v)) * 1099511628211ULL;
+  return static_cast<size_t>(h);
 }
 
 void Atlas::Insert(int id) {
@@ -22,11 +22,11 @@ void Atlas::Insert(int id) {
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return w(a) > w(b); });
     grid_dims_.assign(order.begin(), order.begin() + std::min(m_, 3));
   }
-  int64_t cell[3];
+  Cell cell{0, 0, 0};
   const double side = 2 * settings_.radius;
   for (size_t i = 0; i < grid_dims_.size(); ++i)
     cell[i] = static_cast<int64_t>(std::floor(chart.frame.centre(grid_dims_[i]) / side));
-  grid_[CellKey(cell)].push_back(id);
+  grid_[cell].push_back(id);
 }
 
 template <typename Visit>
@@ -38,19 +38,17 @@ void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit)
   for (int i = 0; i < g; ++i) base[i] = static_cast<int64_t>(std::floor(x(grid_dims_[i]) / side));
   int count = 1;
   for (int i = 0; i < g; ++i) count *= 3;
-  // Visit candidates in increasing id order so that results do not depend on the hash layout.
-  std::vector<int> ids;
+  // Cells in a fixed order, each listing its charts by increasing id: the visiting order does
+  // not depend on the hash table's layout.
   for (int code = 0; code < count; ++code) {
-    int64_t cell[3];
+    Cell cell{0, 0, 0};
     int c = code;
     for (int i = 0; i < g; ++i, c /= 3) cell[i] = base[i] + (c % 3) - 1;
-    const auto it = grid_.find(CellKey(cell));
-    if (it != grid_.end()) ids.insert(ids.end(), it->second.begin(), it->second.end());
+    const auto it = grid_.find(cell);
+    if (it == grid_.end()) continue;
+    for (int id : it->second)
+      if (!visit(id)) return;
   }
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  for (int id : ids)
-    if (!visit(id)) return;
 }
 
 Atlas::Atlas(int m, const ChartSettings& settings) : m_(m), settings_(settings) {}

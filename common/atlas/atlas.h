@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -76,7 +77,10 @@ class Atlas {
   template <typename Visit>
   void ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const;
   void Insert(int id);
-  uint64_t CellKey(const int64_t* cell) const;
+  using Cell = std::array<int64_t, 3>;  // grid cell (unused coordinates are 0)
+  struct CellHash {
+    size_t operator()(const Cell& c) const;
+  };
 
   int m_;
   ChartSettings settings_;
@@ -84,7 +88,7 @@ class Atlas {
   std::vector<double> centres_;  // m values per chart, contiguous for the neighbour scan
   // The grid coordinates: chosen at the first chart, where its tangent space moves most.
   std::vector<int> grid_dims_;
-  std::unordered_map<uint64_t, std::vector<int>> grid_;
+  std::unordered_map<Cell, std::vector<int>, CellHash> grid_;
 };
 
 }  // namespace cuik::atlas

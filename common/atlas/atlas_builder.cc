@@ -1,5 +1,7 @@
 #include "atlas/atlas_builder.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <queue>
 #include <string>
@@ -13,6 +15,12 @@ namespace cuik::atlas {
 namespace {
 
 // SplitMix64 of (seed, a, b): a reproducible draw in [0, 1) independent of any history.
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double Draw(uint64_t seed, uint64_t a, uint64_t b) {
   uint64_t z = seed ^ (a * 0x9E3779B97F4A7C15ULL) ^ (b * 0xBF58476D1CE4E5B9ULL);
   z += 0x9E3779B97F4A7C15ULL;
@@ -31,6 +39,7 @@ class Continuation {
 
   AtlasBuild Run() {
     const auto begin = std::chrono::steady_clock::now();
+    const double cpu_begin = ThreadCpuSeconds();
     std::string why;
     if (!equations_.InDomain(start_, options_.chart.epsilon))
       throw std::invalid_argument("the start point is outside the variables' ranges or inequalities");
@@ -48,6 +57,7 @@ class Continuation {
     }
     build_.stats.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    build_.stats.cpu_seconds = ThreadCpuSeconds() - cpu_begin;
     return std::move(build_);
   }
 

@@ -40,6 +40,7 @@ struct AtlasStatistics {
   int bifurcations = 0;       ///< singular points located
   int branch_charts = 0;      ///< charts started on other branches
   double seconds = 0;         ///< wall time of the construction
+  double cpu_seconds = 0;     ///< CPU time of the constructing thread (less sensitive to load)
 };
 
 /// An atlas and how it was built.

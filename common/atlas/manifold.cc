@@ -1,6 +1,7 @@
 #include "atlas/manifold.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace cuik::atlas {
 namespace {
@@ -46,6 +47,8 @@ constexpr int kMaxInlineFactors = 16;
 }  // namespace
 
 ManifoldEquations::ManifoldEquations(const System& system) {
+  if (system.HasMatrixEquations())
+    throw std::invalid_argument("the atlas handles scalar equations only, not matrix (JOINTS) equations");
   for (const Variable& v : system.variables) ranges_.emplace_back(v.range.lo, v.range.hi);
   for (const Equation& eq : system.equations) {
     const bool role_ok = eq.role == EquationRole::kSystem || eq.role == EquationRole::kCoord ||

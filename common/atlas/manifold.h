@@ -16,7 +16,8 @@ namespace cuik::atlas {
 /// F(x) = 0 of a system, in floating point. Self-contained copy: the system may be discarded.
 class ManifoldEquations {
  public:
-  /// Compiles the equality equations (and inequalities, for the domain test) of system.
+  /// Compiles the equality equations (and inequalities, for the domain test) of system. Throws
+  /// std::invalid_argument when the system holds matrix equations (not supported yet).
   explicit ManifoldEquations(const System& system);
 
   /// Number of variables (the ambient dimension m).

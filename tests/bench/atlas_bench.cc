@@ -32,6 +32,13 @@ std::vector<double> StartPoint(const cuik::AtlasProblem& p, const nlohmann::json
   return x;
 }
 
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+double Worst(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,8 +62,8 @@ int main(int argc, char** argv) {
       {"cyclooctane.cuik", "cyclooctane/cyclooctane.cuik", "cyclooctane"},
       {"cyclooctane.world", "cyclooctane/cyclooctane.world", "cyclooctane_world"},
   };
-  std::printf("%-18s %4s %4s %7s %8s %8s %8s %6s %10s %10s %10s\n", "example", "m", "k", "charts",
-              "frontier", "singular", "bifurc", "seeds", "median_s", "worst_s", "charts/s");
+  std::printf("%-18s %4s %4s %7s %8s %8s %8s %6s %10s %10s %10s %10s\n", "example", "m", "k", "charts",
+              "frontier", "singular", "bifurc", "seeds", "median_s", "worst_s", "cpu_med_s", "charts/s");
   for (const Example& e : examples) {
     if (!only.empty() && only != e.name) continue;
     cuik::ProblemRequest request;
@@ -68,28 +75,28 @@ int main(int argc, char** argv) {
     if (options.chart.k <= 0)
       options.chart.k = cuik::atlas::ManifoldDimensionAt(*p->equations, start, options.chart.epsilon);
     std::vector<double> times;
+    std::vector<double> cpu;
     double charts = 0, frontier = 0, singular = 0, bifurcations = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
       options.seed = static_cast<uint64_t>(seed);
       const cuik::atlas::AtlasBuild b = cuik::atlas::BuildAtlas(*p->equations, start, options);
       times.push_back(b.stats.seconds);
+      cpu.push_back(b.stats.cpu_seconds);
       charts += b.atlas.size();
       frontier += b.atlas.CountFrontier();
       singular += b.atlas.CountSingular();
       bifurcations += b.stats.bifurcations;
       if (verbose)
-        std::printf("  %s seed %d: %d charts, %d frontier, %d singular, %.4f s\n", e.name.c_str(), seed,
-                    b.atlas.size(), b.atlas.CountFrontier(), b.atlas.CountSingular(), b.stats.seconds);
+        std::printf("  %s seed %d: %d charts, %d frontier, %d singular, %.4f s (cpu %.4f s)\n", e.name.c_str(),
+                    seed, b.atlas.size(), b.atlas.CountFrontier(), b.atlas.CountSingular(), b.stats.seconds,
+                    b.stats.cpu_seconds);
     }
-    std::vector<double> sorted = times;
-    std::sort(sorted.begin(), sorted.end());
-    const double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
-                                            : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
     double total = 0;
     for (double t : times) total += t;
-    std::printf("%-18s %4d %4d %7.1f %8.1f %8.1f %8.1f %6d %10.4f %10.4f %10.0f\n", e.name.c_str(),
+    std::printf("%-18s %4d %4d %7.1f %8.1f %8.1f %8.1f %6d %10.4f %10.4f %10.4f %10.0f\n", e.name.c_str(),
                 p->equations->ambient_dim(), options.chart.k, charts / seeds, frontier / seeds,
-                singular / seeds, bifurcations / seeds, seeds, median, sorted.back(), charts / total);
+                singular / seeds, bifurcations / seeds, seeds, Median(times), Worst(times), Median(cpu),
+                charts / total);
   }
   return 0;
 }

@@ -124,3 +124,34 @@ TEST(ChartPolytopeTest, ThreeDimensionalCutKeepsVerticesOnFaces) {
 
 }  // namespace
 }  // namespace cuik::atlas
+
+namespace cuik::atlas {
+namespace {
+
+TEST(ManifoldEquationsTest, JacobianMatchesFiniteDifferencesAndMatrixSystemsAreRefused) {
+  const ManifoldEquations eq(testing::ParseSystem(R"([SYSTEM VARS]
+ a : [-4, 4]
+ b : [-4, 4]
+ c : [-4, 4]
+[SYSTEM EQS]
+ a*sin(b)*c^2 + cos(a)^2 - b^3 = 0.5;
+ a*b*c + exp(c) = 1;
+)"));
+  const Eigen::Vector3d x(0.3, -0.7, 1.1);
+  Eigen::VectorXd f(2), g(2);
+  Eigen::MatrixXd j(2, 3);
+  eq.Evaluate(x, f, j);
+  for (int v = 0; v < 3; ++v) {
+    Eigen::Vector3d y = x;
+    y(v) += 1e-7;
+    eq.Residuals(y, g);
+    EXPECT_NEAR((g(0) - f(0)) / 1e-7, j(0, v), 1e-5);
+    EXPECT_NEAR((g(1) - f(1)) / 1e-7, j(1, v), 1e-5);
+  }
+  System s = testing::ParseSystem(testing::kCircle);
+  s.matrix_equations.emplace_back();
+  EXPECT_THROW(ManifoldEquations{s}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace cuik::atlas
