@@ -22,6 +22,7 @@ struct Chart {
   int parent = -1;           ///< chart it was expanded from (-1: start or branch switch)
   bool frontier = false;     ///< some expansion left the domain (ranges, inequalities, filter)
   bool singular = false;     ///< marks a bifurcation point (no polytope, never expanded)
+  int degree = 0;            ///< sign det([J_B(c); T^T]) with its own frame (0: not computed)
   std::vector<int> neighbours;  ///< charts whose half-spaces cut this one
 };
 

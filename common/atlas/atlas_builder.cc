@@ -74,6 +74,10 @@ class Continuation {
   // ball where a given-up one was cut away): neighbours that are open are queued again.
   int AddChart(ChartFrame frame, int parent) {
     const int id = atlas().AddChart(std::move(frame), parent);
+    if (options_.detect_bifurcations > 0) {
+      Chart& c = atlas().mutable_chart(id);
+      c.degree = DegreeSign(equations_, c.frame, c.frame.centre, ws_);
+    }
     Push(id);
     for (int n : atlas().chart(id).neighbours)
       if (atlas().chart(n).polytope.open()) Push(n);
@@ -118,7 +122,7 @@ class Continuation {
     for (int other : others) {
       const ChartFrame a = atlas().chart(other).frame;
       const Eigen::VectorXd b = atlas().chart(child).frame.centre;
-      if (!DegreeChanges(equations_, a, b, ws_)) continue;
+      if (atlas().chart(other).degree * DegreeSign(equations_, a, b, ws_) >= 0) continue;
       std::optional<SingularPoint> p = LocateSingularPoint(equations_, a, b, options_.chart, ws_);
       if (!p) continue;
       if (atlas().SingularChartNear(p->x, options_.chart.radius / 2) >= 0) continue;
