@@ -1,0 +1,86 @@
+// `cuik atlas problem`: the atlas of the solution-set component through a start configuration,
+// by higher-dimensional continuation (common/atlas). The start is read from problem.joints (a
+// world), problem.links, or --start; the atlas is written to problem.atlas
+// (docs/atlas-format.md) over the variables of the simplified (not dummified) system.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "atlas/atlas_builder.h"
+#include "atlas/atlas_format.h"
+#include "client/atlas_problem.h"
+#include "client/commands.h"
+#include "io/file_text.h"
+
+namespace cuik {
+namespace {
+
+struct AtlasCommandOptions {
+  ProblemRequest request;
+  std::string start;        ///< start sample file (default: problem.joints / problem.links)
+  std::string output;       ///< atlas file (default: problem.atlas)
+  uint64_t seed = 1;        ///< choice among external vertices
+  bool no_collisions = false;  ///< worlds: ignore the [COLLISIONS] section
+};
+
+int RunAtlas(const AtlasCommandOptions& o) {
+  const std::unique_ptr<AtlasProblem> p = LoadAtlasProblem(o.request, !o.no_collisions);
+  const Params& params = p->loaded.ready.params;
+  const std::string start_file = o.start.empty() ? p->DefaultStartFile() : o.start;
+  double start_residual = 0;
+  const Eigen::VectorXd start = p->SimplifiedStart(p->StartFromFile(start_file), start_file, &start_residual);
+  atlas::AtlasOptions options = p->options;
+  options.seed = o.seed;
+  const int k = atlas::ManifoldDimensionAt(*p->equations, start, params.epsilon);
+  if (options.chart.k <= 0) options.chart.k = k;
+  const atlas::AtlasBuild build = [&] {
+    try {
+      return atlas::BuildAtlas(*p->equations, start, options);
+    } catch (const std::invalid_argument& e) {
+      throw InputError({start_file, 0, 0}, e.what());
+    }
+  }();
+  const std::string out = o.output.empty() ? p->loaded.base + ".atlas" : o.output;
+  WriteTextFileAtomically(out, atlas::AtlasText(build.atlas, p->VariableNames()));
+  const atlas::Atlas& a = build.atlas;
+  const atlas::AtlasStatistics& s = build.stats;
+  std::cout << fmt::format(
+      "atlas of {}: dimension {} in {} variables (start residual {:.3g}{}){}\n"
+      "charts: {}  open: {}  frontier: {}  singular: {}\n"
+      "expansions: {} (left the domain: {}, failed: {}), projections: {}, bifurcations: {}, "
+      "branch charts: {}\n"
+      "time: {:.4f} s ({:.0f} charts/s) -> {}\n",
+      o.request.problem, options.chart.k, p->equations->ambient_dim(), start_residual,
+      start_residual > params.epsilon ? ", projected with Newton" : "",
+      p->collisions ? ", collisions checked" : "", a.size(), a.CountOpen(), a.CountFrontier(),
+      a.CountSingular(), s.expansions, s.out_of_domain, s.failed, s.projections, s.bifurcations,
+      s.branch_charts, s.seconds, a.size() / std::max(s.seconds, 1e-9), out);
+  if (k != options.chart.k)
+    std::cerr << fmt::format("warning: N_DOF = {} but the Jacobian at the start has a {}-dimensional "
+                             "kernel\n", options.chart.k, k);
+  if (a.CountOpen() > 0)
+    std::cerr << fmt::format("warning: MAX_CHARTS ({}) reached with {} open charts\n", options.max_charts,
+                             a.CountOpen());
+  return 0;
+}
+
+}  // namespace
+
+void RegisterAtlasCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<AtlasCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "atlas", "Atlas of the solution-set component through a start configuration (higher-dimensional "
+               "continuation); writes NAME.atlas");
+  AddProblemOptions(*cmd, o->request);
+  cmd->add_option("--start", o->start,
+                  "Start configuration: a .joints or .links file for a world; for a .cuik, the values "
+                  "of its system variables (default: NAME.joints, then NAME.links)");
+  cmd->add_option("-o,--output", o->output, "Atlas file (default NAME.atlas)");
+  cmd->add_option("--seed", o->seed, "Seed of the choice among a chart's external vertices");
+  cmd->add_flag("--no-collisions", o->no_collisions, "Worlds: ignore the [COLLISIONS] section");
+  cmd->callback([o, exit_code] { *exit_code = RunAtlas(*o); });
+}
+
+}  // namespace cuik
