@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libglpk-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
-  iproute2 openssl
+  iproute2 openssl python3-yaml
 )
 
 missing=()

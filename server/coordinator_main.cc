@@ -64,7 +64,7 @@ std::string RenderMetrics(cuik::JobManager& manager) {
 int main(int argc, char** argv) {
   CLI::App app{"Cuik coordinator: holds job search trees, leases tasks to cuik-worker processes"};
   std::string listen = "127.0.0.1:7070", data_dir = "cuik-data", tokens_file, tls_cert, tls_key, tls_client_ca,
-              metrics_listen, port_file, log_level = "info";
+              metrics_listen, health_listen, port_file, log_level = "info";
   cuik::ManagerOptions options;
   app.set_config("--config", "", "Read options from a TOML/INI file");
   app.add_option("--listen", listen, "Address to serve gRPC on")->envname("CUIK_LISTEN")->capture_default_str();
@@ -77,6 +77,10 @@ int main(int argc, char** argv) {
       ->envname("CUIK_TLS_CLIENT_CA");
   app.add_option("--metrics-listen", metrics_listen, "Serve Prometheus text at http://HOST:PORT/metrics")
       ->envname("CUIK_METRICS_LISTEN");
+  app.add_option("--health-listen", health_listen,
+                 "Also serve grpc.health.v1 alone, in plaintext, on HOST:PORT (for kubelet gRPC probes, which "
+                 "cannot speak TLS)")
+      ->envname("CUIK_HEALTH_LISTEN");
   app.add_option("--lease-seconds", options.lease_seconds, "Lease duration before a task is handed out again")
       ->envname("CUIK_LEASE_SECONDS")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--task-boxes", options.task_boxes, "Boxes per task")->envname("CUIK_TASK_BOXES")->capture_default_str();
@@ -119,6 +123,19 @@ int main(int argc, char** argv) {
       std::cerr << "cuik-coordinator: cannot listen on " << listen << "\n";
       return 1;
     }
+    // A second server holding nothing but the default health service: probes reach it without
+    // TLS or tokens, and it reports SERVING exactly while this process serves the main port.
+    std::unique_ptr<grpc::Server> health_server;
+    if (!health_listen.empty()) {
+      grpc::ServerBuilder health_builder;
+      int health_port = 0;
+      health_builder.AddListeningPort(health_listen, grpc::InsecureServerCredentials(), &health_port);
+      health_server = health_builder.BuildAndStart();
+      if (!health_server || health_port == 0) {
+        std::cerr << "cuik-coordinator: cannot listen on " << health_listen << " (--health-listen)\n";
+        return 1;
+      }
+    }
     if (!port_file.empty()) cuik::WriteTextFileAtomically(port_file, std::to_string(port) + "\n");
     std::unique_ptr<cuik::MetricsHttpServer> metrics;
     if (!metrics_listen.empty())
@@ -130,6 +147,7 @@ int main(int argc, char** argv) {
     while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     spdlog::info("shutting down");
     manager.Shutdown();
+    if (health_server) health_server->Shutdown(std::chrono::system_clock::now());
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
   } catch (const cuik::InputError& e) {
     std::cerr << e.what() << "\n";

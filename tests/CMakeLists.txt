@@ -28,3 +28,12 @@ endif()
 add_test(NAME DistributedSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/distributed_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(DistributedSmokeTest PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# Static check of deploy/ (Kubernetes, compose, Dockerfile, systemd): YAML parses and the objects'
+# references agree; --self-test also proves broken copies are caught. Needs PyYAML (python3-yaml).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME DeployManifestsTest
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/deploy/check_deploy.py ${PROJECT_SOURCE_DIR} --self-test)
+  set_tests_properties(DeployManifestsTest PROPERTIES TIMEOUT 60)
+endif()
