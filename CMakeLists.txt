@@ -11,6 +11,7 @@ endif()
 
 option(CUIK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CUIK_BUILD_BENCH "Build the benchmark programs" ON)
+option(CUIK_BUILD_FUZZERS "Build the libFuzzer targets (clang only; tests/fuzz/run_fuzzers.sh)" OFF)
 
 # Interval arithmetic relies on IEEE semantics: no fast-math, no contraction of a*b+c into an FMA
 # whose rounding we did not account for.
@@ -46,4 +47,11 @@ if(CUIK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(CUIK_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CUIK_BUILD_FUZZERS needs clang (libFuzzer)")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()

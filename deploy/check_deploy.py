@@ -335,17 +335,21 @@ def container(objects, kind):
     return find(objects, kind)["spec"]["template"]["spec"]["containers"][0]
 
 
+def named(items, name):
+    return next(i for i in items if i["name"] == name)
+
+
 # Each mutation breaks one reference; the check must report it.
 MUTATIONS = {
     "service targetPort": lambda o, c: find(o, "Service", "cuik-coordinator")["spec"]["ports"][0].update(targetPort="grpcx"),
     "service selector": lambda o, c: find(o, "Service", "cuik-coordinator")["spec"]["selector"].update({"app.kubernetes.io/name": "x"}),
     "pod labels": lambda o, c: find(o, "Deployment")["spec"]["template"]["metadata"]["labels"].update({"app.kubernetes.io/name": "x"}),
-    "secret name": lambda o, c: find(o, "StatefulSet")["spec"]["template"]["spec"]["volumes"][0]["secret"].update(secretName="nope"),
-    "secret key": lambda o, c: container(o, "Deployment")["env"][3]["valueFrom"]["secretKeyRef"].update(key="nope"),
-    "volume mount": lambda o, c: container(o, "StatefulSet")["volumeMounts"][0].update(name="nope"),
+    "secret name": lambda o, c: named(find(o, "StatefulSet")["spec"]["template"]["spec"]["volumes"], "tls")["secret"].update(secretName="nope"),
+    "secret key": lambda o, c: named(container(o, "Deployment")["env"], "CUIK_TOKEN")["valueFrom"]["secretKeyRef"].update(key="nope"),
+    "volume mount": lambda o, c: named(container(o, "StatefulSet")["volumeMounts"], "data").update(name="nope"),
     "hpa target": lambda o, c: find(o, "HorizontalPodAutoscaler")["spec"]["scaleTargetRef"].update(name="nope"),
     "probe port": lambda o, c: container(o, "StatefulSet")["livenessProbe"]["grpc"].update(port=7079),
-    "env name": lambda o, c: container(o, "StatefulSet")["env"][0].update(name="CUIK_LISTN"),
+    "env name": lambda o, c: named(container(o, "StatefulSet")["env"], "CUIK_LISTEN").update(name="CUIK_LISTN"),
     "resource limit": lambda o, c: container(o, "Deployment")["resources"]["limits"].update(memory="1Mi"),
     "compose volume": lambda o, c: c["services"]["coordinator"].update(volumes=["other:/var/lib/cuik"]),
     "compose coordinator": lambda o, c: c["services"]["worker"]["environment"].update(CUIK_COORDINATOR="coord:7070"),

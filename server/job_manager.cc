@@ -33,6 +33,17 @@ std::string ProblemHash(const v1::Problem& problem) {
 
 namespace {
 
+// A box a worker returns for a lease must be a non-empty part of the leased box, reached by
+// bisections below it: anything else is a malformed (or hostile) result, refused whole.
+bool WithinLease(const SearchNode& node, const SearchNode& root) {
+  if (node.box.size() != root.box.size() || node.path.compare(0, root.path.size(), root.path) != 0) return false;
+  for (size_t i = 0; i < node.box.size(); ++i) {
+    const Interval& x = node.box[i];
+    if (!(x.lo <= x.hi) || x.lo < root.box[i].lo || x.hi > root.box[i].hi) return false;
+  }
+  return true;
+}
+
 double UnixNow() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -415,12 +426,12 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     bool valid = true;
     for (const v1::BoxNode& b : r.unfinished()) {
       SearchNode node;
-      valid = valid && FromProto(b, &node) && node.box.size() == n;
+      valid = valid && FromProto(b, &node) && node.box.size() == n && WithinLease(node, lease->node);
       o.unfinished.push_back(std::move(node));
     }
     for (const v1::Solution& s : r.solutions()) {
       SolutionBox box;
-      valid = valid && FromProto(s, &box) && box.box.size() == n;
+      valid = valid && FromProto(s, &box) && box.box.size() == n && WithinLease({box.box, box.path}, lease->node);
       box.seconds = job->Wall();
       o.solutions.push_back(std::move(box));
     }

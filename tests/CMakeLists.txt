@@ -37,3 +37,9 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/deploy/check_deploy.py ${PROJECT_SOURCE_DIR} --self-test)
   set_tests_properties(DeployManifestsTest PROPERTIES TIMEOUT 60)
 endif()
+
+# Chaos: workers SIGKILLed at random and restarted during a job; the result must equal the
+# embedded run's.
+add_test(NAME ChaosSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/chaos_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(ChaosSmokeTest PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

@@ -22,8 +22,9 @@ RUN bash deploy/docker/collect-runtime.sh /out \
       build/server/cuik-coordinator build/worker/cuik-worker build/client/cuik
 
 FROM debian:bookworm-slim AS runtime
-# ca-certificates: TLS to a coordinator whose certificate chains to a public CA.
-RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends ca-certificates \
+# ca-certificates: TLS to a coordinator whose certificate chains to a public CA; sqlite3: online
+# backups of the job store (docs/operations.md).
+RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends ca-certificates sqlite3 \
  && rm -rf /var/lib/apt/lists/* \
  && groupadd --system --gid 10001 cuik \
  && useradd --system --uid 10001 --gid cuik --home-dir /var/lib/cuik --shell /usr/sbin/nologin cuik \

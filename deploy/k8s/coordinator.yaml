@@ -125,6 +125,8 @@ spec:
             capabilities:
               drop: ["ALL"]
           volumeMounts:
+            - name: tmp
+              mountPath: /tmp
             - name: data
               mountPath: /var/lib/cuik
             - name: tls
@@ -134,6 +136,9 @@ spec:
               mountPath: /etc/cuik/tokens
               readOnly: true
       volumes:
+        # The root filesystem is read-only; SQLite (and VACUUM INTO backups) need a scratch folder.
+        - name: tmp
+          emptyDir: {}
         - name: tls
           secret:
             secretName: cuik-tls

@@ -65,10 +65,15 @@ spec:
             capabilities:
               drop: ["ALL"]
           volumeMounts:
+            - name: tmp
+              mountPath: /tmp
             - name: tls
               mountPath: /etc/cuik/tls
               readOnly: true
       volumes:
+        # The root filesystem is read-only; SQLite (and VACUUM INTO backups) need a scratch folder.
+        - name: tmp
+          emptyDir: {}
         - name: tls
           secret:
             secretName: cuik-tls
