@@ -3,8 +3,15 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
+#include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -59,6 +66,31 @@ std::string RenderMetrics(cuik::JobManager& manager) {
   return out + pending + rate + workers + expired + wrate;
 }
 
+// Holds an exclusive lock on DIR/coordinator.lock for the life of the process: a second
+// coordinator on the same store would lease the same boxes twice and interleave its writes.
+// Returns false (with the reason in *why) when another process holds it.
+bool LockDataDir(const std::string& dir, std::string* why) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::string path = (std::filesystem::path(dir) / "coordinator.lock").string();
+  const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    *why = "cannot open " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    *why = errno == EWOULDBLOCK ? "job store " + dir + " is in use by another cuik-coordinator (" + path + " is locked)"
+                                : "cannot lock " + path + ": " + std::strerror(errno);
+    close(fd);
+    return false;
+  }
+  const std::string pid = std::to_string(getpid()) + "\n";
+  if (ftruncate(fd, 0) == 0) {
+    [[maybe_unused]] const ssize_t written = write(fd, pid.data(), pid.size());  // for operators only
+  }
+  return true;  // fd stays open (and locked) until exit
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,12 +123,18 @@ int main(int argc, char** argv) {
       ->envname("CUIK_MAX_PENDING_BOXES")->capture_default_str();
   app.add_option("--max-job-seconds", options.max_job_seconds, "Per-job wall-time limit (0: none)")
       ->envname("CUIK_MAX_JOB_SECONDS")->capture_default_str();
+  app.add_option("--max-jobs", options.max_jobs, "Unfinished jobs held at once (more: RESOURCE_EXHAUSTED)")
+      ->envname("CUIK_MAX_JOBS")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--port-file", port_file, "Write the bound gRPC port to this file (for --listen HOST:0)")
       ->envname("CUIK_PORT_FILE");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->envname("CUIK_LOG_LEVEL")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   options.data_dir = data_dir;
+  if (std::string why; !LockDataDir(data_dir, &why)) {
+    std::cerr << "cuik-coordinator: " << why << "\n";
+    return 1;
+  }
 
   try {
     cuik::Authenticator auth = tokens_file.empty() ? cuik::Authenticator() : cuik::Authenticator::FromFile(tokens_file);

@@ -132,6 +132,20 @@ TEST_F(ServiceConfigTest, WorkerConfigEnvironmentAndFlags) {
   EXPECT_NE(log.find("cuik-worker from-file with 5 threads, coordinator 127.0.0.1:1"), std::string::npos) << log;
 }
 
+TEST_F(ServiceConfigTest, SecondCoordinatorOnTheSameStoreIsRefused) {
+  Process first({kCoordinatorBin, "--listen", "127.0.0.1:0", "--data", Path("d"), "--port-file", Path("port")}, {},
+                Path("first.log"));
+  ASSERT_NE(WaitForFile(Path("port"), 20), "") << first.log();
+  Process second({kCoordinatorBin, "--listen", "127.0.0.1:0", "--data", Path("d")}, {}, Path("second.log"));
+  EXPECT_EQ(second.Wait(20), 1);
+  EXPECT_NE(second.log().find("in use by another cuik-coordinator"), std::string::npos) << second.log();
+  first.Signal(SIGTERM);
+  EXPECT_EQ(first.Wait(20), 0) << first.log();
+  fs::remove(Path("port"));
+  // Once the first has exited the store is free again.
+  RunCoordinator({"--listen", "127.0.0.1:0", "--data", Path("d"), "--port-file", Path("port")}, {}, Path("port"));
+}
+
 int FreePort() {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
