@@ -11,6 +11,10 @@ packages=(
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
   iproute2 openssl python3-yaml
 )
+# --fuzz: also clang and its libFuzzer/ASan runtimes, for tests/fuzz/run_fuzzers.sh.
+if [ "${1:-}" = --fuzz ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -212,7 +212,10 @@ void WriteEquations(const System& s, std::ostream& out) {
       {EquationRole::kDummy, "[DUMMY EQS]"},
       {EquationRole::kNonDynamic, "[NON DYNAMIC EQS]"},
       {EquationRole::kVelocity, "[VELOCITY EQS]"}};
-  for (const auto& [role, header] : kSections) {
+  for (const auto& section : kSections) {
+    // Not a structured binding: clang before 16 cannot capture those in a lambda.
+    const EquationRole role = section.first;
+    const auto& header = section.second;
     bool opened = false;
     const auto open = [&] {
       if (!opened) out << "\n" << header << "\n";

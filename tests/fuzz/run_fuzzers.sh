@@ -11,7 +11,7 @@ build=${2:-$src/build-fuzz}
 shift $(( $# > 2 ? 2 : $# )) || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(cuik_reader param_reader world_reader sol_reader submit_job)
-command -v clang++ >/dev/null || { echo "run_fuzzers: clang++ not found"; exit 1; }
+command -v clang++ >/dev/null || { echo "run_fuzzers: clang++ not found (deploy/install-deps.sh --fuzz)"; exit 1; }
 
 cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \

@@ -62,6 +62,12 @@ class Served {
   std::unique_ptr<v1::WorkService::Stub> work_stub_;
 };
 
+// A string literal with its embedded NULs (without the terminator).
+template <size_t N>
+std::string Bytes(const char (&s)[N]) {
+  return std::string(s, N - 1);
+}
+
 std::unique_ptr<grpc::ClientContext> Ctx() {
   auto ctx = std::make_unique<grpc::ClientContext>();
   ctx->set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
@@ -122,8 +128,8 @@ TEST_F(HostileRequestTest, AbsurdParametersAndRangesAreRefusedWithLocation) {
       {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, "SIGMA = 1e999\n"},
       {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, "N_SOLUTIONS = -5\n"},
       {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, "NO_SUCH_PARAMETER = 3\n"},
-      {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, std::string("SIGMA = \0\x01\xff\n", 10)},
-      {std::string("[SYSTEM VARS]\n x : [-1, 1]\n\0\xfe\xff", 32), ""},          // binary junk
+      {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, Bytes("SIGMA = \0\x01\xff\n")},
+      {Bytes("[SYSTEM VARS]\n x : [-1, 1]\n\0\xfe\xff"), ""},          // binary junk
   };
   for (const auto& [cuik, param] : cases) {
     v1::SubmitJobRequest req = Request(cuik, param);
@@ -139,7 +145,7 @@ TEST_F(HostileRequestTest, AbsurdParametersAndRangesAreRefusedWithLocation) {
 TEST_F(HostileRequestTest, UnknownAndMalformedJobIdsAreNotFound) {
   Served s(options_);
   for (const std::string& id : {std::string(), std::string("j-none"), std::string(100000, 'j'),
-                                std::string("\0\xff/../'; DROP TABLE jobs;--", 28)}) {
+                                Bytes("\0\xff/../'; DROP TABLE jobs;--")}) {
     v1::GetJobRequest get;
     get.set_job_id(id);
     v1::JobInfo info;
