@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   std::string listen = "127.0.0.1:7070", data_dir = "cuik-data", tokens_file, tls_cert, tls_key, tls_client_ca,
               metrics_listen, health_listen, port_file, log_level = "info";
   cuik::ManagerOptions options;
-  app.set_config("--config", "", "Read options from a TOML/INI file");
+  app.set_config("--config", "", "Read options from a file of `key = value` lines (keys: the long flags)");
+  app.allow_config_extras(CLI::config_extras_mode::error);  // a misspelt key must not pass silently
   app.add_option("--listen", listen, "Address to serve gRPC on")->envname("CUIK_LISTEN")->capture_default_str();
   app.add_option("--data", data_dir, "Job store directory (SQLite, WAL)")->envname("CUIK_DATA")->capture_default_str();
   app.add_option("--tokens", tokens_file, "Token file: lines 'client|worker|admin SUBJECT TOKEN' (default: open)")
@@ -164,8 +165,12 @@ int main(int argc, char** argv) {
     // A second server holding nothing but the default health service: probes reach it without
     // TLS or tokens, and it reports SERVING exactly while this process serves the main port.
     std::unique_ptr<grpc::Server> health_server;
+    // The generated base class answers every WorkService call with UNIMPLEMENTED; it is here
+    // because a server without any synchronous method polls no queue and will not start.
+    cuik::v1::WorkService::Service unimplemented;
     if (!health_listen.empty()) {
       grpc::ServerBuilder health_builder;
+      health_builder.RegisterService(&unimplemented);
       int health_port = 0;
       health_builder.AddListeningPort(health_listen, grpc::InsecureServerCredentials(), &health_port);
       health_server = health_builder.BuildAndStart();

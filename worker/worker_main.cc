@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   char host[256] = "worker";
   gethostname(host, sizeof host - 1);
   options.worker_id = std::string(host) + "-" + std::to_string(getpid());
-  app.set_config("--config", "", "Read options from a TOML/INI file");
+  app.set_config("--config", "", "Read options from a file of `key = value` lines (keys: the long flags)");
+  app.allow_config_extras(CLI::config_extras_mode::error);  // a misspelt key must not pass silently
   app.add_option("--coordinator", coordinator, "Coordinator address host:port")->envname("CUIK_COORDINATOR")->capture_default_str();
   app.add_option("-j,--threads", options.threads, "Tasks run at once (default: all cores)")->envname("CUIK_WORKER_THREADS")
       ->check(CLI::PositiveNumber)->capture_default_str();

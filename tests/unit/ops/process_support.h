@@ -2,6 +2,7 @@
 // started with extra environment variables, output to a log file, stopped by signal.
 #pragma once
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -29,23 +31,27 @@ class Process {
   Process(const std::vector<std::string>& argv, const std::vector<std::pair<std::string, std::string>>& env,
           const std::string& log)
       : log_(log) {
+    // Everything is prepared before fork: the test process has threads (gRPC), so the child may
+    // only call async-signal-safe functions until execve.
+    std::vector<std::string> entries;
+    for (char** e = environ; *e; ++e)
+      if (std::string_view(*e).rfind("CUIK_", 0) != 0) entries.emplace_back(*e);
+    for (const auto& [k, v] : env) entries.push_back(k + "=" + v);
+    std::vector<char*> envp, args;
+    for (auto& e : entries) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    std::vector<std::string> argv_copy = argv;
+    for (auto& a : argv_copy) args.push_back(a.data());
+    args.push_back(nullptr);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     pid_ = fork();
     if (pid_ == 0) {
-      for (char** e = environ; *e;) {  // a CUIK_ variable of the caller must not leak in
-        const std::string entry = *e;
-        if (entry.rfind("CUIK_", 0) == 0) unsetenv(entry.substr(0, entry.find('=')).c_str());
-        else ++e;
-      }
-      for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
-      FILE* f = std::fopen(log.c_str(), "a");
-      dup2(fileno(f), 1);
-      dup2(fileno(f), 2);
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      execv(args[0], args.data());
+      dup2(fd, 1);
+      dup2(fd, 2);
+      execve(args[0], args.data(), envp.data());
       _exit(127);
     }
+    close(fd);
   }
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;

@@ -92,7 +92,7 @@ TEST_F(ServiceConfigTest, FlagBeatsConfigWhichBeatsEnvironment) {
 
 TEST_F(ServiceConfigTest, UnknownConfigKeyAndMissingFileAreErrors) {
   const std::string config = Write("bad.conf", "listn = 127.0.0.1:0\n");
-  Process bad({kCoordinatorBin, "--config", config}, {}, Path("bad.log"));
+  Process bad({kCoordinatorBin, "--config", config, "--listen", "127.0.0.1:0", "--data", Path("d")}, {}, Path("bad.log"));
   EXPECT_NE(bad.Wait(20), 0);
   EXPECT_NE(bad.log().find("listn"), std::string::npos) << bad.log();
   Process missing({kWorkerBin, "--config", Path("nope.conf")}, {}, Path("missing.log"));
