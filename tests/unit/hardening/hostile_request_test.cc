@@ -128,8 +128,8 @@ TEST_F(HostileRequestTest, AbsurdParametersAndRangesAreRefusedWithLocation) {
       {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, "SIGMA = 1e999\n"},
       {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, "N_SOLUTIONS = -5\n"},
       {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, "NO_SUCH_PARAMETER = 3\n"},
-      {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, Bytes("SIGMA = \0\x01\xff\n")},
-      {Bytes("[SYSTEM VARS]\n x : [-1, 1]\n\0\xfe\xff"), ""},          // binary junk
+      {"[SYSTEM VARS]\n x : [-1, 1]\n" + good_eqs, Bytes("SIGMA = \0\x01\x7f\n")},
+      {Bytes("[SYSTEM VARS]\n x : [-1, 1]\n\0\x01\x1b[2J\u00e9"), ""},  // control bytes
   };
   for (const auto& [cuik, param] : cases) {
     v1::SubmitJobRequest req = Request(cuik, param);
@@ -145,7 +145,7 @@ TEST_F(HostileRequestTest, AbsurdParametersAndRangesAreRefusedWithLocation) {
 TEST_F(HostileRequestTest, UnknownAndMalformedJobIdsAreNotFound) {
   Served s(options_);
   for (const std::string& id : {std::string(), std::string("j-none"), std::string(100000, 'j'),
-                                Bytes("\0\xff/../'; DROP TABLE jobs;--")}) {
+                                Bytes("\0\x01/../'; DROP TABLE jobs;--")}) {
     v1::GetJobRequest get;
     get.set_job_id(id);
     v1::JobInfo info;
@@ -170,6 +170,19 @@ TEST_F(HostileRequestTest, UnknownAndMalformedJobIdsAreNotFound) {
     v1::GetProblemResponse problem_resp;
     EXPECT_EQ(s.work().GetProblem(Ctx().get(), problem, &problem_resp).error_code(), StatusCode::NOT_FOUND);
   }
+}
+
+// Strings that are not UTF-8 cannot even be parsed as the request (proto3 `string` fields): the
+// wire layer refuses them with INTERNAL before any handler runs, and the coordinator carries on.
+TEST_F(HostileRequestTest, InvalidUtf8IsRefusedBeforeAnyHandler) {
+  Served s(options_);
+  v1::GetJobRequest get;
+  get.set_job_id(Bytes("j-\xff\xfe"));
+  v1::JobInfo info;
+  EXPECT_EQ(s.jobs().GetJob(Ctx().get(), get, &info).error_code(), StatusCode::INTERNAL);
+  EXPECT_EQ(s.Submit(Request(Bytes("[SYSTEM VARS]\n x : [-1, 1]\n\xff"))).error_code(), StatusCode::INTERNAL);
+  EXPECT_TRUE(s.manager().List(true).empty());
+  EXPECT_TRUE(s.Submit(Request("[SYSTEM VARS]\n x : [-1, 1]\n[SYSTEM EQS]\n x^2 = 0.25;\n")).ok());
 }
 
 // One-box tasks of the fourbar; returns the job id.

@@ -1,6 +1,6 @@
 // Load: 1,000 small jobs submitted at once by 20 concurrent clients through the gRPC service keep
-// the coordinator's memory bounded (the max_jobs limit refuses the excess with
-// RESOURCE_EXHAUSTED, and a second wave after cancel + delete does not grow it again); 50
+// the coordinator's memory bounded (at the max_jobs limit further submissions are refused with
+// RESOURCE_EXHAUSTED and hold nothing; a wave after cancel + delete does not grow it again); 50
 // watchers on one job each receive every solution exactly once, in order.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -90,27 +90,32 @@ void CancelAndDeleteAll(Served& s) {
 class LoadTest : public ManagerFixture {};
 
 TEST_F(LoadTest, ThousandJobsFromTwentyClientsKeepMemoryBounded) {
-  options_.max_jobs = 600;
+  options_.max_jobs = 1000;
   Served s(options_);
   const double rss0 = RssMiB();
   int exhausted = 0, other = 0;
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(SubmitWave(s, 0, &exhausted, &other), 600);
+  EXPECT_EQ(SubmitWave(s, 0, &exhausted, &other), 1000);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(exhausted, 400);
-  EXPECT_EQ(other, 0);
-  EXPECT_EQ(s.manager().active_jobs(), 600);
+  EXPECT_EQ(exhausted + other, 0);
+  EXPECT_EQ(s.manager().active_jobs(), 1000);
   const double rss1 = RssMiB();
-  CancelAndDeleteAll(s);
-  EXPECT_EQ(SubmitWave(s, 1, &exhausted, &other), 600);
+  // The limit: the 1,001st unfinished job is refused, all 1,000 of the next wave too.
+  EXPECT_EQ(SubmitWave(s, 1, &exhausted, &other), 0);
+  EXPECT_EQ(exhausted, 1000);
+  EXPECT_EQ(other, 0);
   const double rss2 = RssMiB();
   CancelAndDeleteAll(s);
-  std::printf("[ figures ] 1000 submissions by 20 clients in %.2f s; RSS %.1f -> %.1f MiB (600 jobs held, "
-              "%.1f KiB/job); after cancel+delete and a second wave: %.1f MiB\n",
-              seconds, rss0, rss1, (rss1 - rss0) * 1024 / 600, rss2);
-  EXPECT_LT(rss1 - rss0, 200.0) << "600 one-variable jobs should take far less";
-  // A second wave reuses what the first freed: growth well under the first wave's.
-  EXPECT_LT(rss2 - rss1, 0.5 * (rss1 - rss0) + 16.0);
+  EXPECT_EQ(SubmitWave(s, 2, &exhausted, &other), 1000);
+  const double rss3 = RssMiB();
+  CancelAndDeleteAll(s);
+  std::printf("[ figures ] 1000 jobs submitted by 20 clients in %.2f s; RSS %.1f -> %.1f MiB (%.1f KiB/job); "
+              "after 1000 refused: %.1f MiB; after cancel+delete and another 1000: %.1f MiB\n",
+              seconds, rss0, rss1, (rss1 - rss0) * 1024 / 1000, rss2, rss3);
+  EXPECT_LT(rss1 - rss0, 200.0) << "1000 one-variable jobs should take far less";
+  EXPECT_LT(rss2 - rss1, 16.0) << "refused submissions must not hold memory";
+  // A later wave reuses what the first freed: growth well under the first wave's.
+  EXPECT_LT(rss3 - rss2, 0.5 * (rss1 - rss0) + 16.0);
 }
 
 TEST_F(LoadTest, FiftyWatchersEachReceiveEverySolution) {
