@@ -28,7 +28,7 @@ seed() {  # seed TARGET: the corpus folder, filled from the examples on first us
     sol_reader) pattern='*.sol' ;;
   esac
   mkdir -p "$dir"
-  find "$src/examples" -name "$pattern" -size -64k -exec cp -n {} "$dir/" \;
+  find "$src/examples" "$src/tests/fuzz/seeds" -name "$pattern" -size -64k -exec cp -n {} "$dir/" \;
   if [ "$1" = submit_job ]; then  # problem + 0xff + its .param, where one exists
     for f in "$src"/examples/*/*.cuik; do
       p=${f%.cuik}.param
