@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libglpk-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
-  iproute2 openssl python3-yaml
+  iproute2 openssl python3-yaml sqlite3
 )
 # --fuzz: also clang and its libFuzzer/ASan runtimes, for tests/fuzz/run_fuzzers.sh.
 if [ "${1:-}" = --fuzz ]; then

@@ -43,3 +43,8 @@ endif()
 add_test(NAME ChaosSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/chaos_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(ChaosSmokeTest PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
+# The backup procedure of docs/operations.md (VACUUM INTO while running, restore, finish).
+add_test(NAME BackupRestoreSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/backup_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(BackupRestoreSmokeTest PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)

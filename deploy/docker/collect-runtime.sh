@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # collect-runtime.sh OUT BINARY...: copies each binary to OUT/bin and every shared library it loads
 # (per ldd) to OUT/lib, except the C runtime, which the runtime image's own libc6 provides (both
-# stages are Debian bookworm, so the versions match).
+# stages are Debian bookworm, so the versions match). Binaries lose their debug sections.
 set -euo pipefail
 out=$1
 shift
 mkdir -p "$out/bin" "$out/lib"
 for bin in "$@"; do
   install -m 0755 "$bin" "$out/bin/"
+  # RelWithDebInfo: keep the symbols (readable backtraces), drop the debug sections (~90 %).
+  strip --strip-debug "$out/bin/$(basename "$bin")"
   ldd "$bin" | awk '/=> \// {print $3}' | while read -r lib; do
     case "$(basename "$lib")" in
       libc.so.*|libm.so.*|libpthread.so.*|libdl.so.*|librt.so.*|ld-linux*|libgcc_s.so.*) ;;
