@@ -3,8 +3,15 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
+#include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -59,14 +66,40 @@ std::string RenderMetrics(cuik::JobManager& manager) {
   return out + pending + rate + workers + expired + wrate;
 }
 
+// Holds an exclusive lock on DIR/coordinator.lock for the life of the process: a second
+// coordinator on the same store would lease the same boxes twice and interleave its writes.
+// Returns false (with the reason in *why) when another process holds it.
+bool LockDataDir(const std::string& dir, std::string* why) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::string path = (std::filesystem::path(dir) / "coordinator.lock").string();
+  const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    *why = "cannot open " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    *why = errno == EWOULDBLOCK ? "job store " + dir + " is in use by another cuik-coordinator (" + path + " is locked)"
+                                : "cannot lock " + path + ": " + std::strerror(errno);
+    close(fd);
+    return false;
+  }
+  const std::string pid = std::to_string(getpid()) + "\n";
+  if (ftruncate(fd, 0) == 0) {
+    [[maybe_unused]] const ssize_t written = write(fd, pid.data(), pid.size());  // for operators only
+  }
+  return true;  // fd stays open (and locked) until exit
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Cuik coordinator: holds job search trees, leases tasks to cuik-worker processes"};
   std::string listen = "127.0.0.1:7070", data_dir = "cuik-data", tokens_file, tls_cert, tls_key, tls_client_ca,
-              metrics_listen, port_file, log_level = "info";
+              metrics_listen, health_listen, port_file, log_level = "info";
   cuik::ManagerOptions options;
-  app.set_config("--config", "", "Read options from a TOML/INI file");
+  app.set_config("--config", "", "Read options from a file of `key = value` lines (keys: the long flags)");
+  app.allow_config_extras(CLI::config_extras_mode::error);  // a misspelt key must not pass silently
   app.add_option("--listen", listen, "Address to serve gRPC on")->envname("CUIK_LISTEN")->capture_default_str();
   app.add_option("--data", data_dir, "Job store directory (SQLite, WAL)")->envname("CUIK_DATA")->capture_default_str();
   app.add_option("--tokens", tokens_file, "Token file: lines 'client|worker|admin SUBJECT TOKEN' (default: open)")
@@ -77,6 +110,10 @@ int main(int argc, char** argv) {
       ->envname("CUIK_TLS_CLIENT_CA");
   app.add_option("--metrics-listen", metrics_listen, "Serve Prometheus text at http://HOST:PORT/metrics")
       ->envname("CUIK_METRICS_LISTEN");
+  app.add_option("--health-listen", health_listen,
+                 "Also serve grpc.health.v1 alone, in plaintext, on HOST:PORT (for kubelet gRPC probes, which "
+                 "cannot speak TLS)")
+      ->envname("CUIK_HEALTH_LISTEN");
   app.add_option("--lease-seconds", options.lease_seconds, "Lease duration before a task is handed out again")
       ->envname("CUIK_LEASE_SECONDS")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--task-boxes", options.task_boxes, "Boxes per task")->envname("CUIK_TASK_BOXES")->capture_default_str();
@@ -91,12 +128,18 @@ int main(int argc, char** argv) {
                  "CompleteTasks calls/s the worker pool should stay under: beyond, workers are asked "
                  "to batch longer (0: never ask)")
       ->envname("CUIK_MAX_COMPLETE_RATE")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--max-jobs", options.max_jobs, "Unfinished jobs held at once (more: RESOURCE_EXHAUSTED)")
+      ->envname("CUIK_MAX_JOBS")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--port-file", port_file, "Write the bound gRPC port to this file (for --listen HOST:0)")
       ->envname("CUIK_PORT_FILE");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->envname("CUIK_LOG_LEVEL")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   options.data_dir = data_dir;
+  if (std::string why; !LockDataDir(data_dir, &why)) {
+    std::cerr << "cuik-coordinator: " << why << "\n";
+    return 1;
+  }
 
   try {
     cuik::Authenticator auth = tokens_file.empty() ? cuik::Authenticator() : cuik::Authenticator::FromFile(tokens_file);
@@ -123,6 +166,23 @@ int main(int argc, char** argv) {
       std::cerr << "cuik-coordinator: cannot listen on " << listen << "\n";
       return 1;
     }
+    // A second server holding nothing but the default health service: probes reach it without
+    // TLS or tokens, and it reports SERVING exactly while this process serves the main port.
+    std::unique_ptr<grpc::Server> health_server;
+    // The generated base class answers every WorkService call with UNIMPLEMENTED; it is here
+    // because a server without any synchronous method polls no queue and will not start.
+    cuik::v1::WorkService::Service unimplemented;
+    if (!health_listen.empty()) {
+      grpc::ServerBuilder health_builder;
+      health_builder.RegisterService(&unimplemented);
+      int health_port = 0;
+      health_builder.AddListeningPort(health_listen, grpc::InsecureServerCredentials(), &health_port);
+      health_server = health_builder.BuildAndStart();
+      if (!health_server || health_port == 0) {
+        std::cerr << "cuik-coordinator: cannot listen on " << health_listen << " (--health-listen)\n";
+        return 1;
+      }
+    }
     if (!port_file.empty()) cuik::WriteTextFileAtomically(port_file, std::to_string(port) + "\n");
     std::unique_ptr<cuik::MetricsHttpServer> metrics;
     if (!metrics_listen.empty())
@@ -134,6 +194,7 @@ int main(int argc, char** argv) {
     while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     spdlog::info("shutting down");
     manager.Shutdown();
+    if (health_server) health_server->Shutdown(std::chrono::system_clock::now());
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
   } catch (const cuik::InputError& e) {
     std::cerr << e.what() << "\n";

@@ -28,3 +28,23 @@ endif()
 add_test(NAME DistributedSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/distributed_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(DistributedSmokeTest PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# Static check of deploy/ (Kubernetes, compose, Dockerfile, systemd): YAML parses and the objects'
+# references agree; --self-test also proves broken copies are caught. Needs PyYAML (python3-yaml).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME DeployManifestsTest
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/deploy/check_deploy.py ${PROJECT_SOURCE_DIR} --self-test)
+  set_tests_properties(DeployManifestsTest PROPERTIES TIMEOUT 60)
+endif()
+
+# Chaos: workers SIGKILLed at random and restarted during a job; the result must equal the
+# embedded run's.
+add_test(NAME ChaosSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/chaos_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(ChaosSmokeTest PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
+# The backup procedure of docs/operations.md (VACUUM INTO while running, restore, finish).
+add_test(NAME BackupRestoreSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/backup_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(BackupRestoreSmokeTest PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
