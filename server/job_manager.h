@@ -48,7 +48,7 @@ struct ManagerOptions {
   uint64_t max_pending_boxes = 20'000'000;  ///< per job; beyond it the job fails
   double max_job_seconds = 0;         ///< per job wall time (0 = unlimited)
   int max_jobs = 10000;               ///< unfinished jobs at once
-  double max_complete_rate = 2000;    ///< CompleteTasks calls/s the pool should stay under (0: no hint)
+  double max_complete_rate = 500;     ///< CompleteTasks calls/s the pool should stay under (0: no hint)
 };
 
 /// Where a watcher is in a job's event feed.

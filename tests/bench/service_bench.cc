@@ -678,7 +678,7 @@ int main(int argc, char** argv) {
   double window = 2;
   std::vector<std::string> scale_stores = {"disk", "memory"};
   std::vector<std::string> scale_modes = {"pipelined", "one-task"};
-  std::vector<double> scale_rates = {2000};
+  std::vector<double> scale_rates = {0, 500};
   app.add_option("--part", part, "all, throughput, pairs, overhead or scale")
       ->check(CLI::IsMember({"all", "throughput", "pairs", "overhead", "scale"}))
       ->capture_default_str();
