@@ -506,11 +506,19 @@ uint32_t JobManager::LingerHintMs() {
   constexpr double kMaxLingerMs = 250;  // beyond it, results would wait longer than tasks take
   if (options_.max_complete_rate <= 0) return 0;
   std::lock_guard lock(mutex_);
-  const auto recent = LeaseClock::now() - std::chrono::seconds(10);
+  // Every CompleteTasks asks, and workers_ keeps every worker ever seen: count the active ones
+  // at most once a second, or when a new worker appears.
+  const auto now = LeaseClock::now();
+  if (now - linger_hint_.computed < std::chrono::seconds(1) &&
+      linger_hint_.workers_seen == workers_.size())
+    return linger_hint_.ms;
+  const auto recent = now - std::chrono::seconds(10);
   const auto active = std::count_if(workers_.begin(), workers_.end(),
                                     [&](const auto& w) { return w.second.last_seen >= recent; });
   const double ms = 1000.0 * static_cast<double>(active) / options_.max_complete_rate;
-  return ms < 1 ? 0 : static_cast<uint32_t>(std::ceil(std::min(ms, kMaxLingerMs)));
+  linger_hint_ = {now, workers_.size(),
+                  ms < 1 ? 0 : static_cast<uint32_t>(std::ceil(std::min(ms, kMaxLingerMs)))};
+  return linger_hint_.ms;
 }
 
 std::vector<uint64_t> JobManager::Heartbeat(const std::string& worker, const std::vector<uint64_t>& leases,

@@ -165,6 +165,11 @@ class JobManager {
     LeaseClock::time_point first_seen = LeaseClock::now(), last_seen = LeaseClock::now();
   };
   std::map<std::string, WorkerStats> workers_;
+  struct LingerHint {  // LingerHintMs's last answer
+    LeaseClock::time_point computed{};
+    size_t workers_seen = 0;
+    uint32_t ms = 0;
+  } linger_hint_;
   uint64_t next_lease_id_ = 1;
   int submitting_ = 0;  // submissions waiting for their job row to be durable
   ManagerCounters counters_;
