@@ -1,0 +1,19 @@
+// A path on the manifold: the configurations a planner or smoother returns, in the coordinates of
+// the simplified system. Consecutive points are at most a few DELTA apart, so that checking the
+// points checks the path (the original's convention: validity only at DELTA steps).
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace cuik::plan {
+
+/// An ordered list of manifold points, start first. Value type.
+struct Path {
+  std::vector<Eigen::VectorXd> points;  ///< configurations, start first, goal last
+};
+
+/// Sum of the Euclidean lengths of the segments (0 for fewer than two points).
+double PathLength(const Path& path);
+
+}  // namespace cuik::plan

@@ -1,0 +1,32 @@
+#include "plan/planner_registry.h"
+
+#include <functional>
+#include <utility>
+
+namespace cuik::plan {
+namespace {
+
+using Factory = std::function<std::unique_ptr<Planner>()>;
+
+// One line per planner. Keep in the order `--help` should list them.
+const std::vector<std::pair<std::string, Factory>>& Table() {
+  static const std::vector<std::pair<std::string, Factory>> table = {
+  };
+  return table;
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> MakePlanner(const std::string& name) {
+  for (const auto& [n, make] : Table())
+    if (n == name) return make();
+  return nullptr;
+}
+
+std::vector<std::string> PlannerNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : Table()) names.push_back(entry.first);
+  return names;
+}
+
+}  // namespace cuik::plan
