@@ -22,6 +22,7 @@ struct AtlasCommandOptions {
   std::string start;        ///< start sample file (default: problem.joints / problem.links)
   std::string output;       ///< atlas file (default: problem.atlas)
   uint64_t seed = 1;        ///< choice among external vertices
+  int batch = 1;            ///< expansions per round
   bool no_collisions = false;  ///< worlds: ignore the [COLLISIONS] section
 };
 
@@ -33,6 +34,7 @@ int RunAtlas(const AtlasCommandOptions& o) {
   const Eigen::VectorXd start = p->SimplifiedStart(p->StartFromFile(start_file), start_file, &start_residual);
   atlas::AtlasOptions options = p->options;
   options.seed = o.seed;
+  options.batch = o.batch;
   const int k = atlas::ManifoldDimensionAt(*p->equations, start, params.epsilon);
   if (options.chart.k <= 0) options.chart.k = k;
   const atlas::AtlasBuild build = [&] {
@@ -49,13 +51,13 @@ int RunAtlas(const AtlasCommandOptions& o) {
   std::cout << fmt::format(
       "atlas of {}: dimension {} in {} variables (start residual {:.3g}{}){}\n"
       "charts: {}  open: {}  frontier: {}  singular: {}\n"
-      "expansions: {} (left the domain: {}, failed: {}), projections: {}, bifurcations: {}, "
+      "expansions: {} (left the domain: {}, failed: {}, dropped in a round: {}), projections: {}, bifurcations: {}, "
       "branch charts: {}\n"
       "time: {:.4f} s ({:.0f} charts/s) -> {}\n",
       o.request.problem, options.chart.k, p->equations->ambient_dim(), start_residual,
       start_residual > params.epsilon ? ", projected with Newton" : "",
       p->collisions ? ", collisions checked" : "", a.size(), a.CountOpen(), a.CountFrontier(),
-      a.CountSingular(), s.expansions, s.out_of_domain, s.failed, s.projections, s.bifurcations,
+      a.CountSingular(), s.expansions, s.out_of_domain, s.failed, s.duplicates, s.projections, s.bifurcations,
       s.branch_charts, s.seconds, a.size() / std::max(s.seconds, 1e-9), out);
   if (k != options.chart.k)
     std::cerr << fmt::format("warning: N_DOF = {} but the Jacobian at the start has a {}-dimensional "
@@ -79,6 +81,10 @@ void RegisterAtlasCommand(CLI::App& app, int* exit_code) {
                   "of its system variables (default: NAME.joints, then NAME.links)");
   cmd->add_option("-o,--output", o->output, "Atlas file (default NAME.atlas)");
   cmd->add_option("--seed", o->seed, "Seed of the choice among a chart's external vertices");
+  cmd->add_option("--batch", o->batch,
+                  "Charts expanded per round (1: the sequential algorithm); the service runs a "
+                  "round's expansions in parallel, and gives the same atlas for the same batch")
+      ->check(CLI::Range(1, 4096));
   cmd->add_flag("--no-collisions", o->no_collisions, "Worlds: ignore the [COLLISIONS] section");
   cmd->callback([o, exit_code] { *exit_code = RunAtlas(*o); });
 }

@@ -25,6 +25,7 @@ struct AtlasOptions {
   int max_charts = 150000;       ///< MAX_CHARTS
   uint64_t seed = 1;             ///< chooses among external vertices
   PointFilter valid;             ///< optional extra validity test (collisions)
+  int batch = 1;                 ///< expansions per round (atlas_continuation.h); 1: sequential
 };
 
 /// Options from parameters: R, E, CE, EPSILON, MAX_NEWTON_ITERATIONS (30 when 0), N_DOF as k,
@@ -39,6 +40,7 @@ struct AtlasStatistics {
   int failed = 0;             ///< expansions that found no valid chart
   int bifurcations = 0;       ///< singular points located
   int branch_charts = 0;      ///< charts started on other branches
+  int duplicates = 0;         ///< new charts dropped: one of the same round was there first
   double seconds = 0;         ///< wall time of the construction
   double cpu_seconds = 0;     ///< CPU time of the constructing thread (less sensitive to load)
 };
