@@ -12,6 +12,9 @@
 #include "atlas/atlas_format.h"
 #include "client/atlas_problem.h"
 #include "client/commands.h"
+#include "client/connection.h"
+#include "client/job_client.h"
+#include "client/progress_line.h"
 #include "io/file_text.h"
 
 namespace cuik {
@@ -24,7 +27,39 @@ struct AtlasCommandOptions {
   uint64_t seed = 1;        ///< choice among external vertices
   int batch = 1;            ///< expansions per round
   bool no_collisions = false;  ///< worlds: ignore the [COLLISIONS] section
+  ServerOptions server;     ///< a coordinator to run the atlas on ("" = here)
+  int priority = 0;         ///< the job's priority on the coordinator
 };
+
+// Runs the atlas as a job of the coordinator: the same continuation, with each round's
+// expansions done by its workers. Returns the atlas text and fills *stats from the final counters.
+std::string RemoteAtlas(const AtlasCommandOptions& o, const AtlasProblem& p, const Eigen::VectorXd& start,
+                        const atlas::AtlasOptions& options, v1::JobStatistics* stats) {
+  if (p.collisions)
+    throw InputError({p.loaded.cuik_path(), 0, 0},
+                     "a coordinator builds atlases of the equations only (collisions are not checked "
+                     "there yet): give --no-collisions, or build it here without --server");
+  ProblemTexts texts = p.loaded.texts;
+  texts.overrides.push_back("DUMMIFY=0");  // the atlas's coordinates: simplified, not dummified
+  v1::AtlasSpec spec;
+  spec.mutable_start()->Add(start.data(), start.data() + start.size());
+  spec.set_batch(static_cast<uint32_t>(options.batch));
+  spec.set_dimension(static_cast<uint32_t>(options.chart.k));
+  JobClient client(Connect(o.server), o.server.token);
+  const v1::JobInfo job = client.SubmitAtlas(texts, o.seed, o.priority, spec);
+  std::cerr << "atlas job " << job.job_id() << " submitted to " << o.server.server << "\n";
+  const bool show = StderrIsTerminal();
+  const WatchedJob watched = client.Watch(job.job_id(), [&](const v1::JobStatistics& st) {
+    if (show) std::cerr << fmt::format("\r  charts {}  open {}  rounds {}  {:.1f} s   ", st.charts(), st.open_charts(),
+                                       st.rounds(), st.wall_seconds()) << std::flush;
+  }, nullptr);
+  if (show) std::cerr << "\n";
+  if (watched.final_info.state() != v1::JOB_STATE_SUCCEEDED)
+    throw std::runtime_error("atlas job " + job.job_id() + " did not succeed: " + watched.final_info.message());
+  const v1::JobInfo done = client.Get(job.job_id(), false, /*include_result=*/true);
+  *stats = done.statistics();
+  return done.atlas_text();
+}
 
 int RunAtlas(const AtlasCommandOptions& o) {
   const std::unique_ptr<AtlasProblem> p = LoadAtlasProblem(o.request, !o.no_collisions);
@@ -37,6 +72,19 @@ int RunAtlas(const AtlasCommandOptions& o) {
   options.batch = o.batch;
   const int k = atlas::ManifoldDimensionAt(*p->equations, start, params.epsilon);
   if (options.chart.k <= 0) options.chart.k = k;
+  const std::string out = o.output.empty() ? p->loaded.base + ".atlas" : o.output;
+  if (!o.server.server.empty()) {
+    v1::JobStatistics st;
+    WriteTextFileAtomically(out, RemoteAtlas(o, *p, start, options, &st));
+    std::cout << fmt::format("atlas of {}: dimension {} in {} variables, on {}\n"
+                             "charts: {}  open: {}  frontier: {}  singular: {}\nexpansions: {} in {} rounds\n"
+                             "time: {:.4f} s ({:.0f} charts/s) -> {}\n",
+                             o.request.problem, options.chart.k, p->equations->ambient_dim(), o.server.server,
+                             st.charts(), st.open_charts(), st.frontier_charts(), st.singular_charts(),
+                             st.expansions(), st.rounds(), st.wall_seconds(),
+                             st.charts() / std::max(st.wall_seconds(), 1e-9), out);
+    return 0;
+  }
   const atlas::AtlasBuild build = [&] {
     try {
       return atlas::BuildAtlas(*p->equations, start, options);
@@ -44,7 +92,6 @@ int RunAtlas(const AtlasCommandOptions& o) {
       throw InputError({start_file, 0, 0}, e.what());
     }
   }();
-  const std::string out = o.output.empty() ? p->loaded.base + ".atlas" : o.output;
   WriteTextFileAtomically(out, atlas::AtlasText(build.atlas, p->VariableNames()));
   const atlas::Atlas& a = build.atlas;
   const atlas::AtlasStatistics& s = build.stats;
@@ -86,6 +133,8 @@ void RegisterAtlasCommand(CLI::App& app, int* exit_code) {
                   "round's expansions in parallel, and gives the same atlas for the same batch")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--no-collisions", o->no_collisions, "Worlds: ignore the [COLLISIONS] section");
+  AddServerOptions(*cmd, o->server, /*required=*/false);
+  cmd->add_option("--priority", o->priority, "With --server: the job's priority (higher first)");
   cmd->callback([o, exit_code] { *exit_code = RunAtlas(*o); });
 }
 

@@ -42,6 +42,19 @@ v1::JobInfo JobClient::Submit(const ProblemTexts& texts, uint64_t seed, int prio
   req.set_kind(v1::JOB_KIND_SOLVE);
   *req.mutable_problem() = ToProto(texts, seed);
   req.set_priority(priority);
+  return Submit(req);
+}
+
+v1::JobInfo JobClient::SubmitAtlas(const ProblemTexts& texts, uint64_t seed, int priority, const v1::AtlasSpec& spec) {
+  v1::SubmitJobRequest req;
+  req.set_kind(v1::JOB_KIND_ATLAS);
+  *req.mutable_problem() = ToProto(texts, seed);
+  req.set_priority(priority);
+  *req.mutable_atlas() = spec;
+  return Submit(req);
+}
+
+v1::JobInfo JobClient::Submit(const v1::SubmitJobRequest& req) {
   v1::SubmitJobResponse resp;
   grpc::ClientContext ctx;
   Authorize(ctx);
@@ -104,10 +117,11 @@ WatchedJob JobClient::Watch(const std::string& job_id, const std::function<void(
   }
 }
 
-v1::JobInfo JobClient::Get(const std::string& job_id, bool include_problem) {
+v1::JobInfo JobClient::Get(const std::string& job_id, bool include_problem, bool include_result) {
   v1::GetJobRequest req;
   req.set_job_id(job_id);
   req.set_include_problem(include_problem);
+  req.set_include_result(include_result);
   v1::JobInfo resp;
   grpc::ClientContext ctx;
   Authorize(ctx);

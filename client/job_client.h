@@ -39,14 +39,16 @@ class JobClient {
   JobClient(std::shared_ptr<grpc::Channel> channel, std::string token);
   /// Submits; throws ClientError.
   v1::JobInfo Submit(const ProblemTexts& texts, uint64_t seed, int priority);
+  /// Submits an atlas job; throws ClientError.
+  v1::JobInfo SubmitAtlas(const ProblemTexts& texts, uint64_t seed, int priority, const v1::AtlasSpec& spec);
   /// Watches until the job finishes; on_progress gets periodic statistics and on_solution every
   /// solution. Re-attaches (up to reconnect_seconds of failures) when the stream breaks. With
   /// from_solution = k the first k solutions are not fetched (the caller already has them).
   WatchedJob Watch(const std::string& job_id, const std::function<void(const v1::JobStatistics&)>& on_progress,
                    const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds = 60,
                    uint64_t from_solution = 0);
-  /// The job, optionally with its problem texts.
-  v1::JobInfo Get(const std::string& job_id, bool include_problem);
+  /// The job, optionally with its problem texts and (atlas jobs) its atlas.
+  v1::JobInfo Get(const std::string& job_id, bool include_problem, bool include_result = false);
   /// All jobs, and the workers the coordinator has seen.
   v1::ListJobsResponse List(bool include_finished);
   /// Removes a finished job and its results from the coordinator.
@@ -59,6 +61,7 @@ class JobClient {
 
  private:
   void Authorize(grpc::ClientContext& ctx) const;
+  v1::JobInfo Submit(const v1::SubmitJobRequest& request);
 
   std::shared_ptr<grpc::Channel> channel_;
   std::unique_ptr<v1::JobService::Stub> stub_;

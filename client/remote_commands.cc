@@ -58,6 +58,23 @@ LoadedProblem ProblemOfJob(JobClient& client, const std::string& job_id, v1::Job
   return p;
 }
 
+// An atlas job's end: its counters, and with write its atlas as BASE.atlas (or -o).
+int FinishAtlasJob(JobClient& client, const RemoteOptions& o, const std::string& base, const WatchedJob& watched,
+                   bool write) {
+  const v1::JobInfo& fin = watched.final_info;
+  const v1::JobStatistics& st = fin.statistics();
+  std::cerr << fmt::format("job {} {}: {} charts ({} open, {} frontier, {} singular), {} expansions in {} rounds{}\n",
+                           o.job_id, StateName(fin.state()), st.charts(), st.open_charts(), st.frontier_charts(),
+                           st.singular_charts(), st.expansions(), st.rounds(),
+                           fin.message().empty() ? "" : " (" + fin.message() + ")");
+  if (write) {
+    const std::string out = o.output.empty() ? base + ".atlas" : o.output;
+    WriteTextFileAtomically(out, client.Get(o.job_id, false, /*include_result=*/true).atlas_text());
+    std::cerr << "-> " << out << "\n";
+  }
+  return fin.state() == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
+}
+
 int WatchAndMaybeWrite(const RemoteOptions& o, bool write) {
   JobClient client(Connect(o.server), o.server.token);
   v1::JobInfo info;
@@ -66,6 +83,7 @@ int WatchAndMaybeWrite(const RemoteOptions& o, bool write) {
   const WatchedJob watched =
       client.Watch(o.job_id, [&](const v1::JobStatistics& st) { progress.Update(ProgressOf(st)); }, nullptr);
   progress.Finish();
+  if (info.kind() == v1::JOB_KIND_ATLAS) return FinishAtlasJob(client, o, p.base, watched, write);
   const SolveResult result = ResultOfJob(p.ready, watched);
   const v1::JobInfo& fin = watched.final_info;
   std::cerr << fmt::format("job {} {}: {} solution boxes, {} boxes processed{}\n", o.job_id, StateName(fin.state()),
@@ -81,15 +99,18 @@ int WatchAndMaybeWrite(const RemoteOptions& o, bool write) {
 
 int RunJobs(const RemoteOptions& o) {
   JobClient client(Connect(o.server), o.server.token);
-  std::cout << fmt::format("{:<15} {:<10} {:>9} {:>12} {:>10} {:>9} {:>8}  {}\n", "JOB", "STATE", "SOLUTIONS",
-                           "BOXES", "PENDING", "BOXES/S", "WALL S", "FILE");
+  std::cout << fmt::format("{:<15} {:<6} {:<10} {:>9} {:>12} {:>10} {:>9} {:>8}  {}\n", "JOB", "KIND", "STATE",
+                           "RESULTS", "BOXES", "PENDING", "BOXES/S", "WALL S", "FILE");
   const v1::ListJobsResponse list = client.List(o.all);
   for (const v1::JobInfo& j : list.jobs()) {
     const v1::JobStatistics& st = j.statistics();
     const double rate = st.wall_seconds() > 0 ? st.boxes_processed() / st.wall_seconds() : 0;
-    std::cout << fmt::format("{:<15} {:<10} {:>9} {:>12} {:>10} {:>9.0f} {:>8.1f}  {}\n", j.job_id(), StateName(j.state()),
-                             st.solutions(), st.boxes_processed(), st.pending_boxes() + st.leased_boxes(), rate,
-                             st.wall_seconds(), j.file_name());
+    // RESULTS: solution boxes of a solve job, charts of an atlas job.
+    const bool atlas = j.kind() == v1::JOB_KIND_ATLAS;
+    std::cout << fmt::format("{:<15} {:<6} {:<10} {:>9} {:>12} {:>10} {:>9.0f} {:>8.1f}  {}\n", j.job_id(),
+                             atlas ? "atlas" : "solve", StateName(j.state()), atlas ? st.charts() : st.solutions(),
+                             st.boxes_processed(), st.pending_boxes() + st.leased_boxes(), rate, st.wall_seconds(),
+                             j.file_name());
     if (o.stats)
       std::cout << fmt::format("    leased {}  expired leases {}  duplicate completions {}  LPs {}  remaining {:.3g}%\n",
                                st.leased_boxes(), st.leases_expired(), st.duplicate_completions(), st.lps_solved(),

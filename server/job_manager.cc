@@ -12,6 +12,7 @@
 
 #include "diag/diagnostic.h"
 #include "proto/convert.h"
+#include "atlas/atlas_format.h"
 #include "server/managed_job.h"
 
 namespace cuik {
@@ -126,6 +127,7 @@ void JobManager::RestoreJobs() {
     job->hash = ProblemHash(job->problem);
     v1::JobStatistics stats;
     stats.ParseFromString(c.job.statistics);
+    job->stored_statistics = stats;
     job->wall_offset = stats.wall_seconds();
     // QUEUED -> RUNNING is not written to the store; a job with processed boxes was running.
     if (job->state == v1::JOB_STATE_QUEUED && stats.boxes_processed() > 0) job->state = v1::JOB_STATE_RUNNING;
@@ -135,7 +137,9 @@ void JobManager::RestoreJobs() {
       job->state = v1::JOB_STATE_FAILED;
       job->message = std::string("cannot restore: ") + e.what();
     }
-    if (job->ready) {
+    if (job->ready && job->kind == v1::JOB_KIND_ATLAS) {
+      RestoreAtlas(*job, c.records);
+    } else if (job->ready) {
       job->search = std::make_unique<JobSearch>(job->ready->prepared.system.search, CriterionOf(*job->ready),
                                                 job->ready->params.n_solutions);
       job->search->RestoreStatistics(FromProto(stats));
@@ -161,8 +165,9 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
   if (size > options_.max_problem_bytes)
     throw ServiceError(Code::kResourceExhausted, "problem too large (" + std::to_string(size) + " bytes; limit " +
                                                      std::to_string(options_.max_problem_bytes) + ")");
+  if (request.kind() == v1::JOB_KIND_ATLAS) return SubmitAtlas(request, owner);
   if (request.kind() != v1::JOB_KIND_SOLVE && request.kind() != v1::JOB_KIND_UNSPECIFIED)
-    throw ServiceError(Code::kInvalidArgument, "this coordinator runs solve jobs only");
+    throw ServiceError(Code::kInvalidArgument, "unknown job kind " + std::to_string(request.kind()));
   auto job = std::make_unique<Job>();
   try {
     job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(problem)));
@@ -262,13 +267,18 @@ v1::JobInfo JobManager::InfoOf(const Job& job, bool include_problem) const {
     st->set_remaining_fraction(job.search->remaining_fraction());
     st->set_wall_seconds(job.Done() ? job.wall_offset : job.Wall());
   }
+  if (job.kind == v1::JOB_KIND_ATLAS && job.ready) AtlasInfo(job, &info);
   if (include_problem) *info.mutable_problem() = job.problem;
   return info;
 }
 
-v1::JobInfo JobManager::Get(const std::string& id, bool include_problem) {
+v1::JobInfo JobManager::Get(const std::string& id, bool include_problem, bool include_result) {
   std::lock_guard lock(mutex_);
-  return InfoOf(FindJob(id), include_problem);
+  const Job& job = FindJob(id);
+  v1::JobInfo info = InfoOf(job, include_problem);
+  if (include_result && job.kind == v1::JOB_KIND_ATLAS)
+    info.set_atlas_text(job.atlas ? atlas::AtlasText(job.atlas->atlas(), job.atlas->VariableNames()) : job.atlas_text);
+  return info;
 }
 
 std::vector<v1::JobInfo> JobManager::List(bool include_finished) {
@@ -292,13 +302,19 @@ void JobManager::SetState(Job& job, v1::JobState state, const std::string& messa
 }
 
 void JobManager::Fail(Job& job, const std::string& message) {
-  for (uint64_t id : job.search->Clear()) ForgetLease(id);
+  for (uint64_t id : job.ClearWork()) ForgetLease(id);
   AppendOrDie([id = job.id](JobStore& store) { store.DropPending(id); });
   SetState(job, v1::JOB_STATE_FAILED, message);
 }
 
 void JobManager::FinishIfDone(Job& job) {
-  if (job.Done() || !job.search || !job.search->Finished()) return;
+  if (job.Done() || !job.WorkFinished()) return;
+  if (job.atlas) {
+    StoreFinalAtlas(job);
+    SetState(job, v1::JOB_STATE_SUCCEEDED, "");
+    spdlog::info("job {} finished: {} charts in {} rounds", job.id, job.atlas->atlas().size(), job.atlas->rounds());
+    return;
+  }
   const bool early = job.search->pending() > 0 || job.search->leased() > 0;
   for (uint64_t id : job.search->Clear()) ForgetLease(id);
   if (early) AppendOrDie([id = job.id](JobStore& store) { store.DropPending(id); });
@@ -314,7 +330,7 @@ v1::JobInfo JobManager::Cancel(const std::string& id, const std::string& caller,
   Job& job = FindJob(id);
   if (!admin && job.owner != caller) throw ServiceError(Code::kPermissionDenied, "job '" + id + "' belongs to another client");
   if (!job.Done()) {
-    for (uint64_t lease : job.search ? job.search->Clear() : std::vector<uint64_t>{}) ForgetLease(lease);
+    for (uint64_t lease : job.ClearWork()) ForgetLease(lease);
     AppendOrDie([id = job.id](JobStore& store) { store.DropPending(id); });
     SetState(job, v1::JOB_STATE_CANCELLED, "cancelled by " + (caller.empty() ? std::string("client") : caller));
     changed_.notify_all();
@@ -350,9 +366,9 @@ void JobManager::Delete(const std::string& id, const std::string& caller, bool a
 JobManager::Job* JobManager::PickJobForLease() {
   Job* best = nullptr;
   for (auto& [id, job] : unfinished_) {
-    if (job->Done() || !job->search || job->search->pending() == 0) continue;
+    if (job->Done() || !job->HasWork()) continue;
     if (!best || job->priority > best->priority ||
-        (job->priority == best->priority && job->search->leased() < best->search->leased()))
+        (job->priority == best->priority && job->leased() < best->leased()))
       best = job;
   }
   return best;
@@ -365,6 +381,10 @@ void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std:
     Job* job = PickJobForLease();
     if (!job) break;
     const uint64_t lease_id = next_lease_id_++;
+    if (job->atlas) {
+      if (!LeaseAtlasLocked(*job, worker, lease_id, deadline, tasks)) break;
+      continue;
+    }
     std::optional<cuik::Lease> lease = job->search->LeaseNext(lease_id, worker, deadline);
     if (!lease) break;
     if (job->state == v1::JOB_STATE_QUEUED) job->state = v1::JOB_STATE_RUNNING;
@@ -401,6 +421,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
                                        const google::protobuf::RepeatedPtrField<v1::TaskResult>& results,
                                        uint32_t lease_tasks, std::vector<v1::Task>* leased) {
   std::unique_lock lock(mutex_);
+  const uint64_t first_ticket = log_.last_ticket() + 1;
   ++counters_.complete_calls;
   std::vector<bool> accepted;
   std::vector<StoredCompletion> batch;
@@ -414,6 +435,11 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     // An expired or dropped lease has no owner entry any more: count it against the job it names.
     auto found = jobs_.find(owner == lease_owner_job_.end() ? r.job_id() : owner->second);
     Job* job = found == jobs_.end() ? nullptr : found->second.get();
+    if (job && job->atlas && job->id == r.job_id()) {
+      accepted.push_back(CompleteAtlasLocked(*job, worker, r));
+      if (accepted.back()) touched.push_back(job);
+      continue;
+    }
     const cuik::Lease* lease = job && job->search ? job->search->FindLease(r.lease_id()) : nullptr;
     if (!lease || job->id != r.job_id()) {
       ++counters_.duplicates;
@@ -471,7 +497,6 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     st.set_duplicate_completions(job->search->duplicate_completions());
     batch[index].statistics = st.SerializeAsString();
   }
-  const uint64_t first_ticket = log_.last_ticket() + 1;
   if (!batch.empty()) {
     // Memory is ahead of the store until the write commits: leases may already hand out the new
     // boxes (a crash loses them together with the completion: the store keeps a prefix of the
@@ -479,6 +504,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     const uint64_t ticket = AppendOrDie([batch = std::move(batch)](JobStore& store) { store.ApplyCompletions(batch); });
     const uint64_t durable = log_.durable_ticket();
     for (Job* job : touched) {
+      if (!job->search) continue;  // atlas jobs store their rounds themselves
       // Only writes that add solutions are remembered, and the durable ones are let go.
       VisibleSolutions(*job, durable);
       const size_t known = job->solution_tickets.empty() ? job->durable_solutions : job->solution_tickets.back().second;
@@ -534,8 +560,7 @@ std::vector<uint64_t> JobManager::Heartbeat(const std::string& worker, const std
   for (uint64_t id : leases) {
     auto owner = lease_owner_job_.find(id);
     auto job = owner == lease_owner_job_.end() ? jobs_.end() : jobs_.find(owner->second);
-    if (job == jobs_.end() || !job->second->search || !job->second->search->Extend(id, deadline))
-      abandon.push_back(id);
+    if (job == jobs_.end() || !job->second->ExtendLease(id, deadline)) abandon.push_back(id);
   }
   return abandon;
 }
@@ -556,8 +581,8 @@ void JobManager::ExpiryLoop() {
     bool any = false;
     std::vector<Job*> over_time;  // failed after the loop: failing erases from unfinished_
     for (auto& [id, job] : unfinished_) {
-      if (job->Done() || !job->search) continue;
-      for (uint64_t lease : job->search->ExpireLeases(now)) {
+      if (job->Done()) continue;
+      for (uint64_t lease : job->ExpireLeases(now)) {
         auto holder = lease_worker_.find(lease);
         if (holder != lease_worker_.end()) ++workers_[holder->second].leases_expired;
         ForgetLease(lease);

@@ -82,8 +82,8 @@ class JobManager {
 
   /// Validates (parses and prepares) and queues a job; throws ServiceError.
   v1::JobInfo Submit(const v1::SubmitJobRequest& request, const std::string& owner);
-  /// A job's info; throws kNotFound.
-  v1::JobInfo Get(const std::string& id, bool include_problem);
+  /// A job's info (with include_result, an atlas job's atlas text); throws kNotFound.
+  v1::JobInfo Get(const std::string& id, bool include_problem, bool include_result = false);
   /// All jobs (unfinished ones, and finished ones when asked).
   std::vector<v1::JobInfo> List(bool include_finished);
   /// Cancels a job; caller must own it unless admin. Throws kNotFound / kPermissionDenied.
@@ -138,6 +138,15 @@ class JobManager {
   int active_jobs_locked() const;
   v1::JobInfo InfoOf(const Job& job, bool include_problem) const;
   void RestoreJobs();
+  // Atlas jobs (job_manager_atlas.cc).
+  v1::JobInfo SubmitAtlas(const v1::SubmitJobRequest& request, const std::string& owner);
+  void RestoreAtlas(Job& job, const std::vector<std::string>& records);
+  bool LeaseAtlasLocked(Job& job, const std::string& worker, uint64_t lease_id, LeaseClock::time_point deadline,
+                        std::vector<v1::Task>* tasks);
+  bool CompleteAtlasLocked(Job& job, const std::string& worker, const v1::TaskResult& result);
+  void AtlasInfo(const Job& job, v1::JobInfo* info) const;
+  // Stores the complete atlas's text, before the job's final state.
+  void StoreFinalAtlas(Job& job);
   void ExpiryLoop();
   void FinishIfDone(Job& job);
   // Stops a job's search (leases and pending boxes dropped) and marks it failed.

@@ -18,6 +18,8 @@ CREATE TABLE IF NOT EXISTS nodes(
 CREATE TABLE IF NOT EXISTS solutions(
   job TEXT, seq INTEGER, path TEXT, bounds BLOB, verified INTEGER, lp_error INTEGER, seconds REAL,
   PRIMARY KEY(job, seq)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS records(
+  job TEXT, seq INTEGER, data BLOB, PRIMARY KEY(job, seq)) WITHOUT ROWID;
 )sql";
 
 // Finalizes a statement when it goes out of scope.
@@ -82,6 +84,7 @@ JobStore::JobStore(const std::string& dir) {
       "INSERT OR REPLACE INTO solutions(job, seq, path, bounds, verified, lp_error, seconds) "
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   update_stats_ = Prepare("UPDATE jobs SET statistics = ?2 WHERE id = ?1");
+  insert_record_ = Prepare("INSERT OR REPLACE INTO records(job, seq, data) VALUES(?1, ?2, ?3)");
   begin_ = Prepare("BEGIN");
   commit_ = Prepare("COMMIT");
   // Savepoints nest: a write's own savepoint inside the group's transaction.
@@ -91,8 +94,8 @@ JobStore::JobStore(const std::string& dir) {
 }
 
 JobStore::~JobStore() {
-  for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_solution_, update_stats_, begin_, commit_, savepoint_,
-                          release_, rollback_to_})
+  for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_solution_, update_stats_, insert_record_, begin_,
+                          commit_, savepoint_, release_, rollback_to_})
     sqlite3_finalize(s);
   sqlite3_close(db_);
 }
@@ -165,6 +168,39 @@ void JobStore::InsertSolution(const std::string& job, uint64_t sequence, const S
 
 void JobStore::CreateJob(const StoredJob& job, const SearchNode& root) {
   Atomically([&] {
+    InsertJob(job);
+    InsertNode(job.id, root);
+  });
+}
+
+void JobStore::CreateJob(const StoredJob& job, const std::string& first_record) {
+  Atomically([&] {
+    InsertJob(job);
+    InsertRecord(job.id, 0, first_record);
+  });
+}
+
+void JobStore::InsertRecord(const std::string& job, uint64_t seq, const std::string& data) {
+  sqlite3_reset(insert_record_);
+  BindText(insert_record_, 1, job);
+  sqlite3_bind_int64(insert_record_, 2, static_cast<sqlite3_int64>(seq));
+  BindBlob(insert_record_, 3, data);
+  if (sqlite3_step(insert_record_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+}
+
+void JobStore::AppendRecord(const std::string& job, uint64_t seq, const std::string& data,
+                            const std::string& statistics) {
+  Atomically([&] {
+    InsertRecord(job, seq, data);
+    sqlite3_reset(update_stats_);
+    BindText(update_stats_, 1, job);
+    BindBlob(update_stats_, 2, statistics);
+    if (sqlite3_step(update_stats_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+  });
+}
+
+void JobStore::InsertJob(const StoredJob& job) {
+  {
     Statement s{Prepare(
         "INSERT INTO jobs(id, kind, state, owner, priority, problem, submitted, message, statistics) "
         "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)")};
@@ -178,8 +214,7 @@ void JobStore::CreateJob(const StoredJob& job, const SearchNode& root) {
     BindText(s.stmt, 8, job.message);
     BindBlob(s.stmt, 9, job.statistics);
     if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
-    InsertNode(job.id, root);
-  });
+  }
 }
 
 void JobStore::ApplyCompletions(const std::vector<StoredCompletion>& completions) {
@@ -221,7 +256,7 @@ void JobStore::DropPending(const std::string& id) {
 void JobStore::DeleteJob(const std::string& id) {
   Atomically([&] {
     for (const char* sql : {"DELETE FROM nodes WHERE job = ?1", "DELETE FROM solutions WHERE job = ?1",
-                            "DELETE FROM jobs WHERE id = ?1"}) {
+                            "DELETE FROM records WHERE job = ?1", "DELETE FROM jobs WHERE id = ?1"}) {
       Statement s{Prepare(sql)};
       BindText(s.stmt, 1, id);
       if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
@@ -265,6 +300,9 @@ std::vector<StoredJobContents> JobStore::LoadAll() {
       s.seconds = sqlite3_column_double(sols.stmt, 4);
       c.solutions.push_back(std::move(s));
     }
+    Statement records{Prepare("SELECT data FROM records WHERE job = ?1 ORDER BY seq")};
+    BindText(records.stmt, 1, c.job.id);
+    while (sqlite3_step(records.stmt) == SQLITE_ROW) c.records.push_back(ColumnText(records.stmt, 0));
   }
   return out;
 }

@@ -35,6 +35,7 @@ struct StoredJobContents {
   StoredJob job;                        ///< the row
   std::vector<SearchNode> pending;      ///< boxes pending or leased when it stopped
   std::vector<SolutionBox> solutions;   ///< committed solutions in sequence order
+  std::vector<std::string> records;     ///< the job's records in sequence order (atlas jobs)
 };
 
 /// One task completion to apply: remove root, add unfinished boxes and solutions, store counters.
@@ -68,6 +69,11 @@ class JobStore {
 
   /// Inserts a new job with its root box.
   void CreateJob(const StoredJob& job, const SearchNode& root);
+  /// Inserts a new job without boxes, with its record 0 (an atlas job's AtlasSpec).
+  void CreateJob(const StoredJob& job, const std::string& first_record);
+  /// Appends record seq of a job (an atlas job's applied round) and stores its counters,
+  /// atomically. Jobs whose state is a sequence of records resume by replaying them.
+  void AppendRecord(const std::string& job, uint64_t seq, const std::string& data, const std::string& statistics);
   /// Applies completions atomically.
   void ApplyCompletions(const std::vector<StoredCompletion>& completions);
   /// Updates a job's state, message and counters.
@@ -93,6 +99,8 @@ class JobStore {
   template <typename Body>
   void Atomically(Body body);
   void InsertNode(const std::string& job, const SearchNode& node);
+  void InsertJob(const StoredJob& job);
+  void InsertRecord(const std::string& job, uint64_t seq, const std::string& data);
   void InsertSolution(const std::string& job, uint64_t sequence, const SolutionBox& s);
 
   sqlite3* db_ = nullptr;
@@ -101,6 +109,7 @@ class JobStore {
   sqlite3_stmt* delete_node_ = nullptr;
   sqlite3_stmt* insert_solution_ = nullptr;
   sqlite3_stmt* update_stats_ = nullptr;
+  sqlite3_stmt* insert_record_ = nullptr;
   sqlite3_stmt* begin_ = nullptr;
   sqlite3_stmt* commit_ = nullptr;
   sqlite3_stmt* savepoint_ = nullptr;

@@ -58,7 +58,7 @@ grpc::Status JobServiceImpl::GetJob(grpc::ServerContext* ctx, const v1::GetJobRe
   Caller caller;
   grpc::Status denied;
   if (!auth_.Check(ctx, Role::kClient, &caller, &denied)) return denied;
-  return Guarded("GetJob", [&] { *resp = manager_.Get(req->job_id(), req->include_problem()); });
+  return Guarded("GetJob", [&] { *resp = manager_.Get(req->job_id(), req->include_problem(), req->include_result()); });
 }
 
 grpc::Status JobServiceImpl::ListJobs(grpc::ServerContext* ctx, const v1::ListJobsRequest* req,

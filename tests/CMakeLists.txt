@@ -48,3 +48,9 @@ set_tests_properties(ChaosSmokeTest PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME BackupRestoreSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/backup_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(BackupRestoreSmokeTest PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
+# Atlas jobs on real processes: a worker and the coordinator SIGKILLed mid-atlas; the atlas must be
+# identical to the local one.
+add_test(NAME AtlasSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/atlas_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(AtlasSmokeTest PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE)

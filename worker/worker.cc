@@ -80,9 +80,10 @@ void Worker::Run(const std::atomic<bool>& stop) {
 
 void Worker::ExploreLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) {
   StepCache steps;
+  ManifoldCache manifolds;
   while (std::optional<StartedTask> started = pipeline.Next()) {
     const auto t0 = Clock::now();
-    std::optional<v1::TaskResult> result = Explore(*started, stop, steps);
+    std::optional<v1::TaskResult> result = Explore(*started, stop, steps, manifolds);
     counters_.explore_us += static_cast<uint64_t>(1e6 * Since(t0));
     // Stopped mid-task: drain now, before this result goes out asking for more work and before
     // the next queued task is started only to stop at its first box.
@@ -92,12 +93,17 @@ void Worker::ExploreLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) 
 }
 
 std::optional<v1::TaskResult> Worker::Explore(const StartedTask& started, const std::atomic<bool>& stop,
-                                              StepCache& steps) {
+                                              StepCache& steps, ManifoldCache& manifolds) {
   const v1::Task& task = started.task;
   v1::TaskResult result;
   result.set_lease_id(task.lease_id());
   result.set_job_id(task.job_id());
   try {
+    if (task.expansions_size() > 0) {  // an atlas job's task
+      RunExpansions(task, *cache_.Get(task.problem_hash()), manifolds, &result);
+      if (started.abandon->load()) throw std::runtime_error("lease abandoned");
+      return result;
+    }
     auto it = steps.find(task.problem_hash());
     if (it == steps.end()) {
       if (steps.size() >= kStepsPerThread) steps.erase(steps.begin());

@@ -16,6 +16,7 @@
 
 #include "cuik/v1/work.grpc.pb.h"
 #include "solve/branch_step.h"
+#include "worker/atlas_expansions.h"
 #include "worker/problem_cache.h"
 #include "worker/task_pipeline.h"
 
@@ -67,7 +68,8 @@ class Worker {
   void LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop);
   void HeartbeatLoop(TaskPipeline& pipeline, const std::atomic<bool>& done);
   // Explores one task; nullopt when it was abandoned or could not run.
-  std::optional<v1::TaskResult> Explore(const StartedTask& started, const std::atomic<bool>& stop, StepCache& steps);
+  std::optional<v1::TaskResult> Explore(const StartedTask& started, const std::atomic<bool>& stop, StepCache& steps,
+                                        ManifoldCache& manifolds);
   // Sends batch (retrying), leasing up to want tasks in the same call; the coordinator's linger request
   // goes to *linger_seconds (0 when it asked none or the call failed).
   std::vector<v1::Task> Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want,

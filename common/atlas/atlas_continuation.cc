@@ -60,7 +60,7 @@ std::vector<ExpansionRequest> AtlasContinuation::NextRound(int batch) {
   while (!Done() && static_cast<int>(round.size()) < std::max(batch, 1) && deferred.size() < max_deferred) {
     const auto top = heap_.top();
     heap_.pop();
-    const Chart& chart = atlas().chart(top.second);
+    const Chart& chart = mutable_atlas().chart(top.second);
     if (chart.singular || !chart.polytope.open()) continue;
     if (in_round.count(top.second)) continue;  // a stale copy: re-queued after the round if open
     if (taken.count(top.second)) {
@@ -89,7 +89,7 @@ void AtlasContinuation::ApplyRound(const std::vector<ExpansionRequest>& round,
   // Parents still open go back to the heap, after the round's new charts (as the sequential
   // algorithm re-queues a chart after its expansion).
   for (const ExpansionRequest& e : round)
-    if (atlas().chart(e.chart).polytope.open()) Push(e.chart);
+    if (mutable_atlas().chart(e.chart).polytope.open()) Push(e.chart);
 }
 
 void AtlasContinuation::Apply(const ExpansionRequest& request, ExpansionResult result, bool check_duplicate) {
@@ -104,7 +104,7 @@ void AtlasContinuation::Apply(const ExpansionRequest& request, ExpansionResult r
   }
   if (result.status == ExpansionStatus::kNewChart) {
     // Two expansions of one round may reach the same place; the later one is redundant.
-    if (check_duplicate && atlas().FindCompatibleChart(result.frame) >= 0) {
+    if (check_duplicate && mutable_atlas().FindCompatibleChart(result.frame) >= 0) {
       ++build_.stats.duplicates;
     } else {
       const int child = AddChart(std::move(result.frame), request.chart);
@@ -112,7 +112,7 @@ void AtlasContinuation::Apply(const ExpansionRequest& request, ExpansionResult r
     }
   } else if (result.status == ExpansionStatus::kOutOfDomain) {
     ++build_.stats.out_of_domain;
-    atlas().mutable_chart(request.chart).frontier = true;
+    mutable_atlas().mutable_chart(request.chart).frontier = true;
   } else {
     ++build_.stats.failed;
   }
@@ -122,14 +122,14 @@ void AtlasContinuation::Apply(const ExpansionRequest& request, ExpansionResult r
 // A cut may re-open a closed neighbour (a new vertex outside the ball where a given-up one was
 // cut away): neighbours that are open are queued again.
 int AtlasContinuation::AddChart(ChartFrame frame, int parent) {
-  const int id = atlas().AddChart(std::move(frame), parent);
+  const int id = mutable_atlas().AddChart(std::move(frame), parent);
   if (options_.detect_bifurcations > 0) {
-    Chart& c = atlas().mutable_chart(id);
+    Chart& c = mutable_atlas().mutable_chart(id);
     c.degree = DegreeSign(equations_, c.frame, c.frame.centre, ws_);
   }
   Push(id);
-  for (int n : atlas().chart(id).neighbours)
-    if (atlas().chart(n).polytope.open()) Push(n);
+  for (int n : mutable_atlas().chart(id).neighbours)
+    if (mutable_atlas().chart(n).polytope.open()) Push(n);
   return id;
 }
 
@@ -141,7 +141,7 @@ bool AtlasContinuation::HasCorner(int id, const Eigen::VectorXd& corner) const {
 
 // The corner is normally cut away by the new chart; if it is still there it is not retried.
 void AtlasContinuation::GiveUpCorner(int id, const Eigen::VectorXd& corner) {
-  ChartPolytope& polytope = atlas().mutable_chart(id).polytope;
+  ChartPolytope& polytope = mutable_atlas().mutable_chart(id).polytope;
   for (int i = 0; i < static_cast<int>(polytope.vertices().size()); ++i)
     if (polytope.vertices()[i].t == corner) polytope.GiveUp(i);
 }
@@ -149,22 +149,22 @@ void AtlasContinuation::GiveUpCorner(int id, const Eigen::VectorXd& corner) {
 void AtlasContinuation::CheckBifurcations(int parent, int child) {
   if (options_.detect_bifurcations <= 0) return;
   std::vector<int> others{parent};
-  if (options_.detect_bifurcations >= 2) others = atlas().chart(child).neighbours;
+  if (options_.detect_bifurcations >= 2) others = mutable_atlas().chart(child).neighbours;
   for (int other : others) {
-    const ChartFrame a = atlas().chart(other).frame;
-    const Eigen::VectorXd b = atlas().chart(child).frame.centre;
-    if (atlas().chart(other).degree * DegreeSign(equations_, a, b, ws_) >= 0) continue;
+    const ChartFrame a = mutable_atlas().chart(other).frame;
+    const Eigen::VectorXd b = mutable_atlas().chart(child).frame.centre;
+    if (mutable_atlas().chart(other).degree * DegreeSign(equations_, a, b, ws_) >= 0) continue;
     std::optional<SingularPoint> p = LocateSingularPoint(equations_, a, b, options_.chart, ws_);
     if (!p) continue;
-    if (atlas().SingularChartNear(p->x, options_.chart.radius / 2) >= 0) continue;
+    if (mutable_atlas().SingularChartNear(p->x, options_.chart.radius / 2) >= 0) continue;
     ++build_.stats.bifurcations;
     ChartFrame singular = a;
     singular.centre = p->x;
-    const int s = atlas().AddSingularChart(std::move(singular), other);
+    const int s = mutable_atlas().AddSingularChart(std::move(singular), other);
     for (ChartFrame& frame : BranchCharts(equations_, *p, options_.chart, ws_)) {
       if (!equations_.InDomain(frame.centre, options_.chart.epsilon)) continue;
       if (options_.valid && !options_.valid(frame.centre)) continue;
-      if (atlas().FindCompatibleChart(frame) >= 0) continue;  // that branch is already covered
+      if (mutable_atlas().FindCompatibleChart(frame) >= 0) continue;  // that branch is already covered
       ++build_.stats.branch_charts;
       AddChart(std::move(frame), s);
     }

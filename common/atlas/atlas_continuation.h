@@ -50,6 +50,8 @@ class AtlasContinuation {
   const Atlas& atlas() const { return build_.atlas; }
   /// Counters so far (seconds are the caller's to fill).
   AtlasStatistics& stats() { return build_.stats; }
+  /// Counters so far.
+  const AtlasStatistics& stats() const { return build_.stats; }
   /// Gives up the state (the continuation is unusable afterwards).
   AtlasBuild Release() { return std::move(build_); }
 
@@ -61,7 +63,7 @@ class AtlasContinuation {
   void GiveUpCorner(int id, const Eigen::VectorXd& corner);
   bool HasCorner(int id, const Eigen::VectorXd& corner) const;
   void CheckBifurcations(int parent, int child);
-  Atlas& atlas() { return build_.atlas; }
+  Atlas& mutable_atlas() { return build_.atlas; }
 
   const ManifoldEquations& equations_;
   Eigen::VectorXd start_;

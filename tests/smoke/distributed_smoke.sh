@@ -95,7 +95,7 @@ start_worker() {
   eval "worker$1=$!"
 }
 boxes_processed() {
-  in_ns "$cns" "$bin" jobs --server 127.0.0.1:$port --all | awk -v j="$job" '$1 == j {print $4}'
+  in_ns "$cns" "$bin" jobs --server 127.0.0.1:$port --all | awk -v j="$job" '$1 == j {print $5}'
 }
 wait_for_progress() {  # until the job has processed more than $1 boxes
   while [ $SECONDS -lt $deadline ]; do
