@@ -139,6 +139,8 @@ void JobManager::RestoreJobs() {
     }
     if (job->ready && job->kind == v1::JOB_KIND_ATLAS) {
       RestoreAtlas(*job, c.records);
+    } else if (job->ready && job->kind == v1::JOB_KIND_PLAN) {
+      RestorePlan(*job, c.records);
     } else if (job->ready) {
       job->search = std::make_unique<JobSearch>(job->ready->prepared.system.search, CriterionOf(*job->ready),
                                                 job->ready->params.n_solutions);
@@ -166,6 +168,7 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
     throw ServiceError(Code::kResourceExhausted, "problem too large (" + std::to_string(size) + " bytes; limit " +
                                                      std::to_string(options_.max_problem_bytes) + ")");
   if (request.kind() == v1::JOB_KIND_ATLAS) return SubmitAtlas(request, owner);
+  if (request.kind() == v1::JOB_KIND_PLAN) return SubmitPlan(request, owner);
   if (request.kind() != v1::JOB_KIND_SOLVE && request.kind() != v1::JOB_KIND_UNSPECIFIED)
     throw ServiceError(Code::kInvalidArgument, "unknown job kind " + std::to_string(request.kind()));
   auto job = std::make_unique<Job>();
@@ -268,6 +271,7 @@ v1::JobInfo JobManager::InfoOf(const Job& job, bool include_problem) const {
     st->set_wall_seconds(job.Done() ? job.wall_offset : job.Wall());
   }
   if (job.kind == v1::JOB_KIND_ATLAS && job.ready) AtlasInfo(job, &info);
+  if (job.kind == v1::JOB_KIND_PLAN && job.ready) PlanInfo(job, &info);
   if (include_problem) *info.mutable_problem() = job.problem;
   return info;
 }
@@ -278,6 +282,7 @@ v1::JobInfo JobManager::Get(const std::string& id, bool include_problem, bool in
   v1::JobInfo info = InfoOf(job, include_problem);
   if (include_result && job.kind == v1::JOB_KIND_ATLAS)
     info.set_atlas_text(job.atlas ? atlas::AtlasText(job.atlas->atlas(), job.atlas->VariableNames()) : job.atlas_text);
+  if (include_result && job.plan && job.plan->Best()) *info.mutable_plan_result() = *job.plan->Best();
   return info;
 }
 
@@ -313,6 +318,13 @@ void JobManager::FinishIfDone(Job& job) {
     StoreFinalAtlas(job);
     SetState(job, v1::JOB_STATE_SUCCEEDED, "");
     spdlog::info("job {} finished: {} charts in {} rounds", job.id, job.atlas->atlas().size(), job.atlas->rounds());
+    return;
+  }
+  if (job.plan) {
+    const bool solved = job.plan->Best().has_value();
+    SetState(job, solved ? v1::JOB_STATE_SUCCEEDED : v1::JOB_STATE_FAILED,
+             solved ? "" : "no attempt found a path within its limits");
+    spdlog::info("job {} finished: {} of {} attempts found a path", job.id, job.plan->solved(), job.plan->done());
     return;
   }
   const bool early = job.search->pending() > 0 || job.search->leased() > 0;
@@ -381,8 +393,10 @@ void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std:
     Job* job = PickJobForLease();
     if (!job) break;
     const uint64_t lease_id = next_lease_id_++;
-    if (job->atlas) {
-      if (!LeaseAtlasLocked(*job, worker, lease_id, deadline, tasks)) break;
+    if (job->atlas || job->plan) {
+      if (!(job->atlas ? LeaseAtlasLocked(*job, worker, lease_id, deadline, tasks)
+                       : LeasePlanLocked(*job, worker, lease_id, deadline, tasks)))
+        break;
       continue;
     }
     std::optional<cuik::Lease> lease = job->search->LeaseNext(lease_id, worker, deadline);
@@ -435,8 +449,8 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     // An expired or dropped lease has no owner entry any more: count it against the job it names.
     auto found = jobs_.find(owner == lease_owner_job_.end() ? r.job_id() : owner->second);
     Job* job = found == jobs_.end() ? nullptr : found->second.get();
-    if (job && job->atlas && job->id == r.job_id()) {
-      accepted.push_back(CompleteAtlasLocked(*job, worker, r));
+    if (job && (job->atlas || job->plan) && job->id == r.job_id()) {
+      accepted.push_back(job->atlas ? CompleteAtlasLocked(*job, worker, r) : CompletePlanLocked(*job, worker, r));
       if (accepted.back()) touched.push_back(job);
       continue;
     }

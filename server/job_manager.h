@@ -147,6 +147,16 @@ class JobManager {
   void AtlasInfo(const Job& job, v1::JobInfo* info) const;
   // Stores the complete atlas's text, before the job's final state.
   void StoreFinalAtlas(Job& job);
+  // Planning jobs (job_manager_plan.cc).
+  v1::JobInfo SubmitPlan(const v1::SubmitJobRequest& request, const std::string& owner);
+  void RestorePlan(Job& job, const std::vector<std::string>& records);
+  bool LeasePlanLocked(Job& job, const std::string& worker, uint64_t lease_id, LeaseClock::time_point deadline,
+                       std::vector<v1::Task>* tasks);
+  bool CompletePlanLocked(Job& job, const std::string& worker, const v1::TaskResult& result);
+  void PlanInfo(const Job& job, v1::JobInfo* info) const;
+  // Queues a job whose row is being created by created (a log ticket): waits for it, then makes
+  // the job visible. Shared by the job kinds whose state is a sequence of records.
+  v1::JobInfo AdmitRecordedJob(std::unique_ptr<Job> job, const std::string& first_record);
   void ExpiryLoop();
   void FinishIfDone(Job& job);
   // Stops a job's search (leases and pending boxes dropped) and marks it failed.

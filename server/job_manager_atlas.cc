@@ -52,19 +52,21 @@ v1::JobInfo JobManager::SubmitAtlas(const v1::SubmitJobRequest& request, const s
   }
   job->owner = owner;
   job->priority = request.priority();
+  return AdmitRecordedJob(std::move(job), Record(kSpecRecord, spec.SerializeAsString()));
+}
+
+v1::JobInfo JobManager::AdmitRecordedJob(std::unique_ptr<Job> job, const std::string& first_record) {
   job->submitted = UnixSeconds();
   job->hash = ProblemHash(job->problem);
-
   std::unique_lock lock(mutex_);
   if (active_jobs_locked() + submitting_ >= options_.max_jobs)
     throw ServiceError(Code::kResourceExhausted, "too many unfinished jobs on this coordinator");
   job->id = NewJobId();
-  StoredJob row{job->id, job->kind, job->state, owner, job->priority, job->problem.SerializeAsString(),
+  StoredJob row{job->id, job->kind, job->state, job->owner, job->priority, job->problem.SerializeAsString(),
                 job->submitted, "", InfoOf(*job, false).statistics().SerializeAsString()};
+  // Accepted once its row is durable (see Submit).
   const uint64_t created = log_.Append(
-      [row = std::move(row), spec = Record(kSpecRecord, spec.SerializeAsString())](JobStore& store) {
-        store.CreateJob(row, spec);
-      });
+      [row = std::move(row), first_record](JobStore& store) { store.CreateJob(row, first_record); });
   ++submitting_;
   lock.unlock();
   try {
@@ -83,8 +85,8 @@ v1::JobInfo JobManager::SubmitAtlas(const v1::SubmitJobRequest& request, const s
   ++counters_.jobs_submitted;
   FinishIfDone(ref);
   changed_.notify_all();
-  spdlog::info("atlas job {} submitted by '{}' ({} variables, dimension {})", ref.id, owner,
-               ref.ready->prepared.system.variables.size(), ref.atlas->atlas().dim());
+  spdlog::info("{} job {} submitted by '{}' ({} variables)", v1::JobKind_Name(ref.kind), ref.id, ref.owner,
+               ref.ready->prepared.system.variables.size());
   v1::JobInfo info = InfoOf(ref, false);
   const uint64_t last = log_.last_ticket();
   lock.unlock();

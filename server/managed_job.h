@@ -11,6 +11,7 @@
 
 #include "server/atlas_job.h"
 #include "server/job_manager.h"
+#include "server/plan_job.h"
 
 namespace cuik {
 
@@ -29,6 +30,8 @@ struct JobManager::Job {
   std::unique_ptr<AtlasJob> atlas;                     ///< atlas jobs: the atlas and its round
   v1::AtlasSpec atlas_spec;                            ///< atlas jobs: what was asked
   std::string atlas_text;                  ///< restored finished atlas jobs: the stored atlas
+  std::unique_ptr<PlanJob> plan;           ///< planning jobs: the attempts and their outcomes
+  v1::PlanSpec plan_spec;                  ///< planning jobs: what was asked
   v1::JobStatistics stored_statistics;     ///< restored jobs: the counters in the store
   LeaseClock::time_point started = LeaseClock::now();  ///< when this incarnation began
   double wall_offset = 0;                              ///< wall seconds from before a restart
@@ -39,22 +42,32 @@ struct JobManager::Job {
   uint64_t done_ticket = 0;      ///< the write that made the state final (0: restored or not final)
 
   /// Leases out with workers.
-  size_t leased() const { return search ? search->leased() : atlas ? atlas->leased() : 0; }
+  size_t leased() const {
+    return search ? search->leased() : atlas ? atlas->leased() : plan ? plan->leased() : 0;
+  }
   /// True when a task can be leased now.
-  bool HasWork() const { return search ? search->pending() > 0 : atlas && atlas->HasWork(); }
+  bool HasWork() const {
+    return search ? search->pending() > 0 : atlas ? atlas->HasWork() : plan && plan->HasWork();
+  }
   /// True when the work is complete.
-  bool WorkFinished() const { return search ? search->Finished() : atlas && atlas->Finished(); }
+  bool WorkFinished() const {
+    return search ? search->Finished() : atlas ? atlas->Finished() : plan && plan->Finished();
+  }
   /// Drops every lease and pending piece of work; the dropped lease ids.
   std::vector<uint64_t> ClearWork() {
-    return search ? search->Clear() : atlas ? atlas->Clear() : std::vector<uint64_t>{};
+    return search ? search->Clear() : atlas ? atlas->Clear() : plan ? plan->Clear() : std::vector<uint64_t>{};
   }
   /// Extends one of its leases; false if it is not active.
   bool ExtendLease(uint64_t lease_id, LeaseClock::time_point deadline) {
-    return search ? search->Extend(lease_id, deadline) : atlas && atlas->Extend(lease_id, deadline);
+    return search ? search->Extend(lease_id, deadline)
+           : atlas ? atlas->Extend(lease_id, deadline)
+                   : plan && plan->Extend(lease_id, deadline);
   }
   /// Returns expired leases to the pending work; their ids.
   std::vector<uint64_t> ExpireLeases(LeaseClock::time_point now) {
-    return search ? search->ExpireLeases(now) : atlas ? atlas->ExpireLeases(now) : std::vector<uint64_t>{};
+    return search ? search->ExpireLeases(now)
+           : atlas ? atlas->ExpireLeases(now)
+                   : plan ? plan->ExpireLeases(now) : std::vector<uint64_t>{};
   }
   /// Succeeded, failed or cancelled.
   bool Done() const { return state >= v1::JOB_STATE_SUCCEEDED; }

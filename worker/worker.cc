@@ -8,6 +8,7 @@
 
 #include "proto/convert.h"
 #include "solve/subtree.h"
+#include "worker/plan_attempts.h"
 
 namespace cuik {
 namespace {
@@ -99,6 +100,11 @@ std::optional<v1::TaskResult> Worker::Explore(const StartedTask& started, const 
   result.set_lease_id(task.lease_id());
   result.set_job_id(task.job_id());
   try {
+    if (task.has_attempt()) {  // a planning job's task
+      RunPlanAttempt(task, *cache_.Get(task.problem_hash()), manifolds, &result);
+      if (started.abandon->load()) throw std::runtime_error("lease abandoned");
+      return result;
+    }
     if (task.expansions_size() > 0) {  // an atlas job's task
       RunExpansions(task, *cache_.Get(task.problem_hash()), manifolds, &result);
       if (started.abandon->load()) throw std::runtime_error("lease abandoned");

@@ -1,0 +1,149 @@
+#include "server/plan_job.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "atlas/atlas_builder.h"
+#include "plan/planner_registry.h"
+
+namespace cuik {
+namespace {
+
+Eigen::VectorXd Point(const google::protobuf::RepeatedField<double>& values, int offset, int m) {
+  return Eigen::Map<const Eigen::VectorXd>(values.data() + offset, m);
+}
+
+}  // namespace
+
+PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed) : spec_(spec) {
+  const System& system = ready.prepared.system;
+  if (system.HasMatrixEquations()) throw std::invalid_argument("matrix (loop) equations are not supported by the planners yet");
+  if (!plan::MakePlanner(spec.planner())) {
+    std::string names;
+    for (const std::string& n : plan::PlannerNames()) names += (names.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown planner '" + spec.planner() + "' (planners: " + names + ")");
+  }
+  equations_ = std::make_unique<atlas::ManifoldEquations>(system);
+  epsilon_ = ready.params.epsilon;
+  const int m = equations_->ambient_dim();
+  if (spec.start_size() != m || spec.goal_size() != m)
+    throw std::invalid_argument("start and goal need " + std::to_string(m) + " values (the prepared system's variables)");
+  Eigen::VectorXd f(equations_->rows());
+  for (const auto* p : {&spec.start(), &spec.goal()}) {
+    equations_->Residuals(Point(*p, 0, m), f);
+    if (!(f.norm() <= epsilon_)) throw std::invalid_argument("start or goal is not on the solution set");
+  }
+  dimension_ = spec.dimension() > 0 ? spec.dimension()
+               : ready.params.n_dof > 0 ? static_cast<uint32_t>(ready.params.n_dof)
+                                        : static_cast<uint32_t>(atlas::ManifoldDimensionAt(*equations_, Point(spec.start(), 0, m), epsilon_));
+  if (dimension_ == 0 || static_cast<int>(dimension_) >= m) throw std::invalid_argument("the start is an isolated point");
+  const uint32_t attempts = std::max<uint32_t>(spec.attempts(), 1);
+  if (attempts > 10000) throw std::invalid_argument("more than 10000 attempts");
+  for (uint32_t i = 0; i < attempts; ++i) queue_.push_back(seed + i);
+}
+
+std::optional<uint64_t> PlanJob::LeaseNext(uint64_t lease_id, LeaseClock::time_point deadline) {
+  if (!HasWork()) return std::nullopt;
+  leases_[lease_id] = {queue_.front(), deadline};
+  queue_.pop_front();
+  return lease_id;
+}
+
+void PlanJob::DescribeTask(uint64_t lease_id, v1::Task* task) const {
+  v1::PlanAttempt* a = task->mutable_attempt();
+  a->set_planner(spec_.planner());
+  *a->mutable_start() = spec_.start();
+  *a->mutable_goal() = spec_.goal();
+  a->set_seed(leases_.at(lease_id).seed);
+  a->set_max_seconds(spec_.max_seconds());
+  task->set_manifold_dimension(dimension_);
+}
+
+// A solved path must start at the start, end at the goal and stay on the manifold (checked to
+// the planners' tolerance, 10 EPSILON: they project with Newton to EPSILON).
+bool PlanJob::ValidPath(const v1::PlanOutcome& o) const {
+  const int m = equations_->ambient_dim();
+  if (!o.solved()) return o.path_size() == 0;
+  if (o.path_size() < 2 * m || o.path_size() % m != 0) return false;
+  const int n = o.path_size() / m;
+  const double tol = 1e-6 + 1e-6 * Point(spec_.start(), 0, m).norm();
+  if ((Point(o.path(), 0, m) - Point(spec_.start(), 0, m)).norm() > tol) return false;
+  if ((Point(o.path(), (n - 1) * m, m) - Point(spec_.goal(), 0, m)).norm() > tol) return false;
+  Eigen::VectorXd f(equations_->rows());
+  for (int i = 0; i < n; ++i) {
+    const Eigen::VectorXd x = Point(o.path(), i * m, m);
+    if (!x.allFinite()) return false;
+    equations_->Residuals(x, f);
+    if (!(f.norm() <= 10 * epsilon_)) return false;
+  }
+  return true;
+}
+
+PlanJob::Completion PlanJob::Complete(uint64_t lease_id, const v1::TaskResult& result) {
+  auto it = leases_.find(lease_id);
+  if (it == leases_.end()) {
+    ++duplicate_completions_;
+    return Completion::kDropped;
+  }
+  if (!result.has_plan()) {  // returned unstarted
+    queue_.push_front(it->second.seed);
+    leases_.erase(it);
+    return Completion::kAccepted;
+  }
+  if (result.plan().seed() != it->second.seed || !ValidPath(result.plan())) return Completion::kMalformed;
+  outcomes_[it->second.seed] = result.plan();
+  leases_.erase(it);
+  return Completion::kAccepted;
+}
+
+void PlanJob::Restore(const v1::PlanOutcome& outcome) {
+  auto q = std::find(queue_.begin(), queue_.end(), outcome.seed());
+  if (q == queue_.end()) return;  // not an attempt of this job (or already restored)
+  queue_.erase(q);
+  outcomes_[outcome.seed()] = outcome;
+}
+
+bool PlanJob::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
+  auto it = leases_.find(lease_id);
+  if (it == leases_.end()) return false;
+  it->second.deadline = std::max(it->second.deadline, deadline);
+  return true;
+}
+
+std::vector<uint64_t> PlanJob::ExpireLeases(LeaseClock::time_point now) {
+  std::vector<uint64_t> expired;
+  for (auto it = leases_.begin(); it != leases_.end();) {
+    if (it->second.deadline > now) {
+      ++it;
+      continue;
+    }
+    expired.push_back(it->first);
+    queue_.insert(std::lower_bound(queue_.begin(), queue_.end(), it->second.seed), it->second.seed);
+    it = leases_.erase(it);
+    ++leases_expired_;
+  }
+  return expired;
+}
+
+std::vector<uint64_t> PlanJob::Clear() {
+  std::vector<uint64_t> dropped;
+  for (const auto& [id, out] : leases_) dropped.push_back(id);
+  leases_.clear();
+  queue_.clear();
+  cleared_ = true;
+  return dropped;
+}
+
+bool PlanJob::Finished() const { return leases_.empty() && (cleared_ || queue_.empty()); }
+
+size_t PlanJob::solved() const {
+  return std::count_if(outcomes_.begin(), outcomes_.end(), [](const auto& o) { return o.second.solved(); });
+}
+
+std::optional<v1::PlanOutcome> PlanJob::Best() const {
+  for (const auto& [seed, o] : outcomes_)
+    if (o.solved()) return o;
+  return std::nullopt;
+}
+
+}  // namespace cuik

@@ -1,0 +1,62 @@
+#include "worker/plan_attempts.h"
+
+#include <spdlog/spdlog.h>
+
+#include <stdexcept>
+
+#include "atlas/atlas_builder.h"
+#include "plan/planner_registry.h"
+
+namespace cuik {
+namespace {
+
+Eigen::VectorXd Vector(const google::protobuf::RepeatedField<double>& values) {
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
+}
+
+}  // namespace
+
+void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, ManifoldCache& cache, v1::TaskResult* result) {
+  const v1::PlanAttempt& a = task.attempt();
+  const Params& params = problem.ready.params;
+  plan::ConstrainedSpace space;
+  space.equations = &cache.Get(task.problem_hash(), problem);
+  space.chart = atlas::AtlasOptionsFromParams(params).chart;
+  space.chart.k = static_cast<int>(task.manifold_dimension());
+  space.delta = params.delta;
+  space.sampling_radius = params.sr;
+  const int m = space.ambient_dim();
+  if (a.start_size() != m || a.goal_size() != m || space.chart.k <= 0 || space.chart.k >= m)
+    throw std::runtime_error("malformed planning task");
+  const std::unique_ptr<plan::Planner> planner = plan::MakePlanner(a.planner());
+  if (!planner) throw std::runtime_error("unknown planner '" + a.planner() + "'");
+  plan::PlannerLimits limits;
+  limits.max_seconds = a.max_seconds() > 0 ? a.max_seconds() : params.max_planning_time;
+  limits.max_nodes = params.max_nodes_rrt;
+  limits.max_iterations = params.max_planning_iterations;
+  limits.seed = a.seed();
+  plan::PlannerOptions options;
+  options.bidirectional = params.bi_rrt;
+  options.gamma = params.gamma;
+  options.beta = params.beta;
+  options.coef_temp = params.coef_temp;
+  options.nfail_max = params.nfail_max;
+  v1::PlanOutcome* out = result->mutable_plan();
+  out->set_seed(a.seed());
+  try {
+    const plan::PlanResult r = planner->Plan(space, {Vector(a.start()), Vector(a.goal())}, limits, options);
+    out->set_solved(r.solved);
+    if (r.solved)
+      for (const Eigen::VectorXd& x : r.path.points) out->mutable_path()->Add(x.data(), x.data() + x.size());
+    out->set_nodes(static_cast<uint32_t>(r.stats.nodes));
+    out->set_charts(static_cast<uint32_t>(r.stats.charts));
+    out->set_seconds(r.stats.seconds);
+    out->set_length(plan::PathLength(r.path));
+  } catch (const std::exception& e) {
+    spdlog::warn("planning attempt {} ({}) failed: {}", a.seed(), a.planner(), e.what());
+    out->set_solved(false);
+    out->clear_path();
+  }
+}
+
+}  // namespace cuik
