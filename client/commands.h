@@ -15,6 +15,8 @@ void RegisterNewtonCommand(CLI::App& app, int* exit_code);
 
 /// `cuik atlas problem`: atlas by continuation from a start configuration; writes problem.atlas.
 void RegisterAtlasCommand(CLI::App& app, int* exit_code);
+/// `cuik plan|smooth|path-length`: planning on the solution set (writes problem_path.sol).
+void RegisterPlanCommands(CLI::App& app, int* exit_code);
 
 /// `cuik equations|fk|check`: commands on `.world` files.
 void RegisterWorldCommands(CLI::App& app, int* exit_code);

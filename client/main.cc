@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cuik::RegisterNewtonCommand(app, &exit_code);
   cuik::RegisterWorldCommands(app, &exit_code);
   cuik::RegisterAtlasCommand(app, &exit_code);
+  cuik::RegisterPlanCommands(app, &exit_code);
   cuik::RegisterRemoteCommands(app, &exit_code);
   cuik::RegisterSingularCommands(app, &exit_code);
   app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn); });

@@ -3,6 +3,10 @@
 #include <functional>
 #include <utility>
 
+#include "plan/atlas_rrt.h"
+#include "plan/atlas_rrt_star.h"
+#include "plan/atlas_trrt.h"
+
 namespace cuik::plan {
 namespace {
 
@@ -11,6 +15,9 @@ using Factory = std::function<std::unique_ptr<Planner>()>;
 // One line per planner. Keep in the order `--help` should list them.
 const std::vector<std::pair<std::string, Factory>>& Table() {
   static const std::vector<std::pair<std::string, Factory>> table = {
+      {"atlasrrt", [] { return std::make_unique<AtlasRrt>(); }},
+      {"atlasrrtstar", [] { return std::make_unique<AtlasRrtStar>(); }},
+      {"atlastrrt", [] { return std::make_unique<AtlasTrrt>(); }},
   };
   return table;
 }

@@ -1,0 +1,176 @@
+// `cuik plan problem --planner NAME`: a path between the two configurations of problem.joints
+// (worlds) or problem.links (or --start FILE) with one of the planners of plan/planner_registry.h;
+// writes problem_path.sol (the original system's SYSTEM variables, FORMATS.md §4.3), problem.rrt
+// and, for the atlas planners, problem.atlas (docs/plan-format.md). The path is not smoothed
+// (as the original's planners): `cuik smooth problem` writes problem_path_s.sol from it.
+// `cuik path-length FILE` prints the length of a path file. Exit code 1 when no path is found.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "atlas/atlas_builder.h"
+#include "atlas/atlas_format.h"
+#include "client/atlas_problem.h"
+#include "client/commands.h"
+#include "client/plan_query.h"
+#include "io/file_text.h"
+#include "plan/path_format.h"
+#include "plan/planner_registry.h"
+#include "plan/smoothing.h"
+#include "plan/tree_format.h"
+
+namespace cuik {
+namespace {
+
+struct PlanCommandOptions {
+  ProblemRequest request;
+  std::string planner = "atlasrrt";  ///< a name of PlannerNames()
+  std::string start;                 ///< samples file (default NAME.joints, then NAME.links)
+  std::string path;                  ///< smooth: input path (default NAME_path.sol)
+  std::string method = "shortcut";   ///< smooth: shortcut | random
+  int iterations = 100;              ///< smooth: passes (shortcut) or pairs (random)
+  uint64_t seed = 1;                 ///< every random choice
+  bool no_collisions = false;        ///< worlds: ignore [COLLISIONS]
+};
+
+// The dimension N_DOF, or the kernel's at the query's start.
+int ManifoldDimension(const AtlasProblem& p, const std::string& start_file) {
+  if (p.options.chart.k > 0) return p.options.chart.k;
+  const std::vector<double> s = p.StartFromFile(start_file);
+  const std::vector<double> y = p.prepared.map.ToSimplified(s);
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+  return atlas::ManifoldDimensionAt(*p.equations, x, p.options.chart.epsilon);
+}
+
+double RowsLength(const std::vector<std::vector<double>>& rows) {
+  double length = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    double d2 = 0;
+    for (size_t j = 0; j < rows[i].size(); ++j) d2 += (rows[i][j] - rows[i - 1][j]) * (rows[i][j] - rows[i - 1][j]);
+    length += std::sqrt(d2);
+  }
+  return length;
+}
+
+int RunPlan(const PlanCommandOptions& o) {
+  const std::unique_ptr<plan::Planner> planner = plan::MakePlanner(o.planner);
+  if (!planner)
+    throw InputError({}, fmt::format("no planner called '{}' (available: {})", o.planner,
+                                     fmt::join(plan::PlannerNames(), ", ")));
+  const std::unique_ptr<AtlasProblem> p = LoadAtlasProblem(o.request, !o.no_collisions);
+  const Params& params = p->loaded.ready.params;
+  const std::string start_file = o.start.empty() ? p->DefaultStartFile() : o.start;
+  const plan::ConstrainedSpace space = PlanningSpace(*p, ManifoldDimension(*p, start_file));
+  const plan::PlanQuery query = ReadPlanQuery(*p, space, start_file);
+  const plan::PlannerOptions options = PlanningOptions(*p);
+  if (o.planner == "atlastrrt" && !options.cost)
+    throw InputError({p->loaded.cuik_path(), 0, 0},
+                     "atlastrrt needs a cost: this problem has no [SEARCH] MIN criterion and no "
+                     "joint with 'avoid limits'");
+  const plan::PlanResult r = [&] {
+    try {
+      return planner->Plan(space, query, PlanningLimits(params, o.seed), options);
+    } catch (const std::invalid_argument& e) {
+      throw InputError({start_file, 0, 0}, e.what());
+    }
+  }();
+  const std::string base = p->loaded.base;
+  const std::vector<std::string> names = p->VariableNames();
+  WriteTextFileAtomically(base + ".rrt", plan::TreeFileText(r.tree, names));
+  if (r.atlas) WriteTextFileAtomically(base + ".atlas", atlas::AtlasText(*r.atlas, names));
+  const plan::PlanStatistics& s = r.stats;
+  std::cout << fmt::format("{} on {}: dimension {} in {} variables{}; seed {}\n", o.planner, o.request.problem,
+                           space.chart.k, space.ambient_dim(), p->collisions ? ", collisions checked" : "",
+                           o.seed);
+  std::cout << fmt::format("{} in {:.4f} s: {} iterations, {} nodes, {} charts, {} validity checks\n",
+                           r.solved ? "solved" : "NOT SOLVED", s.seconds, s.iterations, s.nodes, s.charts,
+                           s.collision_checks);
+  if (!r.solved) {
+    std::cout << fmt::format("no path within the limits (MAX_PLANNING_TIME {} s, MAX_NODES_RRT {}, "
+                             "MAX_PLANNING_ITERATIONS {}) -> {}.rrt\n",
+                             params.max_planning_time, params.max_nodes_rrt, params.max_planning_iterations, base);
+    return 1;
+  }
+  const auto rows = PathRows(*p, r.path);
+  WriteTextFileAtomically(base + "_path.sol", plan::PathFileText(rows));
+  std::cout << fmt::format("path: {} points, length {:.6g} (planner coordinates), {:.6g} (file variables) "
+                           "-> {}_path.sol, {}.rrt{}\n",
+                           r.path.points.size(), plan::PathLength(r.path), RowsLength(rows), base, base,
+                           r.atlas ? ", " + base + ".atlas" : "");
+  return 0;
+}
+
+int RunSmooth(const PlanCommandOptions& o) {
+  plan::SmoothingOptions so;
+  if (!plan::ParseSmoothingMethod(o.method, &so.method))
+    throw InputError({}, "--method must be shortcut or random, not '" + o.method + "'");
+  so.iterations = o.iterations;
+  so.seed = o.seed;
+  const std::unique_ptr<AtlasProblem> p = LoadAtlasProblem(o.request, !o.no_collisions);
+  const std::string base = p->loaded.base;
+  const std::string in = o.path.empty() ? base + "_path.sol" : o.path;
+  const plan::Path path = ReadPath(*p, in);
+  if (path.points.size() < 2) throw InputError({in, 1, 1}, "the path has fewer than two points");
+  const int k = atlas::ManifoldDimensionAt(*p->equations, path.points.front(), p->options.chart.epsilon);
+  const plan::ConstrainedSpace space = PlanningSpace(*p, k);
+  for (size_t i = 0; i < path.points.size(); ++i)
+    if (!space.IsValid(path.points[i]))
+      throw InputError({in, 0, 0}, fmt::format("point {} of the path is not valid (domain or collision)", i));
+  plan::SmoothingStats stats;
+  const plan::Path smooth = plan::SmoothPath(space, path, so, &stats);
+  const std::string out = base + "_path_s.sol";
+  WriteTextFileAtomically(out, plan::PathFileText(PathRows(*p, smooth)));
+  std::cout << fmt::format("{} smoothing of {}: {} -> {} points, length {:.6g} -> {:.6g}; {} of {} "
+                           "connections replaced a segment; {:.4f} s -> {}\n",
+                           o.method, in, path.points.size(), smooth.points.size(), plan::PathLength(path),
+                           plan::PathLength(smooth), stats.replaced, stats.attempts, stats.seconds, out);
+  return 0;
+}
+
+int RunPathLength(const std::string& file) {
+  const auto rows = plan::ParsePathFile(ReadTextFile(file, uint64_t{256} << 20), file);
+  std::cout << fmt::format("{:.9g}\n", RowsLength(rows));
+  return 0;
+}
+
+void AddCommonOptions(CLI::App& cmd, PlanCommandOptions& o) {
+  AddProblemOptions(cmd, o.request);
+  cmd.add_option("--seed", o.seed, "Seed of every random choice (same seed, same result)");
+  cmd.add_flag("--no-collisions", o.no_collisions, "Worlds: ignore the [COLLISIONS] section");
+}
+
+}  // namespace
+
+void RegisterPlanCommands(CLI::App& app, int* exit_code) {
+  auto plan = std::make_shared<PlanCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Path between the two configurations of NAME.joints/NAME.links on the solution set; "
+              "writes NAME_path.sol, NAME.rrt (and NAME.atlas); exit code 1 when no path is found");
+  AddCommonOptions(*cmd, *plan);
+  cmd->add_option("--planner", plan->planner,
+                  fmt::format("Planner: {} (default atlasrrt)", fmt::join(plan::PlannerNames(), ", ")));
+  cmd->add_option("--start", plan->start,
+                  "Start and goal: two consecutive samples of a .joints or .links file (worlds) or "
+                  "of the system variables (.cuik); default NAME.joints, then NAME.links");
+  cmd->callback([plan, exit_code] { *exit_code = RunPlan(*plan); });
+
+  auto smooth = std::make_shared<PlanCommandOptions>();
+  cmd = app.add_subcommand("smooth", "Shorten a path by on-manifold shortcuts; writes NAME_path_s.sol");
+  AddCommonOptions(*cmd, *smooth);
+  cmd->add_option("--path", smooth->path, "Path file (default NAME_path.sol)");
+  cmd->add_option("--method", smooth->method, "shortcut (systematic, default) or random (random pairs)");
+  cmd->add_option("--iterations", smooth->iterations, "Passes at most (shortcut) or pairs tried (random)");
+  cmd->callback([smooth, exit_code] { *exit_code = RunSmooth(*smooth); });
+
+  auto length = std::make_shared<std::string>();
+  cmd = app.add_subcommand("path-length",
+                           "Length of a path file: the sum of the Euclidean distances between "
+                           "consecutive steps, in the file's variables");
+  cmd->add_option("file", *length, "A _path.sol or _path_s.sol file")->required();
+  cmd->callback([length, exit_code] { *exit_code = RunPathLength(*length); });
+}
+
+}  // namespace cuik

@@ -1,0 +1,34 @@
+#include "plan/tangent_sampler.h"
+
+namespace cuik::plan {
+
+TangentSample SampleTangent(PlannerAtlas& atlas, int tree, RandomStream& rng) {
+  constexpr int kTries = 100;  // then the last draw is used as it is
+  // A tree whose root reused the other tree's chart has none of its own yet.
+  const std::vector<int>& charts = atlas.charts_of(atlas.charts_of(tree).empty() ? 1 - tree : tree);
+  const int k = atlas.space().chart.k;
+  int c = 0;
+  Eigen::VectorXd t;
+  for (int attempt = 0; attempt < kTries; ++attempt) {
+    c = charts[rng.Index(static_cast<int>(charts.size()))];
+    t = rng.InBall(k, atlas.sampling_radius(c));
+    if (atlas.InNeighbourCuts(c, t)) break;
+  }
+  const atlas::ChartFrame& f = atlas.frame(c);
+  const atlas::ChartSettings& cs = atlas.space().chart;
+  TangentSample s;
+  s.chart = c;
+  s.x = f.centre + f.tangent * t;
+  if (t.norm() <= cs.radius) {
+    Eigen::VectorXd x = s.x;
+    const double residual = atlas::ChartToManifold(*atlas.space().equations, f, t, x, cs, atlas.workspace());
+    if (residual < cs.epsilon && (x - s.x).norm() <= cs.error) {
+      s.x = x;
+      return s;
+    }
+  }
+  s.exploration = true;
+  return s;
+}
+
+}  // namespace cuik::plan

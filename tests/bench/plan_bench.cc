@@ -1,0 +1,86 @@
+// Planning benchmark: every planner of the registry on every example of the list below, over a
+// number of seeds (20 by default): success rate, median and worst planning time, median path
+// length before and after SHORTCUT smoothing, median charts and nodes. Each example is loaded as
+// `cuik plan` loads it (its .param, collisions checked) with the query of its samples file.
+//
+//   cuik_plan_bench [--seeds N] [--planner NAME] [--example NAME] [--set KEY=VALUE ...]
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "client/atlas_problem.h"
+#include "client/plan_query.h"
+#include "plan/planner_registry.h"
+#include "plan/smoothing.h"
+
+namespace {
+
+// A planning example: a problem under examples/ and its query (two samples).
+struct Example {
+  std::string name;   // printed
+  std::string file;   // problem, under examples/
+  std::string query;  // samples file, under examples/
+};
+
+// Add examples here.
+const std::vector<Example> kExamples{
+    {"welding_plan", "welding_plan/welding_plan.world", "welding_plan/welding_plan.joints"},
+};
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+double Worst(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Planning benchmark"};
+  int seeds = 20;
+  std::string only_planner, only_example;
+  std::vector<std::string> overrides;
+  app.add_option("--seeds", seeds, "Seeds per planner and example");
+  app.add_option("--planner", only_planner, "Run only this planner");
+  app.add_option("--example", only_example, "Run only this example");
+  app.add_option("--set", overrides, "Parameter override for every example")->allow_extra_args(false);
+  CLI11_PARSE(app, argc, argv);
+  const std::string root = std::string(CUIK_SOURCE_DIR) + "/examples/";
+  std::printf("%-14s %-13s %7s %10s %10s %9s %9s %7s %7s\n", "example", "planner", "solved", "median ms",
+              "worst ms", "length", "smoothed", "charts", "nodes");
+  for (const Example& e : kExamples) {
+    if (!only_example.empty() && e.name != only_example) continue;
+    cuik::ProblemRequest request;
+    request.problem = root + e.file;
+    request.overrides = overrides;
+    const auto p = cuik::LoadAtlasProblem(request);
+    const cuik::plan::ConstrainedSpace space = cuik::PlanningSpace(*p, 2);
+    const cuik::plan::PlanQuery query = cuik::ReadPlanQuery(*p, space, root + e.query);
+    const cuik::plan::PlannerOptions options = cuik::PlanningOptions(*p);
+    for (const std::string& name : cuik::plan::PlannerNames()) {
+      if (!only_planner.empty() && name != only_planner) continue;
+      const auto planner = cuik::plan::MakePlanner(name);
+      std::vector<double> ms, length, smoothed, charts, nodes;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        const cuik::plan::PlanResult r =
+            planner->Plan(space, query, cuik::PlanningLimits(p->loaded.ready.params, seed), options);
+        ms.push_back(1e3 * r.stats.seconds);
+        charts.push_back(r.stats.charts);
+        nodes.push_back(r.stats.nodes);
+        if (!r.solved) continue;
+        length.push_back(cuik::plan::PathLength(r.path));
+        cuik::plan::SmoothingOptions so;
+        smoothed.push_back(cuik::plan::PathLength(cuik::plan::SmoothPath(space, r.path, so)));
+      }
+      std::printf("%-14s %-13s %3zu/%-3d %10.2f %10.2f %9.3f %9.3f %7.0f %7.0f\n", e.name.c_str(), name.c_str(),
+                  length.size(), seeds, Median(ms), Worst(ms), Median(length), Median(smoothed), Median(charts),
+                  Median(nodes));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
