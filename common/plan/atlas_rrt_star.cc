@@ -36,7 +36,6 @@ class RrtStar {
       rq.chart = run_.trees.node(near).chart;
       rq.target = target;
       rq.target_on_manifold = on_manifold;
-      rq.max_length = r;
       const BranchResult b = GrowBranch(run_.atlas, rq);
       int parent = near;
       for (const BranchPoint& p : b.points) {

@@ -4,7 +4,7 @@
 // and then offers itself as a cheaper parent to those neighbours (rewiring; the cost change is
 // propagated to their descendants). Runs MAX_PLANNING_ITERATIONS iterations (or until a time or
 // node limit) even after the goal is reached, so the path keeps shortening; GAMMA <= 0 stops at
-// the first path. Branches are limited to length r (RRT*'s steering step).
+// the first path. Branches grow as far as AtlasRRT's; each of their points is wired as above.
 #pragma once
 
 #include "plan/planner.h"

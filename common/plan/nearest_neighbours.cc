@@ -61,11 +61,13 @@ int NearestNeighbours::Build(Block& b, int lo, int hi) {
     return vx < vy || (vx == vy && x < y);
   };
   std::nth_element(b.ids.begin() + lo, b.ids.begin() + mid, b.ids.begin() + hi, less);
+  // Before the recursion, which permutes both halves.
+  const double split = Point(b.ids[mid])[dim];
   const int left = Build(b, lo, mid);
   const int right = Build(b, mid, hi);
   KdNode& n = b.nodes[index];
   n.dim = dim;
-  n.split = Point(b.ids[mid])[dim];
+  n.split = split;
   n.left = left;
   n.right = right;
   return index;

@@ -12,6 +12,9 @@
 namespace cuik::plan {
 namespace {
 
+// Relative length a connection must save to replace a segment.
+constexpr double kMinGain = 1e-3;
+
 class Smoother {
  public:
   Smoother(const ConstrainedSpace& space, const Path& path, SmoothingStats& stats)
@@ -24,14 +27,16 @@ class Smoother {
     double old_length = 0;
     for (int p = i; p < j; ++p) old_length += (points_[p + 1] - points_[p]).norm();
     // A connection cannot be shorter than the straight segment: skip hopeless pairs.
-    if ((points_[j] - points_[i]).norm() >= old_length * (1 - 1e-9)) return false;
+    if ((points_[j] - points_[i]).norm() >= old_length * (1 - kMinGain)) return false;
     BranchRequest rq;
     rq.from = points_[i];
     rq.target = points_[j];
     rq.target_on_manifold = true;
     rq.max_length = old_length;
     const BranchResult b = GrowBranch(atlas_, rq);
-    if (!b.reached() || b.length >= old_length * (1 - 1e-9)) return false;
+    // Only clear gains: re-chording a segment with steps of another length changes it by a
+    // hair, and chasing those would take many passes for nothing.
+    if (!b.reached() || b.length >= old_length * (1 - kMinGain)) return false;
     std::vector<Eigen::VectorXd> replaced(points_.begin(), points_.begin() + i + 1);
     for (size_t p = 0; p + 1 < b.points.size(); ++p) replaced.push_back(b.points[p].x);
     replaced.insert(replaced.end(), points_.begin() + j, points_.end());

@@ -2,7 +2,6 @@
 // are tested too): solved quickly, with a valid path, the same path for the same seed.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 
 #include "plan/branch.h"
@@ -17,11 +16,10 @@ using testing::LoadWelding;
 
 class EveryPlanner : public ::testing::TestWithParam<std::string> {
  protected:
-  // RRT* runs all its iterations: fewer keep the test short.
+  // RRT* runs all its iterations (MAX_PLANNING_ITERATIONS of welding_plan.param).
   static PlannerLimits Limits(const testing::WeldingQuery& w, uint64_t seed) {
     PlannerLimits l = w.limits;
     l.seed = seed;
-    l.max_iterations = std::min(l.max_iterations, 300);
     return l;
   }
 };
