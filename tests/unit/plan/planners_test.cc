@@ -6,6 +6,7 @@
 
 #include "plan/branch.h"
 #include "plan/planner_registry.h"
+#include "plan/smoothing.h"
 #include "plan_test_support.h"
 
 namespace cuik::plan {
@@ -73,10 +74,16 @@ TEST(WeldingQueryTest, TheStraightWayIsBlockedByTheBeam) {
   rq.target_on_manifold = true;
   const BranchResult b = GrowBranch(atlas, rq);
   EXPECT_FALSE(b.reached());
+  // Without the collisions the same branch gets there: the beam is what blocks it.
+  const auto free = LoadWelding(/*with_collisions=*/false);
+  PlannerAtlas free_atlas(free->space);
+  const BranchResult straight = GrowBranch(free_atlas, rq);
+  ASSERT_TRUE(straight.reached());
+  // Going around: even smoothed, the path is much longer than the straight one.
   const PlanResult r = MakePlanner("atlasrrt")->Plan(w->space, w->query, w->limits, w->options);
   ASSERT_TRUE(r.solved);
-  // Going around: the path is much longer than the distance between the two configurations.
-  EXPECT_GT(PathLength(r.path), 1.5 * (w->query.goal - w->query.start).norm());
+  const Path smooth = SmoothPath(w->space, r.path, SmoothingOptions{});
+  EXPECT_GT(PathLength(smooth), 1.3 * straight.length);
 }
 
 TEST(WeldingQueryTest, PlannersRejectAQueryInCollision) {
