@@ -84,6 +84,40 @@ TEST(AtlasRrtStarTest, PathLengthDoesNotIncreaseWithMoreIterations) {
   EXPECT_GE(solved, 2);
 }
 
+TEST(AtlasRrtStarTest, NodeCostsAreLengthsFromTheRoot) {
+  // After rewiring, a node's cost is its parent's plus the connection (at least the straight
+  // distance); the path's length is the goal node's cost.
+  const auto w = LoadWelding();
+  PlannerLimits l = w->limits;
+  l.max_iterations = 900;
+  const PlanResult r = AtlasRrtStar().Plan(w->space, w->query, l, w->options);
+  ASSERT_TRUE(r.solved);
+  int bad = 0;
+  const TreeNode* goal = nullptr;
+  for (const TreeNode& n : r.tree.nodes) {
+    if (n.parent < 0) {
+      bad += n.cost != 0;
+      continue;
+    }
+    const TreeNode& p = r.tree.nodes[n.parent];
+    bad += n.cost < p.cost + (n.x - p.x).norm() - 1e-9;
+    if (n.x == w->query.goal) goal = &n;
+  }
+  EXPECT_EQ(bad, 0);
+  ASSERT_NE(goal, nullptr);
+  EXPECT_NEAR(goal->cost, PathLength(r.path), 1e-9);
+}
+
+TEST(AtlasRrtTest, OneTreeModeGivesAValidPath) {
+  const auto w = LoadWelding();
+  PlannerOptions o = w->options;
+  o.bidirectional = false;
+  const PlanResult r = AtlasRrt().Plan(w->space, w->query, w->limits, o);
+  ASSERT_TRUE(r.solved);
+  ExpectValidPath(w->space, w->query, r.path);
+  for (const TreeNode& n : r.tree.nodes) EXPECT_EQ(n.tree, 0);
+}
+
 TEST(AtlasRrtStarTest, GammaZeroStopsAtTheFirstPath) {
   const auto w = LoadWelding();
   PlannerOptions o = w->options;
