@@ -39,6 +39,8 @@ class JobClient {
   JobClient(std::shared_ptr<grpc::Channel> channel, std::string token);
   /// Submits; throws ClientError.
   v1::JobInfo Submit(const ProblemTexts& texts, uint64_t seed, int priority);
+  /// Submits any job; throws ClientError.
+  v1::JobInfo Submit(const v1::SubmitJobRequest& request);
   /// Submits an atlas job; throws ClientError.
   v1::JobInfo SubmitAtlas(const ProblemTexts& texts, uint64_t seed, int priority, const v1::AtlasSpec& spec);
   /// Watches until the job finishes; on_progress gets periodic statistics and on_solution every
@@ -61,7 +63,6 @@ class JobClient {
 
  private:
   void Authorize(grpc::ClientContext& ctx) const;
-  v1::JobInfo Submit(const v1::SubmitJobRequest& request);
 
   std::shared_ptr<grpc::Channel> channel_;
   std::unique_ptr<v1::JobService::Stub> stub_;

@@ -15,8 +15,11 @@
 #include "atlas/atlas_format.h"
 #include "client/atlas_problem.h"
 #include "client/commands.h"
+#include "client/connection.h"
+#include "client/job_client.h"
 #include "client/plan_query.h"
 #include "io/file_text.h"
+#include "proto/convert.h"
 #include "plan/path_format.h"
 #include "plan/planner_registry.h"
 #include "plan/smoothing.h"
@@ -34,7 +37,62 @@ struct PlanCommandOptions {
   int iterations = 100;              ///< smooth: passes (shortcut) or pairs (random)
   uint64_t seed = 1;                 ///< every random choice
   bool no_collisions = false;        ///< worlds: ignore [COLLISIONS]
+  ServerOptions server;              ///< plan: a coordinator to plan on ("" = here)
+  int attempts = 1;                  ///< plan --server: seeds tried (seed .. seed + attempts - 1)
+  int priority = 0;                  ///< plan --server: the job's priority
 };
+
+// Plans as a job of the coordinator: one attempt per seed, each run by a worker with the same
+// planner code; the job's result is the lowest seed that found a path. Returns its outcome.
+v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, const plan::ConstrainedSpace& space,
+                           const plan::PlanQuery& query) {
+  if (p.collisions)
+    throw InputError({p.loaded.cuik_path(), 0, 0},
+                     "a coordinator plans on the equations only (collisions are not checked there "
+                     "yet): give --no-collisions, or plan here without --server");
+  ProblemTexts texts = p.loaded.texts;
+  texts.overrides.push_back("DUMMIFY=0");  // the planner's coordinates: simplified, not dummified
+  v1::PlanSpec spec;
+  spec.set_planner(o.planner);
+  spec.mutable_start()->Add(query.start.data(), query.start.data() + query.start.size());
+  spec.mutable_goal()->Add(query.goal.data(), query.goal.data() + query.goal.size());
+  spec.set_attempts(static_cast<uint32_t>(o.attempts));
+  spec.set_dimension(static_cast<uint32_t>(space.chart.k));
+  JobClient client(Connect(o.server), o.server.token);
+  v1::SubmitJobRequest req;
+  req.set_kind(v1::JOB_KIND_PLAN);
+  *req.mutable_problem() = ToProto(texts, o.seed);
+  req.set_priority(o.priority);
+  *req.mutable_plan() = spec;
+  const v1::JobInfo job = client.Submit(req);
+  std::cerr << "planning job " << job.job_id() << " submitted to " << o.server.server << "\n";
+  const WatchedJob watched = client.Watch(job.job_id(), nullptr, nullptr);
+  const v1::JobStatistics& st = watched.final_info.statistics();
+  std::cout << fmt::format("{} of {} attempts found a path ({:.3f} s on the service)\n", st.attempts_solved(),
+                           st.attempts_done(), st.wall_seconds());
+  if (watched.final_info.state() != v1::JOB_STATE_SUCCEEDED) {
+    v1::PlanOutcome none;
+    return none;
+  }
+  return client.Get(job.job_id(), false, /*include_result=*/true).plan_result();
+}
+
+int WriteRemotePath(const AtlasProblem& p, const v1::PlanOutcome& best) {
+  if (!best.solved()) {
+    std::cout << "NOT SOLVED: no attempt found a path within its limits\n";
+    return 1;
+  }
+  const int m = p.equations->ambient_dim();
+  plan::Path path;
+  for (int i = 0; i + m <= best.path_size(); i += m)
+    path.points.push_back(Eigen::Map<const Eigen::VectorXd>(best.path().data() + i, m));
+  const std::string out = p.loaded.base + "_path.sol";
+  WriteTextFileAtomically(out, plan::PathFileText(PathRows(p, path)));
+  std::cout << fmt::format("seed {}: solved in {:.4f} s, {} nodes, {} charts; path: {} points, length {:.6g} -> {}\n",
+                           best.seed(), best.seconds(), best.nodes(), best.charts(), path.points.size(),
+                           plan::PathLength(path), out);
+  return 0;
+}
 
 // The dimension N_DOF, or the kernel's at the query's start.
 int ManifoldDimension(const AtlasProblem& p, const std::string& start_file) {
@@ -70,6 +128,7 @@ int RunPlan(const PlanCommandOptions& o) {
     throw InputError({p->loaded.cuik_path(), 0, 0},
                      "atlastrrt needs a cost: this problem has no [SEARCH] MIN criterion and no "
                      "joint with 'avoid limits'");
+  if (!o.server.server.empty()) return WriteRemotePath(*p, RemotePlan(o, *p, space, query));
   const plan::PlanResult r = [&] {
     try {
       return planner->Plan(space, query, PlanningLimits(params, o.seed), options);
@@ -155,6 +214,12 @@ void RegisterPlanCommands(CLI::App& app, int* exit_code) {
   cmd->add_option("--start", plan->start,
                   "Start and goal: two consecutive samples of a .joints or .links file (worlds) or "
                   "of the system variables (.cuik); default NAME.joints, then NAME.links");
+  AddServerOptions(*cmd, plan->server, /*required=*/false);
+  cmd->add_option("--attempts", plan->attempts,
+                  "With --server: attempts with seeds SEED, SEED+1, ... run in parallel by the workers; "
+                  "the path is the lowest seed's that succeeds (only NAME_path.sol is written)")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--priority", plan->priority, "With --server: the job's priority (higher first)");
   cmd->callback([plan, exit_code] { *exit_code = RunPlan(*plan); });
 
   auto smooth = std::make_shared<PlanCommandOptions>();

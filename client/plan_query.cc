@@ -147,11 +147,15 @@ plan::PlanQuery ReadPlanQuery(const AtlasProblem& p, const plan::ConstrainedSpac
   return {points[0], points[1]};
 }
 
-std::vector<double> PathRow(const AtlasProblem& p, const Eigen::VectorXd& x) {
-  const std::vector<double> original = p.prepared.map.ToOriginal(std::vector<double>(x.data(), x.data() + x.size()));
+std::vector<double> PathRowOf(const PreparedSystem& prepared, const System& original, const Eigen::VectorXd& x) {
+  const std::vector<double> point = prepared.map.ToOriginal(std::vector<double>(x.data(), x.data() + x.size()));
   std::vector<double> row;
-  for (int v : SystemVariables(p.loaded.ready.original)) row.push_back(original[v]);
+  for (int v : SystemVariables(original)) row.push_back(point[v]);
   return row;
+}
+
+std::vector<double> PathRow(const AtlasProblem& p, const Eigen::VectorXd& x) {
+  return PathRowOf(p.prepared, p.loaded.ready.original, x);
 }
 
 std::vector<std::vector<double>> PathRows(const AtlasProblem& p, const plan::Path& path) {

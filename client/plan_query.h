@@ -32,6 +32,8 @@ plan::PlannerOptions PlanningOptions(const AtlasProblem& p);
 plan::PlanQuery ReadPlanQuery(const AtlasProblem& p, const plan::ConstrainedSpace& space,
                               const std::string& file);
 
+/// A point of prepared's system as a path-file row: the SYSTEM variables of original.
+std::vector<double> PathRowOf(const PreparedSystem& prepared, const System& original, const Eigen::VectorXd& x);
 /// A point of the simplified system as a path-file row.
 std::vector<double> PathRow(const AtlasProblem& p, const Eigen::VectorXd& x);
 /// The rows of a path.

@@ -9,9 +9,11 @@
 #include "client/connection.h"
 #include "client/job_client.h"
 #include "client/problem_loader.h"
+#include "client/plan_query.h"
 #include "client/progress_line.h"
 #include "client/solve_output.h"
 #include "io/file_text.h"
+#include "plan/path_format.h"
 #include "proto/convert.h"
 
 namespace cuik {
@@ -75,6 +77,31 @@ int FinishAtlasJob(JobClient& client, const RemoteOptions& o, const std::string&
   return fin.state() == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
 }
 
+// A planning job's end: its counters, and with write the chosen attempt's path as BASE_path.sol.
+int FinishPlanJob(JobClient& client, const RemoteOptions& o, const LoadedProblem& p, const WatchedJob& watched,
+                  bool write) {
+  const v1::JobInfo& fin = watched.final_info;
+  const v1::JobStatistics& st = fin.statistics();
+  std::cerr << fmt::format("job {} {}: {} of {} attempts found a path{}\n", o.job_id, StateName(fin.state()),
+                           st.attempts_solved(), st.attempts_done(),
+                           fin.message().empty() ? "" : " (" + fin.message() + ")");
+  if (fin.state() != v1::JOB_STATE_SUCCEEDED) return 1;
+  const v1::PlanOutcome best = client.Get(o.job_id, false, /*include_result=*/true).plan_result();
+  const int m = static_cast<int>(p.ready.prepared.system.variables.size());
+  std::vector<std::vector<double>> rows;
+  for (int i = 0; i + m <= best.path_size(); i += m)
+    rows.push_back(PathRowOf(p.ready.prepared, p.ready.original,
+                             Eigen::Map<const Eigen::VectorXd>(best.path().data() + i, m)));
+  std::cerr << fmt::format("seed {}: {} points, length {:.6g}, {} nodes, {} charts, {:.4f} s\n", best.seed(),
+                           rows.size(), best.length(), best.nodes(), best.charts(), best.seconds());
+  if (write) {
+    const std::string out = o.output.empty() ? p.base + "_path.sol" : o.output;
+    WriteTextFileAtomically(out, plan::PathFileText(rows));
+    std::cerr << "-> " << out << "\n";
+  }
+  return 0;
+}
+
 int WatchAndMaybeWrite(const RemoteOptions& o, bool write) {
   JobClient client(Connect(o.server), o.server.token);
   v1::JobInfo info;
@@ -84,6 +111,7 @@ int WatchAndMaybeWrite(const RemoteOptions& o, bool write) {
       client.Watch(o.job_id, [&](const v1::JobStatistics& st) { progress.Update(ProgressOf(st)); }, nullptr);
   progress.Finish();
   if (info.kind() == v1::JOB_KIND_ATLAS) return FinishAtlasJob(client, o, p.base, watched, write);
+  if (info.kind() == v1::JOB_KIND_PLAN) return FinishPlanJob(client, o, p, watched, write);
   const SolveResult result = ResultOfJob(p.ready, watched);
   const v1::JobInfo& fin = watched.final_info;
   std::cerr << fmt::format("job {} {}: {} solution boxes, {} boxes processed{}\n", o.job_id, StateName(fin.state()),
@@ -105,10 +133,11 @@ int RunJobs(const RemoteOptions& o) {
   for (const v1::JobInfo& j : list.jobs()) {
     const v1::JobStatistics& st = j.statistics();
     const double rate = st.wall_seconds() > 0 ? st.boxes_processed() / st.wall_seconds() : 0;
-    // RESULTS: solution boxes of a solve job, charts of an atlas job.
+    // RESULTS: solution boxes of a solve job, charts of an atlas job, paths found by a planning job.
     const bool atlas = j.kind() == v1::JOB_KIND_ATLAS;
     std::cout << fmt::format("{:<15} {:<6} {:<10} {:>9} {:>12} {:>10} {:>9.0f} {:>8.1f}  {}\n", j.job_id(),
-                             atlas ? "atlas" : "solve", StateName(j.state()), atlas ? st.charts() : st.solutions(),
+                             atlas ? "atlas" : j.kind() == v1::JOB_KIND_PLAN ? "plan" : "solve", StateName(j.state()),
+                           atlas ? st.charts() : j.kind() == v1::JOB_KIND_PLAN ? st.attempts_solved() : st.solutions(),
                              st.boxes_processed(), st.pending_boxes() + st.leased_boxes(), rate, st.wall_seconds(),
                              j.file_name());
     if (o.stats)

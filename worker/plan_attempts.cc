@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "atlas/atlas_builder.h"
+#include "plan/objective_cost.h"
 #include "plan/planner_registry.h"
 
 namespace cuik {
@@ -41,6 +42,7 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
   options.beta = params.beta;
   options.coef_temp = params.coef_temp;
   options.nfail_max = params.nfail_max;
+  if (plan::HasObjective(problem.ready.prepared.system)) options.cost = plan::ObjectiveCost(problem.ready.prepared.system);
   v1::PlanOutcome* out = result->mutable_plan();
   out->set_seed(a.seed());
   try {
