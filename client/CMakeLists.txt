@@ -7,3 +7,4 @@ target_link_libraries(cuik_client PUBLIC cuik_server cuik_worker cuik_proto cuik
 add_executable(cuik main.cc)
 target_link_libraries(cuik PRIVATE cuik_client)
 target_link_libraries(cuik_client PUBLIC cuik_singular)
+include(viewer/viewer.cmake)  # cuik view: three.js and the page, embedded

@@ -22,6 +22,9 @@ void RegisterWorldCommands(CLI::App& app, int* exit_code);
 /// `cuik singular-equations|add-jacobian|workspace|singularities`: singular sets.
 void RegisterSingularCommands(CLI::App& app, int* exit_code);
 
+/// `cuik view`: a self-contained HTML WebGL viewer of results and the mechanism.
+void RegisterViewCommand(CLI::App& app, int* exit_code);
+
 /// `cuik submit|watch|result|jobs|cancel`: remote job commands.
 void RegisterRemoteCommands(CLI::App& app, int* exit_code);
 

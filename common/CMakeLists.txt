@@ -32,6 +32,7 @@ cuik_library(cuik_collide FOLDERS collide              DEPS cuik_world fcl Eigen
 cuik_library(cuik_singular FOLDERS singular           DEPS cuik_kinematics cuik_numeric cuik_core Eigen3::Eigen)
 cuik_library(cuik_atlas   FOLDERS atlas                DEPS cuik_numeric cuik_core Eigen3::Eigen fmt::fmt)
 cuik_library(cuik_plan    FOLDERS plan                 DEPS cuik_atlas cuik_core Eigen3::Eigen fmt::fmt)
+cuik_library(cuik_view    FOLDERS view                 DEPS cuik_kinematics cuik_atlas cuik_plan cuik_io nlohmann_json::nlohmann_json fmt::fmt)
 
 # Everything the core offers, for the CLI and the tests.
 add_library(cuik_common INTERFACE)

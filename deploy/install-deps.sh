@@ -10,7 +10,11 @@ packages=(
   libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
   iproute2 openssl python3-yaml sqlite3
+  chromium  # the browser test of cuik view (tests/browser/)
 )
+# cuik view embeds three.js from npm (client/viewer/): Debian's node and npm, unless some node
+# with its npm is already installed (NodeSource's nodejs bundles npm and conflicts with Debian's).
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 # --fuzz: also clang and its libFuzzer/ASan runtimes, for tests/fuzz/run_fuzzers.sh.
 if [ "${1:-}" = --fuzz ]; then
   packages+=(clang libclang-rt-14-dev)
@@ -23,12 +27,16 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO=sudo
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The viewer's npm packages, pinned by client/viewer/package-lock.json (absent when only this
+# script is copied, as in the Docker build: CMake's configure step then runs `npm ci`).
+viewer="$(dirname "$0")/../client/viewer"
+if [ -f "$viewer/install.sh" ]; then bash "$viewer/install.sh"; fi

@@ -48,3 +48,4 @@ set_tests_properties(ChaosSmokeTest PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME BackupRestoreSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/backup_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(BackupRestoreSmokeTest PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+add_subdirectory(browser)  # ViewerBrowserTest: cuik view in headless Chromium
