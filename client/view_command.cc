@@ -61,13 +61,15 @@ void RegisterViewCommand(CLI::App& app, int* exit_code) {
       "view",
       "Write a self-contained HTML file with a WebGL viewer: boxes, atlas, tree and path projected "
       "on three variables, and a world's mechanism animated along the path or through the boxes");
-  cmd->add_option("--world", o->request.world, "World file: draw its mechanism (NAME.param beside it is read)");
+  cmd->add_option("--world", o->request.world,
+                  "World file: draw its mechanism (NAME.param beside it is read)");
   cmd->add_option("--param", o->request.param_file, "Parameter file for the world");
   cmd->add_option("--set", o->request.overrides, "Override a parameter of the world")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  cmd->add_option("--boxes", o->request.boxes, "Box file (.sol): solutions, drawn as boxes; "
-                                               "with --world and no --path, the animation frames");
+  cmd->add_option("--boxes", o->request.boxes,
+                  "Box file (.sol): solutions, drawn as boxes; "
+                  "with --world and no --path, the animation frames");
   cmd->add_option("--atlas", o->request.atlas, "Atlas (.atlas): its charts");
   cmd->add_option("--tree", o->request.tree, "Planner tree (.rrt)");
   cmd->add_option("--path", o->request.path, "Path (_path.sol): drawn, and with --world animated");

@@ -1,8 +1,8 @@
 #include "client/view_data.h"
 
-#include <filesystem>
-
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "client/world_problem.h"
 #include "diag/diagnostic.h"
@@ -27,7 +27,8 @@ std::shared_ptr<const WorldProblem> LoadWorld(const ViewRequest& r) {
   const std::string base = StripExtension(r.world, ".world");
   ProblemTexts t;
   t.param_file = r.param_file;
-  if (t.param_file.empty() && std::filesystem::exists(base + ".param")) t.param_file = base + ".param";
+  if (t.param_file.empty() && std::filesystem::exists(base + ".param"))
+    t.param_file = base + ".param";
   if (!t.param_file.empty()) t.param_text = ReadTextFile(t.param_file, 64ULL << 20);
   t.overrides = r.overrides;
   const Params params = ParamsFromTexts(t);
@@ -49,15 +50,15 @@ json RestFrame(const WorldProblem& p, const std::string& world_file) {
 }
 
 json Mechanism(const WorldProblem& p, const ViewRequest& r, const json& data,
-               const std::vector<SolFileBox>& boxes,
-               const std::vector<std::vector<double>>& path) {
+               const std::vector<SolFileBox>& boxes, const std::vector<std::vector<double>>& path) {
   const kinematics::ScalarFormulation& f = *p.generated.scalar;
   json mech = view::MechanismShapes(p.world);
   json frames = json::array();
   if (data.contains("path")) {
     mech["frame_source"] = "path";
     for (const auto& step : path)
-      frames.push_back(view::FrameOfPoint(f, *p.mechanism, view::PointFromLinksSample(f, step, r.path)));
+      frames.push_back(
+          view::FrameOfPoint(f, *p.mechanism, view::PointFromLinksSample(f, step, r.path)));
   } else if (data.contains("boxes")) {
     mech["frame_source"] = "boxes";
     for (const SolFileBox& b : boxes)
@@ -81,7 +82,8 @@ std::string ViewTitle(const ViewRequest& r) {
 
 json ViewData(const ViewRequest& r) {
   if (r.world.empty() && r.boxes.empty() && r.atlas.empty() && r.tree.empty() && r.path.empty())
-    throw InputError({}, "cuik view: give at least one of --world, --boxes, --atlas, --tree, --path");
+    throw InputError({},
+                     "cuik view: give at least one of --world, --boxes, --atlas, --tree, --path");
   json data = {{"title", ViewTitle(r)}, {"defaults", r.variables}};
   std::shared_ptr<const WorldProblem> world;
   if (!r.world.empty()) world = LoadWorld(r);
@@ -92,7 +94,8 @@ json ViewData(const ViewRequest& r) {
     data["boxes"] = view::BoxesLayer(boxes, r.boxes);
   }
   if (!r.atlas.empty())
-    data["atlas"] = view::AtlasLayer(atlas::ParseAtlasText(ReadTextFile(r.atlas, kMaxInput), r.atlas));
+    data["atlas"] =
+        view::AtlasLayer(atlas::ParseAtlasText(ReadTextFile(r.atlas, kMaxInput), r.atlas));
   if (!r.tree.empty())
     data["tree"] = view::TreeLayer(plan::ParseTreeFile(ReadTextFile(r.tree, kMaxInput), r.tree));
   std::vector<std::vector<double>> path;

@@ -2,10 +2,9 @@
 // for a world, its shapes and the link poses of every frame (path steps, else solution boxes).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace cuik {
 

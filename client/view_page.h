@@ -2,9 +2,8 @@
 // and the scene data (JSON) filled in.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace cuik {
 

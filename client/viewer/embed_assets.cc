@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     code << "const char* const k" << names.size() << "[] = {\n";
-    for (const std::string& c : Chunks(text)) code << "R\"" << kDelimiter << "(" << c << ")" << kDelimiter << "\",\n";
+    for (const std::string& c : Chunks(text))
+      code << "R\"" << kDelimiter << "(" << c << ")" << kDelimiter << "\",\n";
     code << "};\n\n";
     names.push_back(name);
   }

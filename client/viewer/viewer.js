@@ -14,9 +14,9 @@ export function start(THREE, OrbitControls, data) {
   $('title').textContent = data.title || 'cuik view';
   $('summary').textContent = Summary(data, layerNames, frames.length);
 
-  const cspace = layerNames.length ? MakeView(THREE, OrbitControls, $('cspace'), $('cspace-view'))
+  const cspace = layerNames.length ? MakeView(THREE, OrbitControls, $('cspace'), $('cspace-view'), true)
                                    : null;
-  const mview = mech ? MakeView(THREE, OrbitControls, $('mechanism'), $('mechanism-view')) : null;
+  const mview = mech ? MakeView(THREE, OrbitControls, $('mechanism'), $('mechanism-view'), false) : null;
   if (!cspace) { $('cspace-view').remove(); $('projection-controls').style.display = 'none'; }
   if (!mview) $('mechanism-view').remove();
 
@@ -25,7 +25,7 @@ export function start(THREE, OrbitControls, data) {
   for (const n of layerNames)
     for (const v of data[n].variables) if (!variables.includes(v)) variables.push(v);
   const selects = ['var-x', 'var-y', 'var-z'].map((id) => $(id));
-  const defaults = ChooseDefaults(data.defaults || [], variables);
+  const defaults = ChooseDefaults(data.defaults || [], variables, Spread(data, layerNames));
   selects.forEach((s, i) => {
     for (const v of [NONE, ...variables]) {
       const o = document.createElement('option');
@@ -34,7 +34,7 @@ export function start(THREE, OrbitControls, data) {
       s.appendChild(o);
     }
     s.value = defaults[i];
-    s.addEventListener('change', () => { BuildCspace(); cspace.fit(); });
+    s.addEventListener('change', () => { BuildCspace(); cspace.fit(); PlaceMarker(); });
   });
 
   const visible = {};
@@ -71,6 +71,7 @@ export function start(THREE, OrbitControls, data) {
   function BuildCspace() {
     if (!cspace) return;
     cspace.clear();
+    for (const k of Object.keys(groups)) delete groups[k];
     const alpha = Number(opacity.value);
     const missing = [];
     for (const n of layerNames) {
@@ -90,7 +91,7 @@ export function start(THREE, OrbitControls, data) {
     const sphere = new THREE.SphereGeometry(1, 16, 12);
     marker = new THREE.Mesh(sphere, new THREE.MeshPhongMaterial({ color: 0xffc400, emissive: 0x553300 }));
     marker.visible = false;
-    cspace.scene.add(marker);
+    cspace.overlay.add(marker);
     cspace.setAxes(Projection().map((v) => (v === NONE ? '' : v)));
     ApplyVisibility();
     PlaceMarker();
@@ -134,7 +135,7 @@ export function start(THREE, OrbitControls, data) {
         ? 'frames: the steps of the path' : 'frames: the solution boxes (their centres)';
   }
 
-  function SetFrame(f) {
+  function SetFrame(f, quiet) {
     frame = Math.max(0, Math.min(frames.length - 1, f | 0));
     slider.value = String(frame);
     $('frame-label').textContent = `frame ${frame + 1} / ${frames.length}`;
@@ -146,6 +147,7 @@ export function start(THREE, OrbitControls, data) {
       g.matrix.copy(m);
       g.matrixWorldNeedsUpdate = true;
     });
+    if (quiet) return;
     PlaceMarker();
     if (mview) mview.render();
   }
@@ -159,7 +161,7 @@ export function start(THREE, OrbitControls, data) {
     const x = mech.frame_source === 'path'
         ? layer.points[frame] : layer.lo[frame].map((lo, i) => (lo + layer.hi[frame][i]) / 2);
     marker.position.set(...Pick(x, axes));
-    marker.scale.setScalar(cspace.size() * 0.012);
+    marker.scale.setScalar(cspace.size() * 0.025);
     marker.visible = true;
     cspace.render();
   }
@@ -181,12 +183,34 @@ export function start(THREE, OrbitControls, data) {
     requestAnimationFrame(Tick);
   }
 
-  $('reset').addEventListener('click', () => { if (cspace) cspace.fit(); if (mview) mview.fit(); });
+  // The box the mechanism sweeps over (up to 24 frames sampled), so that it stays in view.
+  function MechanismBox() {
+    const box = new THREE.Box3();
+    const samples = Math.min(frames.length, 24);
+    for (let i = 0; i < samples; ++i) {
+      SetFrame(Math.round((i * (frames.length - 1)) / Math.max(1, samples - 1)), true);
+      mview.scene.updateMatrixWorld(true);
+      box.expandByObject(mview.scene);
+    }
+    SetFrame(0, true);
+    return box;
+  }
+  let mechanismBox = null;
+
+  $('reset').addEventListener('click', () => {
+    if (cspace) cspace.fit();
+    if (mview) mview.fit(mechanismBox);
+  });
 
   BuildCspace();
   if (cspace) cspace.fit();
-  if (mech && frames.length) SetFrame(0);
-  if (mview) mview.fit();
+  if (mech && frames.length) {
+    mechanismBox = MechanismBox();
+    mview.fit(mechanismBox);
+    SetFrame(0);
+  } else if (mview) {
+    mview.fit();
+  }
 
   window.cuikViewer = {
     ready: true,
@@ -207,15 +231,35 @@ function Summary(data, layers, frameCount) {
   return parts.join(' · ');
 }
 
-function ChooseDefaults(wanted, variables) {
+// The variables asked for (--vars), then the first ones that vary in the data, then any.
+function ChooseDefaults(wanted, variables, spread) {
   const chosen = wanted.filter((v) => variables.includes(v)).slice(0, 3);
+  for (const v of variables) if (chosen.length < 3 && !chosen.includes(v) && spread[v] > 1e-9) chosen.push(v);
   for (const v of variables) if (chosen.length < 3 && !chosen.includes(v)) chosen.push(v);
   while (chosen.length < 3) chosen.push(NONE);
   return chosen;
 }
 
+// Per variable name, the width of the values the layers give it (max - min).
+function Spread(data, layerNames) {
+  const lo = {}, hi = {};
+  const see = (names, x) => names.forEach((n, i) => {
+    lo[n] = Math.min(lo[n] ?? Infinity, x[i]);
+    hi[n] = Math.max(hi[n] ?? -Infinity, x[i]);
+  });
+  for (const n of layerNames) {
+    const l = data[n];
+    const points = n === 'boxes' ? [...l.lo, ...l.hi] : n === 'path' ? l.points : n === 'tree' ? l.nodes
+                 : [...l.points, ...l.polygons.flat(), ...l.segments.flat()];
+    for (const x of points) see(l.variables, x);
+  }
+  const spread = {};
+  for (const v of Object.keys(lo)) spread[v] = hi[v] - lo[v];
+  return spread;
+}
+
 // ---- a canvas with a scene, a camera and orbit controls, rendered on demand -------------------
-function MakeView(THREE, OrbitControls, canvas, container) {
+function MakeView(THREE, OrbitControls, canvas, container, bounds) {
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setClearColor(0xffffff);
@@ -231,6 +275,8 @@ function MakeView(THREE, OrbitControls, canvas, container) {
   camera.add(sun);
   const helpers = new THREE.Group();
   root.add(helpers);
+  const overlay = new THREE.Group();  // drawn, but not framed by fit (the frame marker)
+  root.add(overlay);
   const controls = new OrbitControls(camera, canvas);
   controls.enableDamping = false;
   const labels = [];
@@ -238,6 +284,7 @@ function MakeView(THREE, OrbitControls, canvas, container) {
 
   const view = {
     scene,
+    overlay,
     resize() {
       const w = container.clientWidth, h = container.clientHeight;
       if (canvas.width !== Math.floor(w * renderer.getPixelRatio()) ||
@@ -253,15 +300,15 @@ function MakeView(THREE, OrbitControls, canvas, container) {
       PlaceLabels();
     },
     clear() {
-      for (const c of [...scene.children]) {
-        scene.remove(c);
+      for (const c of [...scene.children, ...overlay.children]) {
+        c.removeFromParent();
         c.traverse((o) => { if (o.geometry) o.geometry.dispose(); if (o.material) o.material.dispose(); });
       }
     },
     size: () => extent,
     // Frames the camera on what the scene holds (the bounding sphere, seen from above and aside).
-    fit() {
-      const box = new THREE.Box3().setFromObject(scene);
+    fit(given) {
+      const box = given ? given.clone() : new THREE.Box3().setFromObject(scene);
       if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
       const centre = box.getCenter(new THREE.Vector3());
       extent = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1e-6);
@@ -281,6 +328,11 @@ function MakeView(THREE, OrbitControls, canvas, container) {
     setAxes(names) { view.axisNames = names; },
     setHelpers(box) {
       helpers.clear();
+      if (!bounds) {  // the mechanism: the world frame's axes
+        const axes = new THREE.AxesHelper(extent * 0.25);
+        helpers.add(axes);
+        return;
+      }
       helpers.add(new THREE.Box3Helper(box, 0xbbbbbb));
       for (const l of labels) l.remove();
       labels.length = 0;

@@ -1,9 +1,9 @@
 #include "view/view_layers.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "diag/diagnostic.h"
 
@@ -21,15 +21,15 @@ json Polygon(const atlas::Chart& chart) {
   for (const auto& v : chart.polytope.vertices()) vs.push_back(&v);
   std::ranges::sort(vs, {}, [](const auto* v) { return std::atan2(v->t[1], v->t[0]); });
   json polygon = json::array();
-  for (const auto* v : vs) polygon.push_back(Point(chart.frame.centre + chart.frame.tangent * v->t));
+  for (const auto* v : vs)
+    polygon.push_back(Point(chart.frame.centre + chart.frame.tangent * v->t));
   return polygon;
 }
 
 // The segment of a 1-D chart between its two extreme vertices.
 json Segment(const atlas::Chart& chart) {
   const auto& vs = chart.polytope.vertices();
-  const auto [lo, hi] =
-      std::ranges::minmax_element(vs, {}, [](const auto& v) { return v.t[0]; });
+  const auto [lo, hi] = std::ranges::minmax_element(vs, {}, [](const auto& v) { return v.t[0]; });
   return json::array({Point(chart.frame.centre + chart.frame.tangent * lo->t),
                       Point(chart.frame.centre + chart.frame.tangent * hi->t)});
 }
@@ -68,8 +68,8 @@ json AtlasLayer(const atlas::AtlasFile& file) {
     else
       points.push_back(Point(chart.frame.centre));
   }
-  return {{"variables", file.variables}, {"k", a.dim()}, {"charts", a.size()},
-          {"polygons", polygons}, {"segments", segments}, {"points", points}};
+  return {{"variables", file.variables}, {"k", a.dim()},         {"charts", a.size()},
+          {"polygons", polygons},        {"segments", segments}, {"points", points}};
 }
 
 json TreeLayer(const plan::TreeFile& file) {

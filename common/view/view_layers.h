@@ -3,10 +3,9 @@
 // kept, so that the page can project on any three variables without asking again.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "atlas/atlas_format.h"
 #include "io/sol_format.h"

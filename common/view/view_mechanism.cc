@@ -1,8 +1,8 @@
 #include "view/view_mechanism.h"
 
-#include <map>
-
 #include <fmt/format.h>
+
+#include <map>
 
 #include "diag/diagnostic.h"
 
@@ -15,13 +15,20 @@ json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); 
 
 const char* KindName(world::ShapeKind kind) {
   switch (kind) {
-    case world::ShapeKind::kMesh: return "mesh";
-    case world::ShapeKind::kBox: return "box";
-    case world::ShapeKind::kPrism: return "prism";
-    case world::ShapeKind::kSphere: return "sphere";
-    case world::ShapeKind::kCylinder: return "cylinder";
-    case world::ShapeKind::kLine: return "line";
-    case world::ShapeKind::kSegments: return "segments";
+    case world::ShapeKind::kMesh:
+      return "mesh";
+    case world::ShapeKind::kBox:
+      return "box";
+    case world::ShapeKind::kPrism:
+      return "prism";
+    case world::ShapeKind::kSphere:
+      return "sphere";
+    case world::ShapeKind::kCylinder:
+      return "cylinder";
+    case world::ShapeKind::kLine:
+      return "line";
+    case world::ShapeKind::kSegments:
+      return "segments";
   }
   return "unknown";
 }
@@ -29,12 +36,10 @@ const char* KindName(world::ShapeKind kind) {
 json ShapeJson(const world::Shape& s) {
   json points = json::array();
   for (const Eigen::Vector3d& p : s.points) points.push_back(Vec(p));
-  json out = {{"kind", KindName(s.kind)},
-              {"color", json::array({s.color.r, s.color.g, s.color.b})},
-              {"granularity", s.granularity},
-              {"points", points},
-              {"radius", s.radius},
-              {"height", s.height}};
+  json out = {
+      {"kind", KindName(s.kind)},     {"color", json::array({s.color.r, s.color.g, s.color.b})},
+      {"granularity", s.granularity}, {"points", points},
+      {"radius", s.radius},           {"height", s.height}};
   if (s.kind == world::ShapeKind::kMesh && s.mesh) {
     json vertices = json::array();
     for (const Eigen::Vector3d& v : s.mesh->vertices) vertices.push_back(Vec(v));

@@ -3,10 +3,9 @@
 // the page only multiplies matrices).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "kinematics/mechanism.h"
 #include "kinematics/scalar_formulation.h"

@@ -1,14 +1,13 @@
 // `cuik view`'s C++ side: the scene embedded in the page holds every box, chart, node and path
 // step with all coordinates, the world's shapes once, and per frame link poses computed by the
 // kinematics that close the mechanism's loop.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "atlas/atlas_builder.h"
 #include "atlas/atlas_format.h"
@@ -53,11 +52,23 @@ class ViewTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// A request naming the given files (GCC warns on designated initializers that leave fields out).
+using FileField = std::string ViewRequest::*;
+constexpr FileField kWorld = &ViewRequest::world, kBoxes = &ViewRequest::boxes,
+                    kPath = &ViewRequest::path, kAtlas = &ViewRequest::atlas,
+                    kTree = &ViewRequest::tree;
+ViewRequest Request(std::initializer_list<std::pair<FileField, std::string>> files) {
+  ViewRequest r;
+  for (const auto& [field, file] : files) r.*field = file;
+  return r;
+}
+
 // `.joints` of the four-bar for crank angle theta, one assembly mode (circle intersection).
 std::vector<double> FourbarJoints(double theta) {
   const double bx = kA * std::cos(theta), by = kA * std::sin(theta);
   const double dx = kD - bx, dy = -by, e = std::hypot(dx, dy);
-  const double along = (kB * kB - kC * kC + e * e) / (2 * e), h = std::sqrt(kB * kB - along * along);
+  const double along = (kB * kB - kC * kC + e * e) / (2 * e),
+               h = std::sqrt(kB * kB - along * along);
   const double cx = bx + (along * dx - h * dy) / e, cy = by + (along * dy + h * dx) / e;
   const double phi = std::atan2(cy - by, cx - bx), psi = std::atan2(cy, cx - kD);
   return {theta, phi - theta, psi - phi, -psi};
@@ -121,14 +132,14 @@ TEST_F(ViewTest, PathFramesCloseTheLoopAndFollowTheCrank) {
   constexpr int kSteps = 24;
   const auto path = FourbarPath(kSteps);
   WriteTextFileAtomically(File("p_path.sol"), plan::PathFileText(path));
-  const json data = RoundTrip({.world = kFourbar, .path = File("p_path.sol")});
+  const json data = RoundTrip(Request({{kWorld, kFourbar}, {kPath, File("p_path.sol")}}));
 
   ASSERT_TRUE(data.contains("path") && data.contains("mechanism"));
-  EXPECT_EQ(data["path"]["points"].size(), kSteps);
+  EXPECT_EQ(data["path"]["points"].size(), static_cast<size_t>(kSteps));
   EXPECT_EQ(data["path"]["variables"].size(), path[0].size());
   const json& mech = data["mechanism"];
   EXPECT_EQ(mech["frame_source"], "path");
-  ASSERT_EQ(mech["frames"].size(), kSteps);
+  ASSERT_EQ(mech["frames"].size(), static_cast<size_t>(kSteps));
   ASSERT_EQ(mech["links"].size(), 4u);
   // fourbar.world: the ground has a box and two cylinders, the rocker a cylinder and a sphere.
   EXPECT_EQ(mech["links"][LinkIndex(mech, "ground")]["shapes"].size(), 3u);
@@ -161,7 +172,7 @@ TEST_F(ViewTest, BoxesNamedByTheWorldGiveOneFramePerBox) {
     sol += "}\n";
   }
   WriteTextFileAtomically(File("b.sol"), sol);
-  const json data = RoundTrip({.world = kFourbar, .boxes = File("b.sol")});
+  const json data = RoundTrip(Request({{kWorld, kFourbar}, {kBoxes, File("b.sol")}}));
   ASSERT_EQ(data["boxes"]["lo"].size(), path.size());
   EXPECT_EQ(data["boxes"]["variables"].get<std::vector<std::string>>(), names);
   for (size_t b = 0; b < path.size(); ++b)
@@ -176,17 +187,17 @@ TEST_F(ViewTest, BoxesNamedByTheWorldGiveOneFramePerBox) {
 
 TEST_F(ViewTest, BoxesLackingASystemVariableAreRefused) {
   WriteTextFileAtomically(File("b.sol"), "1 (err:0 tm:0):{ 2 foo[0,1] bar[0,1] }\n");
-  EXPECT_THROW(ViewData({.world = kFourbar, .boxes = File("b.sol")}), InputError);
+  EXPECT_THROW(ViewData(Request({{kWorld, kFourbar}, {kBoxes, File("b.sol")}})), InputError);
   // Without a world they are plain boxes.
-  const json data = RoundTrip({.boxes = File("b.sol")});
+  const json data = RoundTrip(Request({{kBoxes, File("b.sol")}}));
   EXPECT_EQ(data["boxes"]["lo"].size(), 1u);
   EXPECT_FALSE(data.contains("mechanism"));
 }
 
 TEST_F(ViewTest, PathOfTheWrongSizeForTheWorldIsRefused) {
   WriteTextFileAtomically(File("p_path.sol"), plan::PathFileText({{0, 1, 2}, {1, 2, 3}}));
-  EXPECT_THROW(ViewData({.world = kFourbar, .path = File("p_path.sol")}), InputError);
-  const json data = RoundTrip({.path = File("p_path.sol")});
+  EXPECT_THROW(ViewData(Request({{kWorld, kFourbar}, {kPath, File("p_path.sol")}})), InputError);
+  const json data = RoundTrip(Request({{kPath, File("p_path.sol")}}));
   EXPECT_EQ(data["path"]["variables"], json({"x1", "x2", "x3"}));
   EXPECT_EQ(data["path"]["points"][1], json({1.0, 2.0, 3.0}));
 }
@@ -201,7 +212,7 @@ TEST_F(ViewTest, TreeNodesAndParentsAreEmbedded) {
     tree.nodes.push_back(n);
   }
   WriteTextFileAtomically(File("t.rrt"), plan::TreeFileText(tree, {"p", "q"}));
-  const json data = RoundTrip({.tree = File("t.rrt")});
+  const json data = RoundTrip(Request({{kTree, File("t.rrt")}}));
   const json& t = data["tree"];
   EXPECT_EQ(t["variables"], json({"p", "q"}));
   ASSERT_EQ(t["nodes"].size(), 7u);
@@ -216,7 +227,8 @@ TEST_F(ViewTest, TreeNodesAndParentsAreEmbedded) {
 TEST_F(ViewTest, AtlasChartsBecomeTangentPolygons) {
   Params params;
   const System sphere = ParseCuik(
-      "[SYSTEM VARS]\n x : [-2, 2]\n y : [-2, 2]\n z : [-2, 2]\n[SYSTEM EQS]\n x^2 + y^2 + z^2 = 1;\n",
+      "[SYSTEM VARS]\n x : [-2, 2]\n y : [-2, 2]\n z : [-2, 2]\n[SYSTEM EQS]\n x^2 + y^2 + z^2 = "
+      "1;\n",
       "sphere.cuik", params);
   params.r = 0.4;
   params.n_dof = 2;
@@ -225,7 +237,7 @@ TEST_F(ViewTest, AtlasChartsBecomeTangentPolygons) {
   const atlas::AtlasBuild build =
       atlas::BuildAtlas(eq, Eigen::Vector3d(0, 0, 1), atlas::AtlasOptionsFromParams(params));
   WriteTextFileAtomically(File("s.atlas"), atlas::AtlasText(build.atlas, {"x", "y", "z"}));
-  const json data = RoundTrip({.atlas = File("s.atlas")});
+  const json data = RoundTrip(Request({{kAtlas, File("s.atlas")}}));
   const json& a = data["atlas"];
   EXPECT_EQ(a["k"], 2);
   EXPECT_EQ(a["charts"], build.atlas.size());
@@ -243,7 +255,8 @@ TEST_F(ViewTest, AtlasChartsBecomeTangentPolygons) {
       EXPECT_LE((p - centre).norm(), 1.01 * 0.4 * std::sqrt(2.0) + 1e-9);
       turn += (p - centre).cross(q - centre).dot(centre) > 0 ? 1 : -1;
     }
-    EXPECT_EQ(std::abs(turn), static_cast<int>(poly.size())) << "chart " << c << ": vertices out of boundary order";
+    EXPECT_EQ(std::abs(turn), static_cast<int>(poly.size()))
+        << "chart " << c << ": vertices out of boundary order";
   }
 }
 
@@ -262,7 +275,7 @@ TEST_F(ViewTest, PageIsSelfContained) {
 }
 
 TEST_F(ViewTest, WorldAloneGivesOneFrameOfShapes) {
-  const json data = RoundTrip({.world = kFourbar});
+  const json data = RoundTrip(Request({{kWorld, kFourbar}}));
   EXPECT_EQ(data["mechanism"]["frames"].size(), 1u);
   EXPECT_EQ(data["mechanism"]["frame_source"], "rest");
   EXPECT_FALSE(data.contains("boxes"));
