@@ -10,12 +10,29 @@ set(CUIK_VIEWER_ASSETS
     three_module=${CUIK_THREE_DIR}/build/three.module.js
     three_orbit=${CUIK_THREE_DIR}/examples/jsm/controls/OrbitControls.js)
 
-if(NOT EXISTS ${CUIK_THREE_DIR}/build/three.module.js)
+# The installed three.js must be the one the lock pins (after a version bump, configure again).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CUIK_VIEWER_DIR}/package-lock.json)
+file(READ ${CUIK_VIEWER_DIR}/package-lock.json lock_text)
+string(JSON CUIK_THREE_PINNED GET "${lock_text}" packages node_modules/three version)
+set(three_installed "")
+if(EXISTS ${CUIK_THREE_DIR}/package.json)
+  file(READ ${CUIK_THREE_DIR}/package.json three_package)
+  string(JSON three_installed GET "${three_package}" version)
+endif()
+if(NOT three_installed STREQUAL CUIK_THREE_PINNED)
   find_program(CUIK_NPM npm)
   if(CUIK_NPM)
-    message(STATUS "three.js is not installed: running npm ci in ${CUIK_VIEWER_DIR}")
+    message(STATUS "three.js ${CUIK_THREE_PINNED} is not installed: running npm ci in ${CUIK_VIEWER_DIR}")
     execute_process(COMMAND ${CUIK_NPM} ci --no-audit --no-fund WORKING_DIRECTORY ${CUIK_VIEWER_DIR}
                     RESULT_VARIABLE npm_result)
+  endif()
+endif()
+if(EXISTS ${CUIK_THREE_DIR}/package.json)
+  file(READ ${CUIK_THREE_DIR}/package.json three_package)
+  string(JSON three_installed GET "${three_package}" version)
+  if(NOT three_installed STREQUAL CUIK_THREE_PINNED)
+    message(FATAL_ERROR "three.js ${three_installed} is installed in ${CUIK_VIEWER_DIR}, but "
+                        "package-lock.json pins ${CUIK_THREE_PINNED}: run `npm ci` there")
   endif()
 endif()
 foreach(asset IN LISTS CUIK_VIEWER_ASSETS)

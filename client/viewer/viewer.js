@@ -127,13 +127,14 @@ export function start(THREE, OrbitControls, data) {
   let frame = 0;
   let playing = false;
   let last = 0;
-  if (!mech || frames.length === 0) {
+  if (!mech || frames.length <= 1) {  // nothing to animate ("rest": one configuration)
     $('animation-controls').style.display = 'none';
   } else {
     slider.max = String(frames.length - 1);
     $('frame-note').textContent = mech.frame_source === 'path'
         ? 'frames: the steps of the path' : 'frames: the solution boxes (their centres)';
   }
+  if (!data.boxes && !data.atlas) $('opacity-controls').style.display = 'none';
 
   function SetFrame(f, quiet) {
     frame = Math.max(0, Math.min(frames.length - 1, f | 0));
