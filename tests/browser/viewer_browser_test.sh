@@ -19,7 +19,7 @@ node "$here/fourbar_path.cjs" "$work/crank.joints" 72
 awk 'NR==1{n=NF} {rows[NR]=$0} END{print NR, n, 0, 0; for(i=1;i<=NR;i++) print rows[i]}' \
   "$work/crank.links" > "$work/fourbar_path.sol"
 # The solution boxes too (both assembly modes: two closed curves of boxes).
-"$cuik" solve "$work/fourbar.world" >/dev/null 2>&1
+"$cuik" solve "$work/fourbar.world" >/dev/null
 "$cuik" view --world "$work/fourbar.world" --boxes "$work/fourbar.sol" --path "$work/fourbar_path.sol" \
   ${vars:+--vars "$vars"} --out "$work/fourbar.html"
 timeout 75 node "$here/viewer_check.cjs" "$work/fourbar.html" ${shot:+"$shot"}
