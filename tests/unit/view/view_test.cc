@@ -274,6 +274,35 @@ TEST_F(ViewTest, PageIsSelfContained) {
   EXPECT_NE(page.find("<title>x&lt;y</title>"), std::string::npos);
 }
 
+// A mesh body is embedded with its vertices and faces, hidden shapes are not, obstacles are.
+TEST_F(ViewTest, MeshesObstaclesAndHiddenShapes) {
+  WriteTextFileAtomically(File("tet.off"),
+                          "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                          "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  WriteTextFileAtomically(File("m.world"),
+                          "[LINKS]\n"
+                          " base : color (0.2,0.4,0.6) body \"tet.off\"\n"
+                          " arm : box (0,0,0) (1,0.1,0.1) sphere 0.2 (1,0,0) hidden\n"
+                          "[JOINTS]\n"
+                          " revolute: base (0,0,0) (0,0,1) arm (0,0,0) (0,0,1)\n"
+                          "[OBSTACLES]\n"
+                          " wall : box (2,-1,0) (2.1,1,1)\n");
+  const json data = RoundTrip(Request({{kWorld, File("m.world")}}));
+  const json& mech = data["mechanism"];
+  const json& base = mech["links"][LinkIndex(mech, "base")]["shapes"];
+  ASSERT_EQ(base.size(), 1u);
+  EXPECT_EQ(base[0]["kind"], "mesh");
+  EXPECT_EQ(base[0]["vertices"].size(), 4u);
+  EXPECT_EQ(base[0]["faces"].size(), 4u);
+  EXPECT_EQ(base[0]["faces"][0], json({0, 2, 1}));
+  EXPECT_NEAR(base[0]["color"][2].get<double>(), 0.6, 1e-12);
+  const json& arm = mech["links"][LinkIndex(mech, "arm")]["shapes"];
+  ASSERT_EQ(arm.size(), 1u);  // the hidden sphere is left out
+  EXPECT_EQ(arm[0]["kind"], "box");
+  ASSERT_EQ(mech["obstacles"].size(), 1u);
+  EXPECT_EQ(mech["obstacles"][0]["points"][1], json({2.1, 1.0, 1.0}));
+}
+
 TEST_F(ViewTest, WorldAloneGivesOneFrameOfShapes) {
   const json data = RoundTrip(Request({{kWorld, kFourbar}}));
   EXPECT_EQ(data["mechanism"]["frames"].size(), 1u);
