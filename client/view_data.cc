@@ -22,6 +22,7 @@ namespace {
 using nlohmann::json;
 
 constexpr uint64_t kMaxInput = 1ULL << 30;
+constexpr size_t kMaxFrames = 5000;  // a six-link robot: about 7 MB of poses
 
 std::shared_ptr<const WorldProblem> LoadWorld(const ViewRequest& r) {
   const std::string base = StripExtension(r.world, ".world");
@@ -49,26 +50,44 @@ json RestFrame(const WorldProblem& p, const std::string& world_file) {
   return view::FramePoses(p.world, m.PosesFromJoints(q), m.LinkLengths(q));
 }
 
+// The items (path steps or boxes) that get a frame: all of them up to kMaxFrames, else evenly
+// spaced ones, the last included, so that huge box files still give a page of sensible size.
+std::vector<size_t> FrameItems(size_t count) {
+  std::vector<size_t> items;
+  if (count <= kMaxFrames) {
+    for (size_t i = 0; i < count; ++i) items.push_back(i);
+    return items;
+  }
+  for (size_t k = 0; k < kMaxFrames; ++k) items.push_back(k * (count - 1) / (kMaxFrames - 1));
+  return items;
+}
+
 json Mechanism(const WorldProblem& p, const ViewRequest& r, const json& data,
                const std::vector<SolFileBox>& boxes, const std::vector<std::vector<double>>& path) {
   const kinematics::ScalarFormulation& f = *p.generated.scalar;
   json mech = view::MechanismShapes(p.world);
   json frames = json::array();
+  std::vector<size_t> items;
   if (data.contains("path")) {
     mech["frame_source"] = "path";
-    for (const auto& step : path)
+    items = FrameItems(path.size());
+    for (size_t i : items)
       frames.push_back(
-          view::FrameOfPoint(f, *p.mechanism, view::PointFromLinksSample(f, step, r.path)));
+          view::FrameOfPoint(f, *p.mechanism, view::PointFromLinksSample(f, path[i], r.path)));
   } else if (data.contains("boxes")) {
     mech["frame_source"] = "boxes";
-    for (const SolFileBox& b : boxes)
+    items = FrameItems(boxes.size());
+    for (size_t i : items)
       frames.push_back(view::FrameOfPoint(
-          f, *p.mechanism, view::PointFromNamedValues(f, b.names, Center(b.box), r.boxes)));
+          f, *p.mechanism,
+          view::PointFromNamedValues(f, boxes[i].names, Center(boxes[i].box), r.boxes)));
   } else {
     mech["frame_source"] = "rest";
     frames.push_back(RestFrame(p, r.world));
+    items.push_back(0);
   }
   mech["frames"] = std::move(frames);
+  mech["frame_items"] = items;
   return mech;
 }
 

@@ -22,8 +22,9 @@ struct ViewRequest {
 
 /// The scene as the page reads it: `{title, defaults, boxes?, atlas?, tree?, path?,
 /// mechanism?}` (layers: view/view_layers.h; mechanism: view/view_mechanism.h's shapes plus
-/// `frames` and `frame_source` "path" or "boxes"). Throws InputError on unreadable or
-/// inconsistent input (a path or box file that does not fit the world).
+/// `frames`, `frame_source` ("path", "boxes" or "rest") and `frame_items`, the step or box of
+/// each frame: all of them up to 5000, else 5000 evenly spaced). Throws InputError on
+/// unreadable or inconsistent input (a path or box file that does not fit the world).
 nlohmann::json ViewData(const ViewRequest& request);
 
 /// A title for the page: the first file named, without folder and extension.

@@ -159,8 +159,9 @@ export function start(THREE, OrbitControls, data) {
     const layer = data[mech.frame_source];
     const axes = layer && LayerAxes(layer);
     if (!axes) { marker.visible = false; cspace.render(); return; }
+    const item = mech.frame_items[frame];  // the step or box the frame shows
     const x = mech.frame_source === 'path'
-        ? layer.points[frame] : layer.lo[frame].map((lo, i) => (lo + layer.hi[frame][i]) / 2);
+        ? layer.points[item] : layer.lo[item].map((lo, i) => (lo + layer.hi[item][i]) / 2);
     marker.position.set(...Pick(x, axes));
     marker.scale.setScalar(cspace.size() * 0.025);
     marker.visible = true;
@@ -384,8 +385,13 @@ function AddBoxes(THREE, group, layer, axes, alpha) {
   if (n === 0) return;
   const lo = layer.lo.map((b) => axes.map((a) => (a < 0 ? 0 : b[a])));
   const hi = layer.hi.map((b) => axes.map((a) => (a < 0 ? 0 : b[a])));
-  const span = [0, 1, 2].map((i) => Math.max(...hi.map((h) => h[i])) - Math.min(...lo.map((l) => l[i])));
-  const sliver = Math.max(...span, 1e-9) * 0.004;
+  let span = 1e-9;  // (loops: spreading 10^5 boxes into Math.max overflows the stack)
+  for (let i = 0; i < 3; ++i) {
+    let a = Infinity, b = -Infinity;
+    for (let k = 0; k < n; ++k) a = Math.min(a, lo[k][i]), b = Math.max(b, hi[k][i]);
+    span = Math.max(span, b - a);
+  }
+  const sliver = span * 0.004;
   const mesh = new THREE.InstancedMesh(new THREE.BoxGeometry(1, 1, 1),
                                        TranslucentMaterial(THREE, LAYER_COLOURS.boxes, alpha), n);
   const m = new THREE.Matrix4();

@@ -54,9 +54,9 @@ class ViewTest : public ::testing::Test {
 
 // A request naming the given files (GCC warns on designated initializers that leave fields out).
 using FileField = std::string ViewRequest::*;
-constexpr FileField kWorld = &ViewRequest::world, kBoxes = &ViewRequest::boxes,
-                    kPath = &ViewRequest::path, kAtlas = &ViewRequest::atlas,
-                    kTree = &ViewRequest::tree;
+constexpr FileField kWorldFile = &ViewRequest::world, kBoxFile = &ViewRequest::boxes,
+                    kPathFile = &ViewRequest::path, kAtlasFile = &ViewRequest::atlas,
+                    kTreeFile = &ViewRequest::tree;
 ViewRequest Request(std::initializer_list<std::pair<FileField, std::string>> files) {
   ViewRequest r;
   for (const auto& [field, file] : files) r.*field = file;
@@ -92,6 +92,20 @@ std::vector<std::vector<double>> FourbarPath(int steps) {
     path.push_back(sample);
   }
   return path;
+}
+
+// A box file of `count` small boxes about the steps of path (cycling), named by names.
+std::string BoxFileText(const std::vector<std::vector<double>>& path,
+                        const std::vector<std::string>& names, size_t count) {
+  std::string sol = "% boxes about the steps of a crank turn\n";
+  for (size_t b = 0; b < count; ++b) {
+    const std::vector<double>& x = path[b % path.size()];
+    sol += fmt::format("{} (err:0 tm:0):{{ {} ", b + 1, names.size());
+    for (size_t i = 0; i < names.size(); ++i)
+      sol += fmt::format("{}[{:.15g},{:.15g}] ", names[i], x[i] - 1e-7, x[i] + 1e-7);
+    sol += "}\n";
+  }
+  return sol;
 }
 
 Eigen::Vector3d Apply(const json& pose, const Eigen::Vector3d& p) {
@@ -132,13 +146,14 @@ TEST_F(ViewTest, PathFramesCloseTheLoopAndFollowTheCrank) {
   constexpr int kSteps = 24;
   const auto path = FourbarPath(kSteps);
   WriteTextFileAtomically(File("p_path.sol"), plan::PathFileText(path));
-  const json data = RoundTrip(Request({{kWorld, kFourbar}, {kPath, File("p_path.sol")}}));
+  const json data = RoundTrip(Request({{kWorldFile, kFourbar}, {kPathFile, File("p_path.sol")}}));
 
   ASSERT_TRUE(data.contains("path") && data.contains("mechanism"));
   EXPECT_EQ(data["path"]["points"].size(), static_cast<size_t>(kSteps));
   EXPECT_EQ(data["path"]["variables"].size(), path[0].size());
   const json& mech = data["mechanism"];
   EXPECT_EQ(mech["frame_source"], "path");
+  EXPECT_EQ(mech["frame_items"].size(), static_cast<size_t>(kSteps));
   ASSERT_EQ(mech["frames"].size(), static_cast<size_t>(kSteps));
   ASSERT_EQ(mech["links"].size(), 4u);
   // fourbar.world: the ground has a box and two cylinders, the rocker a cylinder and a sphere.
@@ -164,15 +179,9 @@ TEST_F(ViewTest, BoxesNamedByTheWorldGiveOneFramePerBox) {
   params.representation = Representation::kFlinks;
   const auto p = LoadWorldProblem(kFourbar, params, Representation::kFlinks);
   const std::vector<std::string> names = view::SystemVariableNames(*p->generated.scalar);
-  std::string sol = "% boxes about the steps of a crank turn\n";
-  for (size_t b = 0; b < path.size(); ++b) {
-    sol += fmt::format("{} (err:0 tm:0):{{ {} ", b + 1, names.size());
-    for (size_t i = 0; i < names.size(); ++i)
-      sol += fmt::format("{}[{:.15g},{:.15g}] ", names[i], path[b][i] - 1e-7, path[b][i] + 1e-7);
-    sol += "}\n";
-  }
+  const std::string sol = BoxFileText(path, names, path.size());
   WriteTextFileAtomically(File("b.sol"), sol);
-  const json data = RoundTrip(Request({{kWorld, kFourbar}, {kBoxes, File("b.sol")}}));
+  const json data = RoundTrip(Request({{kWorldFile, kFourbar}, {kBoxFile, File("b.sol")}}));
   ASSERT_EQ(data["boxes"]["lo"].size(), path.size());
   EXPECT_EQ(data["boxes"]["variables"].get<std::vector<std::string>>(), names);
   for (size_t b = 0; b < path.size(); ++b)
@@ -185,19 +194,49 @@ TEST_F(ViewTest, BoxesNamedByTheWorldGiveOneFramePerBox) {
   ExpectLoopClosed(data["mechanism"], 1e-6);  // box centres: on the manifold to the box size
 }
 
+// Huge box files get evenly spaced frames (the first and the last box included), each the FK of
+// its box.
+TEST_F(ViewTest, HugeBoxFilesAreSampledForFrames) {
+  const auto path = FourbarPath(7);
+  Params params;
+  params.representation = Representation::kFlinks;
+  const auto p = LoadWorldProblem(kFourbar, params, Representation::kFlinks);
+  const std::vector<std::string> names = view::SystemVariableNames(*p->generated.scalar);
+  constexpr size_t kBoxes = 6001;
+  WriteTextFileAtomically(File("b.sol"), BoxFileText(path, names, kBoxes));
+  const json data = RoundTrip(Request({{kWorldFile, kFourbar}, {kBoxFile, File("b.sol")}}));
+  EXPECT_EQ(data["boxes"]["lo"].size(), kBoxes);
+  const json& mech = data["mechanism"];
+  const auto items = mech["frame_items"].get<std::vector<size_t>>();
+  ASSERT_EQ(items.size(), 5000u);
+  ASSERT_EQ(mech["frames"].size(), items.size());
+  EXPECT_EQ(items.front(), 0u);
+  EXPECT_EQ(items.back(), kBoxes - 1);
+  for (size_t k = 1; k < items.size(); ++k) ASSERT_LT(items[k - 1], items[k]);
+  // Frame k shows box items[k]: its crank is at that box's step of the turn.
+  const int crank = LinkIndex(mech, "crank");
+  for (size_t k = 0; k < items.size(); k += 611) {
+    const double theta = 2 * std::numbers::pi * static_cast<double>(items[k] % path.size()) / 7;
+    const Eigen::Vector3d tip = Apply(mech["frames"][k][crank], {kA, 0, 0});
+    EXPECT_NEAR(tip.x(), kA * std::cos(theta), 1e-6) << k;
+    EXPECT_NEAR(tip.y(), kA * std::sin(theta), 1e-6) << k;
+  }
+}
+
 TEST_F(ViewTest, BoxesLackingASystemVariableAreRefused) {
   WriteTextFileAtomically(File("b.sol"), "1 (err:0 tm:0):{ 2 foo[0,1] bar[0,1] }\n");
-  EXPECT_THROW(ViewData(Request({{kWorld, kFourbar}, {kBoxes, File("b.sol")}})), InputError);
+  EXPECT_THROW(ViewData(Request({{kWorldFile, kFourbar}, {kBoxFile, File("b.sol")}})), InputError);
   // Without a world they are plain boxes.
-  const json data = RoundTrip(Request({{kBoxes, File("b.sol")}}));
+  const json data = RoundTrip(Request({{kBoxFile, File("b.sol")}}));
   EXPECT_EQ(data["boxes"]["lo"].size(), 1u);
   EXPECT_FALSE(data.contains("mechanism"));
 }
 
 TEST_F(ViewTest, PathOfTheWrongSizeForTheWorldIsRefused) {
   WriteTextFileAtomically(File("p_path.sol"), plan::PathFileText({{0, 1, 2}, {1, 2, 3}}));
-  EXPECT_THROW(ViewData(Request({{kWorld, kFourbar}, {kPath, File("p_path.sol")}})), InputError);
-  const json data = RoundTrip(Request({{kPath, File("p_path.sol")}}));
+  EXPECT_THROW(ViewData(Request({{kWorldFile, kFourbar}, {kPathFile, File("p_path.sol")}})),
+               InputError);
+  const json data = RoundTrip(Request({{kPathFile, File("p_path.sol")}}));
   EXPECT_EQ(data["path"]["variables"], json({"x1", "x2", "x3"}));
   EXPECT_EQ(data["path"]["points"][1], json({1.0, 2.0, 3.0}));
 }
@@ -212,7 +251,7 @@ TEST_F(ViewTest, TreeNodesAndParentsAreEmbedded) {
     tree.nodes.push_back(n);
   }
   WriteTextFileAtomically(File("t.rrt"), plan::TreeFileText(tree, {"p", "q"}));
-  const json data = RoundTrip(Request({{kTree, File("t.rrt")}}));
+  const json data = RoundTrip(Request({{kTreeFile, File("t.rrt")}}));
   const json& t = data["tree"];
   EXPECT_EQ(t["variables"], json({"p", "q"}));
   ASSERT_EQ(t["nodes"].size(), 7u);
@@ -237,7 +276,7 @@ TEST_F(ViewTest, AtlasChartsBecomeTangentPolygons) {
   const atlas::AtlasBuild build =
       atlas::BuildAtlas(eq, Eigen::Vector3d(0, 0, 1), atlas::AtlasOptionsFromParams(params));
   WriteTextFileAtomically(File("s.atlas"), atlas::AtlasText(build.atlas, {"x", "y", "z"}));
-  const json data = RoundTrip(Request({{kAtlas, File("s.atlas")}}));
+  const json data = RoundTrip(Request({{kAtlasFile, File("s.atlas")}}));
   const json& a = data["atlas"];
   EXPECT_EQ(a["k"], 2);
   EXPECT_EQ(a["charts"], build.atlas.size());
@@ -287,7 +326,7 @@ TEST_F(ViewTest, MeshesObstaclesAndHiddenShapes) {
                           " revolute: base (0,0,0) (0,0,1) arm (0,0,0) (0,0,1)\n"
                           "[OBSTACLES]\n"
                           " wall : box (2,-1,0) (2.1,1,1)\n");
-  const json data = RoundTrip(Request({{kWorld, File("m.world")}}));
+  const json data = RoundTrip(Request({{kWorldFile, File("m.world")}}));
   const json& mech = data["mechanism"];
   const json& base = mech["links"][LinkIndex(mech, "base")]["shapes"];
   ASSERT_EQ(base.size(), 1u);
@@ -304,7 +343,7 @@ TEST_F(ViewTest, MeshesObstaclesAndHiddenShapes) {
 }
 
 TEST_F(ViewTest, WorldAloneGivesOneFrameOfShapes) {
-  const json data = RoundTrip(Request({{kWorld, kFourbar}}));
+  const json data = RoundTrip(Request({{kWorldFile, kFourbar}}));
   EXPECT_EQ(data["mechanism"]["frames"].size(), 1u);
   EXPECT_EQ(data["mechanism"]["frame_source"], "rest");
   EXPECT_FALSE(data.contains("boxes"));
