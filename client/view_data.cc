@@ -22,7 +22,7 @@ namespace {
 using nlohmann::json;
 
 constexpr uint64_t kMaxInput = 1ULL << 30;
-constexpr size_t kMaxFrames = 5000;  // a six-link robot: about 7 MB of poses
+constexpr size_t kMaxFrames = 5000;  // a seven-link robot: about 8 MB of poses
 
 std::shared_ptr<const WorldProblem> LoadWorld(const ViewRequest& r) {
   const std::string base = StripExtension(r.world, ".world");
