@@ -96,6 +96,23 @@ async function Main() {
     Check(projected.differing[0] > 0, `choosing Z = ${other} redraws the projection`);
     await page.locator('#var-z').selectOption(current);
 
+    // Play advances the frames by itself; Pause stops them.
+    await page.locator('#play').click();
+    await page.waitForFunction(() => window.cuikViewer.frame() > 2, null, { timeout: 10000 });
+    await page.locator('#play').click();
+    const paused = await page.evaluate(() => window.cuikViewer.frame());
+    await page.waitForTimeout(300);
+    Check(paused > 2 && (await page.evaluate(() => window.cuikViewer.frame())) === paused,
+          `Play ran to frame ${paused + 1} and Pause held it`);
+    await slider.fill('0');
+
+    // The translucency slider changes the boxes' look.
+    const before = await cspace.screenshot();
+    await page.locator('#opacity').fill('1');
+    const opaque = await Compare(page, [before, await cspace.screenshot()]);
+    Check(opaque.differing[0] > 0, `the translucency slider redraws the boxes (${opaque.differing[0]} pixels)`);
+    await page.locator('#opacity').fill('0.5');
+
     // Toggling the mechanism layer off empties its view; on again restores it.
     await page.locator('#layer-mechanism').setChecked(false);
     const off = await Compare(page, [await mech.screenshot()]);
