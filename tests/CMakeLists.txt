@@ -54,3 +54,4 @@ set_tests_properties(BackupRestoreSmokeTest PROPERTIES TIMEOUT 180 RUN_SERIAL TR
 add_test(NAME AtlasSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/atlas_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(AtlasSmokeTest PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE)
+add_subdirectory(browser)  # ViewerBrowserTest: cuik view in headless Chromium
