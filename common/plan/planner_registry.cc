@@ -3,6 +3,11 @@
 #include <functional>
 #include <utility>
 
+#include "plan/atlas_astar.h"
+#include "plan/atlas_gbf.h"
+#include "plan/cbirrt.h"
+#include "plan/ccrrt.h"
+
 namespace cuik::plan {
 namespace {
 
@@ -11,6 +16,10 @@ using Factory = std::function<std::unique_ptr<Planner>()>;
 // One line per planner. Keep in the order `--help` should list them.
 const std::vector<std::pair<std::string, Factory>>& Table() {
   static const std::vector<std::pair<std::string, Factory>> table = {
+      {"astar", [] { return std::make_unique<AtlasAStarPlanner>(); }},
+      {"gbf", [] { return std::make_unique<AtlasGbfPlanner>(); }},
+      {"ccrrt", [] { return std::make_unique<CcRrtPlanner>(); }},
+      {"cbirrt", [] { return std::make_unique<CbiRrtPlanner>(); }},
   };
   return table;
 }

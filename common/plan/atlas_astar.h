@@ -1,0 +1,25 @@
+// A* over charts generated on demand (`astar`, the original's AtlasAStar; ALGORITHMS.md §6.7):
+// the nodes are the charts of an Atlas grown from a chart at the start; popping a chart expands
+// every external vertex of its polytope (ExpandChart), and its neighbours are reached through
+// the midpoint connection of chart_walk.h, whose length is the edge cost (infinite when a point
+// on it is invalid: collision or out of the domain). The heuristic is the Euclidean distance of a
+// centre to the goal. Success when a popped chart covers the goal and a walk inside it reaches
+// it. The polytope of a chart has 2^k vertices, so A* refuses k > kMaxAStarDimension (unsolved).
+#pragma once
+
+#include "plan/planner.h"
+
+namespace cuik::plan {
+
+/// Largest manifold dimension A* accepts (its charts' polytopes start as 2^k-vertex boxes).
+inline constexpr int kMaxAStarDimension = 10;
+
+/// The `astar` planner. Stateless.
+class AtlasAStarPlanner : public Planner {
+ public:
+  /// Plans with A*; limits.max_nodes caps the number of charts.
+  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
+                  const PlannerOptions& options) const override;
+};
+
+}  // namespace cuik::plan
