@@ -90,10 +90,8 @@ class AStarSearch {
       atlas::ExpansionResult e = atlas::ExpandChart(*space_.equations, parent, corner * (r / corner.norm()),
                                                     space_.chart, ws_, filter_);
       if (e.status == atlas::ExpansionStatus::kNewChart) {
-        if (atlas_.FindCompatibleChart(e.frame) < 0) {
-          atlas_.AddChart(std::move(e.frame), id);
-          nodes_.emplace_back();
-        }
+        atlas_.AddChart(std::move(e.frame), id);
+        nodes_.emplace_back();
       } else if (e.status == atlas::ExpansionStatus::kOutOfDomain) {
         atlas_.mutable_chart(id).frontier = true;
       }

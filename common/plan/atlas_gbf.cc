@@ -38,7 +38,7 @@ class GbfSearch {
     std::optional<atlas::ChartFrame> first =
         atlas::MakeChartFrame(*space_.equations, query_.start, space_.chart, ws_, &why);
     if (!first) throw std::invalid_argument("no chart at the start: " + why);
-    charts_.push_back({std::move(*first)});
+    charts_.push_back({std::move(*first), -1, 0, false, {}});
     Push(0);
     while (!heap_.empty() && !deadline_.Expired() &&
            static_cast<int>(charts_.size()) < limits_.max_nodes) {

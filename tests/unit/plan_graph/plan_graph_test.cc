@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -114,8 +115,10 @@ TEST(PlanGraphTest, AStarIsNearTheGeodesicOnASphere) {
   ASSERT_TRUE(r.solved);
   EXPECT_EQ(PathProblem(m.space, r.path, q.start, q.goal, 3 * m.space.delta), "");
   const double length = PathLength(r.path);
-  EXPECT_GE(length, angle - 1e-6);  // nothing is shorter than the geodesic
+  // Chords of at most 2 DELTA are shorter than their arcs by a relative (2 DELTA)^2 / 24 at most.
+  EXPECT_GE(length, (1 - 1e-3) * angle);
   EXPECT_LE(length, 1.25 * angle) << "A* path " << length << " vs geodesic " << angle;
+  std::printf("A* on the sphere: path %.4f, geodesic %.4f (ratio %.3f)\n", length, angle, length / angle);
 }
 
 TEST(PlanGraphTest, AStarIsNearTheGeodesicOnACircle) {
@@ -125,7 +128,7 @@ TEST(PlanGraphTest, AStarIsNearTheGeodesicOnACircle) {
   const PlanResult r = MakePlanner("astar")->Plan(m.space, q, Limits(1), PlannerOptions{});
   ASSERT_TRUE(r.solved);
   EXPECT_EQ(PathProblem(m.space, r.path, q.start, q.goal, 3 * m.space.delta), "");
-  EXPECT_GE(PathLength(r.path), angle - 1e-6);
+  EXPECT_GE(PathLength(r.path), (1 - 1e-3) * angle);
   EXPECT_LE(PathLength(r.path), 1.02 * angle);
 }
 
