@@ -25,6 +25,21 @@ struct SearchNode {
   std::vector<Eigen::VectorXd> via;  // points of the connection from pred (ends at the centre)
 };
 
+// A queued connection pred -> chart: validated (g is the walked length) or lazy (g is a lower
+// bound, the connection not yet walked).
+struct Entry {
+  double f;
+  double g;
+  int chart;
+  int pred;
+  bool validated;
+  bool operator>(const Entry& o) const {
+    if (f != o.f) return f > o.f;
+    if (chart != o.chart) return chart > o.chart;
+    return validated < o.validated;
+  }
+};
+
 class AStarSearch {
  public:
   AStarSearch(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
@@ -41,16 +56,22 @@ class AStarSearch {
     atlas_.AddChart(std::move(*first), -1);
     nodes_.resize(1);
     nodes_[0].g = 0;
-    heap_.emplace(Heuristic(0), 0);
+    heap_.push({Heuristic(0), 0, 0, -1, true});
     while (!heap_.empty() && !deadline_.Expired() && atlas_.size() < limits_.max_nodes) {
-      const auto [f, id] = heap_.top();
+      const Entry e = heap_.top();
       heap_.pop();
-      if (nodes_[id].closed) continue;
-      nodes_[id].closed = true;
+      SearchNode& node = nodes_[e.chart];
+      if (node.closed) continue;
+      if (!e.validated) {
+        Validate(e);
+        continue;
+      }
+      if (e.g > node.g) continue;  // a cheaper connection was validated since
+      node.closed = true;
       ++result_.stats.iterations;
-      if (TryGoal(id)) break;
-      ExpandAll(id);
-      Relax(id);
+      if (TryGoal(e.chart)) break;
+      ExpandAll(e.chart);
+      Relax(e.chart);
     }
     Finish();
   }
@@ -101,20 +122,28 @@ class AStarSearch {
     }
   }
 
+  // Lazy edges: a neighbour is queued with the straight distance between the centres (a lower
+  // bound of the connection's length); the connection is walked only when that entry is popped.
   void Relax(int id) {
-    const std::vector<int> neighbours = atlas_.chart(id).neighbours;
-    const atlas::ChartFrame& from = atlas_.chart(id).frame;
-    for (int j : neighbours) {
+    const Eigen::VectorXd& c = atlas_.chart(id).frame.centre;
+    for (int j : atlas_.chart(id).neighbours) {
       if (nodes_[j].closed || atlas_.chart(j).singular) continue;
-      ChartWalk walk = ConnectCentres(space_, from, atlas_.chart(j).frame, valid_, ws_);
-      if (!walk.complete) continue;  // infinite cost
-      const double g = nodes_[id].g + walk.length;
-      if (g >= nodes_[j].g) continue;
-      nodes_[j].g = g;
-      nodes_[j].pred = id;
-      nodes_[j].via = std::move(walk.points);
-      heap_.emplace(g + Heuristic(j), j);
+      const double g = nodes_[id].g + (atlas_.chart(j).frame.centre - c).norm();
+      if (g < nodes_[j].g) heap_.push({g + Heuristic(j), g, j, id, false});
     }
+  }
+
+  // Walks the connection of a popped lazy entry; an invalid point makes the edge infinite.
+  void Validate(const Entry& e) {
+    ChartWalk walk = ConnectCentres(space_, atlas_.chart(e.pred).frame, atlas_.chart(e.chart).frame, valid_, ws_);
+    if (!walk.complete) return;
+    const double g = nodes_[e.pred].g + walk.length;
+    SearchNode& node = nodes_[e.chart];
+    if (g >= node.g) return;
+    node.g = g;
+    node.pred = e.pred;
+    node.via = std::move(walk.points);
+    heap_.push({g + Heuristic(e.chart), g, e.chart, e.pred, true});
   }
 
   void Finish() {
@@ -142,8 +171,8 @@ class AStarSearch {
   Deadline deadline_;
   atlas::ChartWorkspace ws_;
   std::vector<SearchNode> nodes_;
-  // Min-heap on (g + h, chart); stale entries are skipped when popped (closed).
-  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> heap_;
+  // Min-heap on f = g + h (ties: lower chart id, then the validated entry).
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap_;
 };
 
 }  // namespace

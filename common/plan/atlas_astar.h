@@ -2,8 +2,10 @@
 // the nodes are the charts of an Atlas grown from a chart at the start; popping a chart expands
 // every external vertex of its polytope (ExpandChart), and its neighbours are reached through
 // the midpoint connection of chart_walk.h, whose length is the edge cost (infinite when a point
-// on it is invalid: collision or out of the domain). The heuristic is the Euclidean distance of a
-// centre to the goal. Success when a popped chart covers the goal and a walk inside it reaches
+// on it is invalid: collision or out of the domain). Edges are evaluated lazily: a neighbour is
+// queued with the straight distance between the centres (a lower bound of the walk) and the walk
+// is made when that entry is popped, so most edges are never walked. The heuristic is the
+// Euclidean distance of a centre to the goal. Success when a popped chart covers the goal and a walk inside it reaches
 // it. The polytope of a chart has 2^k vertices, so A* refuses k > kMaxAStarDimension (unsolved).
 #pragma once
 

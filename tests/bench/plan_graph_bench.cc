@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     } else {
       q = {g->samples.at(0), g->samples.at(1)};
     }
-    for (const std::string& planner : {"astar", "gbf", "ccrrt", "cbirrt"}) {
+    for (const std::string planner : {"astar", "gbf", "ccrrt", "cbirrt"}) {
       if (!planner_only.empty() && planner != planner_only) continue;
       std::vector<double> times, lengths, nodes;
       int solved = 0;
