@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <string>
 
@@ -151,6 +153,37 @@ TEST(PlanGraphTest, ExampleStartsAndGoalsAreValid) {
     EXPECT_EQ(atlas::ManifoldDimensionAt(*p.equations, g->samples[0], p.loaded.ready.params.epsilon),
               g->space.chart.k);
   }
+}
+
+// cyclooctane.cuik from its .links start with its .param (DETECT_BIFURCATIONS = 2): the atlas
+// closes, locates singular points where the sphere and the Klein bottle meet, and covers every
+// reference point of expected.json (random Newton projections, which land on both sheets).
+TEST(PlanGraphTest, CyclooctaneAtlasCrossesTheBifurcations) {
+  const auto g = LoadGraphProblem(Example("cyclooctane") + ".cuik");
+  const AtlasProblem& p = *g->problem;
+  ASSERT_EQ(p.options.detect_bifurcations, 2);
+  const std::string links = p.DefaultStartFile();
+  const Eigen::VectorXd start = p.SimplifiedStart(p.StartFromFile(links), links);
+  atlas::AtlasOptions o = p.options;
+  o.chart.k = atlas::ManifoldDimensionAt(*p.equations, start, o.chart.epsilon);
+  ASSERT_EQ(o.chart.k, 2);
+  const atlas::AtlasBuild b = atlas::BuildAtlas(*p.equations, start, o);
+  EXPECT_EQ(b.atlas.CountOpen(), 0);
+  EXPECT_GT(b.atlas.CountSingular(), 0);
+  EXPECT_GT(b.stats.branch_charts, 0);
+  std::ifstream in(std::string(CUIK_SOURCE_DIR) + "/examples/expected.json");
+  const nlohmann::json refs = nlohmann::json::parse(in)["cyclooctane"]["reference_points"];
+  const System& s = p.loaded.ready.original;
+  int uncovered = 0;
+  for (const auto& ref : refs) {
+    std::vector<double> x(s.variables.size());
+    for (size_t v = 0; v < x.size(); ++v) x[v] = ref.at(s.variables[v].name).get<double>();
+    const std::vector<double> y = p.prepared.map.ToSimplified(x);
+    uncovered += b.atlas.FindChart(Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()))) < 0;
+  }
+  EXPECT_EQ(uncovered, 0) << "of " << refs.size() << " reference points";
+  std::printf("cyclooctane atlas: %d charts, %d singular, %d branch charts, %.2f s\n", b.atlas.size(),
+              b.atlas.CountSingular(), b.stats.branch_charts, b.stats.seconds);
 }
 
 }  // namespace
