@@ -153,6 +153,20 @@ TEST(PlanGraphTest, ExampleStartsAndGoalsAreValid) {
     EXPECT_EQ(atlas::ManifoldDimensionAt(*p.equations, g->samples[0], p.loaded.ready.params.epsilon),
               g->space.chart.k);
   }
+  // The atlas starts of the five-bar and cyclooctane worlds.
+  for (const std::string name : {"fivebar", "cyclooctane"}) {
+    SCOPED_TRACE(name);
+    const auto g = LoadGraphProblem(Example(name) + ".world");
+    const AtlasProblem& p = *g->problem;
+    const auto rows = kinematics::ReadSamples(p.loaded.base + ".joints", p.loaded.world->mechanism->dofs().size);
+    ASSERT_FALSE(rows.empty());
+    for (const auto& q : rows) {
+      double residual = 0;
+      const Eigen::VectorXd x = p.SimplifiedStart(p.PointOfJoints(q), name, &residual);
+      EXPECT_LE(residual, p.loaded.ready.params.epsilon);
+      EXPECT_TRUE(g->space.IsValid(x));
+    }
+  }
 }
 
 // cyclooctane.cuik from its .links start with its .param (DETECT_BIFURCATIONS = 2): the atlas
