@@ -48,13 +48,15 @@ void AmbientTree::AppendTo(SearchTree& out) const {
 
 AmbientExtension ExtendAmbient(const ConstrainedSpace& space, AmbientTree& tree, int from,
                                const Eigen::VectorXd& target, AmbientStepRule rule,
-                               const CountedValidity& valid, int max_nodes, atlas::ChartWorkspace& ws) {
+                               const CountedValidity& valid, int max_nodes,
+                               const Deadline& deadline, atlas::ChartWorkspace& ws) {
   const double delta = space.delta;
   AmbientExtension out;
   out.last = from;
   const Eigen::VectorXd origin = tree.point(from);
   const double span = (target - origin).norm();
-  const Eigen::VectorXd v = span > 0 ? Eigen::VectorXd((target - origin) / span) : Eigen::VectorXd::Zero(origin.size());
+  const Eigen::VectorXd v =
+      span > 0 ? Eigen::VectorXd((target - origin) / span) : Eigen::VectorXd::Zero(origin.size());
   Eigen::VectorXd previous = origin;
   double distance = span;
   // Each accepted step reduces the distance by a positive amount; the cap guards slow creep.
@@ -64,7 +66,7 @@ AmbientExtension ExtendAmbient(const ConstrainedSpace& space, AmbientTree& tree,
       out.reached = true;
       return out;
     }
-    if (tree.size() >= max_nodes) return out;
+    if (tree.size() >= max_nodes || deadline.Expired()) return out;
     Eigen::VectorXd x;
     if (rule == AmbientStepRule::kFixedDirection) {
       x = origin + std::min(i * delta, span) * v;

@@ -25,7 +25,9 @@ class AmbientTree {
   /// Index of the node nearest to q (the tree must not be empty).
   int Nearest(const Eigen::Ref<const Eigen::VectorXd>& q) const;
   /// Node i.
-  Eigen::Map<const Eigen::VectorXd> point(int i) const { return {points_.data() + static_cast<size_t>(i) * m_, m_}; }
+  Eigen::Map<const Eigen::VectorXd> point(int i) const {
+    return {points_.data() + static_cast<size_t>(i) * m_, m_};
+  }
   /// Parent of node i (-1 for the root).
   int parent(int i) const { return parents_[i]; }
   /// Number of nodes.
@@ -50,16 +52,17 @@ enum class AmbientStepRule {
 
 /// Outcome of an extension.
 struct AmbientExtension {
-  int last = -1;        ///< last node added (the start node when none was)
-  bool reached = false; ///< the last node is within DELTA of the target
+  int last = -1;         ///< last node added (the start node when none was)
+  bool reached = false;  ///< the last node is within DELTA of the target
 };
 
 /// Grows tree from node from toward target: each step projected with Newton and accepted when
 /// Newton converges, the step is at most 2 DELTA (and at least DELTA/50 for kRecomputed), the
 /// distance to the target decreases and the point is valid. Stops at the first rejected step,
-/// when the target is within DELTA, or when max_nodes nodes exist.
+/// when the target is within DELTA, when max_nodes nodes exist or when deadline expires.
 AmbientExtension ExtendAmbient(const ConstrainedSpace& space, AmbientTree& tree, int from,
                                const Eigen::VectorXd& target, AmbientStepRule rule,
-                               const CountedValidity& valid, int max_nodes, atlas::ChartWorkspace& ws);
+                               const CountedValidity& valid, int max_nodes,
+                               const Deadline& deadline, atlas::ChartWorkspace& ws);
 
 }  // namespace cuik::plan

@@ -44,9 +44,15 @@ class AStarSearch {
  public:
   AStarSearch(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
               PlanResult& result)
-      : space_(space), query_(query), limits_(limits), result_(result),
-        valid_(space, result.stats), filter_(valid_.Filter()), random_(limits.seed),
-        atlas_(space.ambient_dim(), space.chart), deadline_(limits.max_seconds) {}
+      : space_(space),
+        query_(query),
+        limits_(limits),
+        result_(result),
+        valid_(space, result.stats),
+        filter_(valid_.Filter()),
+        random_(limits.seed),
+        atlas_(space.ambient_dim(), space.chart),
+        deadline_(limits.max_seconds) {}
 
   void Run() {
     std::string why;
@@ -108,8 +114,8 @@ class AStarSearch {
       if (v < 0) return;
       const Eigen::VectorXd corner = polytope.vertices()[v].t;
       const atlas::ChartFrame parent = atlas_.chart(id).frame;  // AddChart may reallocate
-      atlas::ExpansionResult e = atlas::ExpandChart(*space_.equations, parent, corner * (r / corner.norm()),
-                                                    space_.chart, ws_, filter_);
+      atlas::ExpansionResult e = atlas::ExpandChart(
+          *space_.equations, parent, corner * (r / corner.norm()), space_.chart, ws_, filter_);
       if (e.status == atlas::ExpansionStatus::kNewChart) {
         atlas_.AddChart(std::move(e.frame), id);
         nodes_.emplace_back();
@@ -135,7 +141,8 @@ class AStarSearch {
 
   // Walks the connection of a popped lazy entry; an invalid point makes the edge infinite.
   void Validate(const Entry& e) {
-    ChartWalk walk = ConnectCentres(space_, atlas_.chart(e.pred).frame, atlas_.chart(e.chart).frame, valid_, ws_);
+    ChartWalk walk = ConnectCentres(space_, atlas_.chart(e.pred).frame, atlas_.chart(e.chart).frame,
+                                    valid_, ws_);
     if (!walk.complete) return;
     const double g = nodes_[e.pred].g + walk.length;
     SearchNode& node = nodes_[e.chart];
@@ -178,7 +185,8 @@ class AStarSearch {
 }  // namespace
 
 PlanResult AtlasAStarPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& query,
-                                   const PlannerLimits& limits, const PlannerOptions& /*options*/) const {
+                                   const PlannerLimits& limits,
+                                   const PlannerOptions& /*options*/) const {
   CheckQuery(space, query);
   const Deadline clock(limits.max_seconds);
   PlanResult result;

@@ -5,8 +5,9 @@
 // on it is invalid: collision or out of the domain). Edges are evaluated lazily: a neighbour is
 // queued with the straight distance between the centres (a lower bound of the walk) and the walk
 // is made when that entry is popped, so most edges are never walked. The heuristic is the
-// Euclidean distance of a centre to the goal. Success when a popped chart covers the goal and a walk inside it reaches
-// it. The polytope of a chart has 2^k vertices, so A* refuses k > kMaxAStarDimension (unsolved).
+// Euclidean distance of a centre to the goal. Success when a popped chart covers the goal and a
+// walk inside it reaches it. The polytope of a chart has 2^k vertices, so A* refuses k >
+// kMaxAStarDimension (unsolved).
 #pragma once
 
 #include "plan/planner.h"
@@ -20,8 +21,8 @@ inline constexpr int kMaxAStarDimension = 10;
 class AtlasAStarPlanner : public Planner {
  public:
   /// Plans with A*; limits.max_nodes caps the number of charts.
-  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
-                  const PlannerOptions& options) const override;
+  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query,
+                  const PlannerLimits& limits, const PlannerOptions& options) const override;
 };
 
 }  // namespace cuik::plan

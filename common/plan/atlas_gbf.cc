@@ -30,8 +30,14 @@ class GbfSearch {
  public:
   GbfSearch(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
             const PlannerOptions& options, PlanResult& result)
-      : space_(space), query_(query), limits_(limits), beta_(options.beta), result_(result),
-        valid_(space, result.stats), random_(limits.seed), deadline_(limits.max_seconds) {}
+      : space_(space),
+        query_(query),
+        limits_(limits),
+        beta_(options.beta),
+        result_(result),
+        valid_(space, result.stats),
+        random_(limits.seed),
+        deadline_(limits.max_seconds) {}
 
   void Run() {
     std::string why;

@@ -16,8 +16,8 @@ namespace cuik::plan {
 class AtlasGbfPlanner : public Planner {
  public:
   /// Plans with greedy best-first search; limits.max_nodes caps the number of charts.
-  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
-                  const PlannerOptions& options) const override;
+  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query,
+                  const PlannerLimits& limits, const PlannerOptions& options) const override;
 };
 
 }  // namespace cuik::plan

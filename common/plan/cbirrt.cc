@@ -9,7 +9,8 @@
 namespace cuik::plan {
 
 PlanResult CbiRrtPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& query,
-                               const PlannerLimits& limits, const PlannerOptions& /*options*/) const {
+                               const PlannerLimits& limits,
+                               const PlannerOptions& /*options*/) const {
   CheckQuery(space, query);
   const Deadline deadline(limits.max_seconds);
   PlanResult result;
@@ -30,11 +31,13 @@ PlanResult CbiRrtPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& q
     AmbientTree& tb = trees[1 - a];
     const int budget_a = limits.max_nodes - tb.size();
     const AmbientExtension ea =
-        ExtendAmbient(space, ta, ta.Nearest(sample), sample, AmbientStepRule::kRecomputed, valid, budget_a, ws);
+        ExtendAmbient(space, ta, ta.Nearest(sample), sample, AmbientStepRule::kRecomputed, valid,
+                      budget_a, deadline, ws);
     const Eigen::VectorXd reached = ta.point(ea.last);
     const int budget_b = limits.max_nodes - ta.size();
-    const AmbientExtension eb = ExtendAmbient(space, tb, tb.Nearest(reached), reached,
-                                              AmbientStepRule::kRecomputed, valid, budget_b, ws);
+    const AmbientExtension eb =
+        ExtendAmbient(space, tb, tb.Nearest(reached), reached, AmbientStepRule::kRecomputed, valid,
+                      budget_b, deadline, ws);
     if (eb.reached) {
       meet[a] = ea.last;
       meet[1 - a] = eb.last;

@@ -14,8 +14,8 @@ namespace cuik::plan {
 class CbiRrtPlanner : public Planner {
  public:
   /// Plans with CBiRRT; limits.max_nodes caps the nodes of both trees together.
-  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
-                  const PlannerOptions& options) const override;
+  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query,
+                  const PlannerLimits& limits, const PlannerOptions& options) const override;
 };
 
 }  // namespace cuik::plan

@@ -6,7 +6,8 @@
 namespace cuik::plan {
 
 PlanResult CcRrtPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& query,
-                              const PlannerLimits& limits, const PlannerOptions& /*options*/) const {
+                              const PlannerLimits& limits,
+                              const PlannerOptions& /*options*/) const {
   CheckQuery(space, query);
   const Deadline deadline(limits.max_seconds);
   PlanResult result;
@@ -22,7 +23,8 @@ PlanResult CcRrtPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& qu
     const Eigen::VectorXd target = to_goal ? query.goal : SampleAmbient(space, random);
     const int near = tree.Nearest(target);
     const AmbientExtension e =
-        ExtendAmbient(space, tree, near, target, AmbientStepRule::kFixedDirection, valid, limits.max_nodes, ws);
+        ExtendAmbient(space, tree, near, target, AmbientStepRule::kFixedDirection, valid,
+                      limits.max_nodes, deadline, ws);
     // A node near the goal counts whatever the sample was.
     if ((tree.point(e.last) - query.goal).norm() <= space.delta) reached = e.last;
   }

@@ -15,8 +15,8 @@ inline constexpr double kCcRrtGoalBias = 0.05;
 class CcRrtPlanner : public Planner {
  public:
   /// Plans with cc-RRT; limits.max_nodes caps the tree.
-  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
-                  const PlannerOptions& options) const override;
+  PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query,
+                  const PlannerLimits& limits, const PlannerOptions& options) const override;
 };
 
 }  // namespace cuik::plan

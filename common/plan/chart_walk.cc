@@ -40,7 +40,8 @@ ChartWalk ConnectCentres(const ConstrainedSpace& space, const atlas::ChartFrame&
   ChartWalk first = WalkInChart(space, a, a.centre, half, valid, ws);
   if (!first.complete) return {};
   const Eigen::VectorXd middle = first.points.empty() ? a.centre : first.points.back();
-  ChartWalk second = WalkInChart(space, b, middle, Eigen::VectorXd::Zero(b.tangent.cols()), valid, ws);
+  ChartWalk second =
+      WalkInChart(space, b, middle, Eigen::VectorXd::Zero(b.tangent.cols()), valid, ws);
   if (!second.complete || second.points.empty()) return {};
   // The last point is the centre up to Newton's tolerance: use the centre itself so that
   // consecutive edges share their endpoints exactly.
@@ -61,13 +62,15 @@ bool ChartCovers(const ConstrainedSpace& space, const atlas::ChartFrame& frame,
 ChartWalk WalkToPoint(const ConstrainedSpace& space, const atlas::ChartFrame& frame,
                       const Eigen::VectorXd& x, const CountedValidity& valid,
                       atlas::ChartWorkspace& ws) {
-  ChartWalk walk = WalkInChart(space, frame, frame.centre, atlas::ManifoldToChart(frame, x), valid, ws);
+  ChartWalk walk =
+      WalkInChart(space, frame, frame.centre, atlas::ManifoldToChart(frame, x), valid, ws);
   if (!walk.complete) return walk;
   if (walk.points.empty() || (walk.points.back() - x).norm() > space.delta) {
     walk.complete = false;
     return walk;
   }
-  const Eigen::VectorXd before = walk.points.size() > 1 ? walk.points[walk.points.size() - 2] : frame.centre;
+  const Eigen::VectorXd before =
+      walk.points.size() > 1 ? walk.points[walk.points.size() - 2] : frame.centre;
   walk.length += (x - before).norm() - (walk.points.back() - before).norm();
   walk.points.back() = x;
   return walk;

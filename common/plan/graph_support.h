@@ -25,7 +25,8 @@ double ResidualOf(const ConstrainedSpace& space, const Eigen::Ref<const Eigen::V
 class CountedValidity {
  public:
   /// Refers to space and stats (both must outlive it).
-  CountedValidity(const ConstrainedSpace& space, PlanStatistics& stats) : space_(space), stats_(stats) {}
+  CountedValidity(const ConstrainedSpace& space, PlanStatistics& stats)
+      : space_(space), stats_(stats) {}
   /// True when x is in the domain and passes the filter.
   bool operator()(const Eigen::Ref<const Eigen::VectorXd>& x) const {
     if (!space_.equations->InDomain(x, space_.chart.epsilon)) return false;

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "plan/planner_registry.h"
 #include "../unit/plan_graph/plan_graph_support.h"
+#include "plan/planner_registry.h"
 
 namespace {
 
@@ -30,7 +30,8 @@ Eigen::VectorXd WeldingPoint(const GraphProblem& g, double x, double phi) {
   const double wx = x - 1.3 * std::cos(phi), wy = 2.05 - 1.3 * std::sin(phi);
   const double d = std::hypot(wx, wy), h = std::sqrt(1 - d * d / 4);
   const double ex = wx / 2 - h * wy / d, ey = wy / 2 + h * wx / d;
-  return g.problem->SimplifiedStart({ex, ey, wx - ex, wy - ey, std::cos(phi), std::sin(phi), x}, "welding");
+  return g.problem->SimplifiedStart({ex, ey, wx - ex, wy - ey, std::cos(phi), std::sin(phi), x},
+                                    "welding");
 }
 
 }  // namespace
@@ -46,18 +47,20 @@ int main(int argc, char** argv) {
   app.add_option("--planner", planner_only, "Run only this planner");
   CLI11_PARSE(app, argc, argv);
   const std::string root = std::string(CUIK_SOURCE_DIR) + "/examples/";
-  const std::vector<std::string> examples{"welding2D", "planar_loop5", "planar_loop10", "planar_loop20",
-                                          "arm_pair_bar"};
-  std::printf("%-14s %-7s %4s %8s %10s %10s %8s %8s\n", "example", "planner", "k", "solved", "median_s",
-              "worst_s", "length", "nodes");
+  const std::vector<std::string> examples{"welding2D", "planar_loop5", "planar_loop10",
+                                          "planar_loop20", "arm_pair_bar"};
+  std::printf("%-14s %-7s %4s %8s %10s %10s %8s %8s\n", "example", "planner", "k", "solved",
+              "median_s", "worst_s", "length", "nodes");
   for (const std::string& name : examples) {
     if (!only.empty() && name != only) continue;
     const bool welding = name == "welding2D";
-    const auto g = cuik::plan::testing::LoadGraphProblem(root + name + "/" + name + (welding ? ".cuik" : ".world"));
+    const auto g = cuik::plan::testing::LoadGraphProblem(root + name + "/" + name +
+                                                         (welding ? ".cuik" : ".world"));
     cuik::plan::PlanQuery q;
     if (welding) {
       q = {WeldingPoint(*g, -1.0, M_PI / 2), WeldingPoint(*g, 1.2, 1.1)};
-      g->space.chart.k = cuik::atlas::ManifoldDimensionAt(*g->space.equations, q.start, g->space.chart.epsilon);
+      g->space.chart.k =
+          cuik::atlas::ManifoldDimensionAt(*g->space.equations, q.start, g->space.chart.epsilon);
     } else {
       q = {g->samples.at(0), g->samples.at(1)};
     }
@@ -69,8 +72,8 @@ int main(int argc, char** argv) {
         cuik::plan::PlannerLimits limits;
         limits.max_seconds = seconds;
         limits.seed = static_cast<uint64_t>(s);
-        const cuik::plan::PlanResult r =
-            cuik::plan::MakePlanner(planner)->Plan(g->space, q, limits, cuik::plan::PlannerOptions{});
+        const cuik::plan::PlanResult r = cuik::plan::MakePlanner(planner)->Plan(
+            g->space, q, limits, cuik::plan::PlannerOptions{});
         times.push_back(r.stats.seconds);
         nodes.push_back(r.stats.nodes);
         if (r.solved) {
@@ -78,9 +81,9 @@ int main(int argc, char** argv) {
           lengths.push_back(cuik::plan::PathLength(r.path));
         }
       }
-      std::printf("%-14s %-7s %4d %5d/%-2d %10.4f %10.4f %8.3f %8.0f\n", name.c_str(), planner.c_str(),
-                  g->space.chart.k, solved, seeds, Median(times), *std::max_element(times.begin(), times.end()),
-                  Median(lengths), Median(nodes));
+      std::printf("%-14s %-7s %4d %5d/%-2d %10.4f %10.4f %8.3f %8.0f\n", name.c_str(),
+                  planner.c_str(), g->space.chart.k, solved, seeds, Median(times),
+                  *std::max_element(times.begin(), times.end()), Median(lengths), Median(nodes));
       std::fflush(stdout);
     }
   }

@@ -20,8 +20,8 @@ namespace cuik::plan::testing {
 /// A problem ready for the planners. Not movable (space points into problem).
 struct GraphProblem {
   std::unique_ptr<AtlasProblem> problem;  ///< equations, collision model, parameters
-  ConstrainedSpace space;                 ///< from the parameters (k from the first sample if unset)
-  std::vector<Eigen::VectorXd> samples;   ///< the .joints samples, on the manifold
+  ConstrainedSpace space;                ///< from the parameters (k from the first sample if unset)
+  std::vector<Eigen::VectorXd> samples;  ///< the .joints samples, on the manifold
 };
 
 /// Loads path (a .cuik or .world) and, for worlds with a NAME.joints file, its samples.
@@ -48,8 +48,9 @@ inline std::unique_ptr<GraphProblem> LoadGraphProblem(const std::string& path) {
 /// Why path is not a valid answer to (start, goal) in space, or "" when it is: every point
 /// within EPSILON of the manifold and valid, consecutive points at most max_step apart, first
 /// the start and last the goal.
-inline std::string PathProblem(const ConstrainedSpace& space, const Path& path, const Eigen::VectorXd& start,
-                               const Eigen::VectorXd& goal, double max_step) {
+inline std::string PathProblem(const ConstrainedSpace& space, const Path& path,
+                               const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                               double max_step) {
   if (path.points.size() < 2) return "fewer than two points";
   if ((path.points.front() - start).norm() > 1e-12) return "does not begin at the start";
   if ((path.points.back() - goal).norm() > 1e-12) return "does not end at the goal";
@@ -61,7 +62,8 @@ inline std::string PathProblem(const ConstrainedSpace& space, const Path& path, 
       return "point " + std::to_string(i) + " has residual " + std::to_string(f.norm());
     if (!space.IsValid(x)) return "point " + std::to_string(i) + " is not valid";
     if (i > 0 && (x - path.points[i - 1]).norm() > max_step)
-      return "step " + std::to_string(i) + " is " + std::to_string((x - path.points[i - 1]).norm()) + " long";
+      return "step " + std::to_string(i) + " is " +
+             std::to_string((x - path.points[i - 1]).norm()) + " long";
   }
   return "";
 }

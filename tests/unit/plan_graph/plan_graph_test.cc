@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "atlas/bifurcation.h"
@@ -47,7 +47,8 @@ PlannerLimits Limits(uint64_t seed) {
   return l;
 }
 
-void ExpectSolves(const std::string& planner, const GraphProblem& g, const PlanQuery& q, uint64_t seed) {
+void ExpectSolves(const std::string& planner, const GraphProblem& g, const PlanQuery& q,
+                  uint64_t seed) {
   const std::unique_ptr<Planner> p = MakePlanner(planner);
   ASSERT_NE(p, nullptr) << planner;
   const PlanResult r = p->Plan(g.space, q, Limits(seed), PlannerOptions{});
@@ -69,7 +70,8 @@ TEST(PlanGraphTest, EveryPlannerSolvesWelding2D) {
   const auto g = LoadGraphProblem(Example("welding2D") + ".cuik");
   ASSERT_EQ(g->space.chart.k, 0);  // welding2D.param leaves N_DOF unset
   const PlanQuery q{WeldingPoint(*g, -1.0, M_PI / 2, 1), WeldingPoint(*g, 1.2, 1.1, 1)};
-  g->space.chart.k = atlas::ManifoldDimensionAt(*g->space.equations, q.start, g->space.chart.epsilon);
+  g->space.chart.k =
+      atlas::ManifoldDimensionAt(*g->space.equations, q.start, g->space.chart.epsilon);
   ASSERT_EQ(g->space.chart.k, 2);
   ASSERT_GT((q.start - q.goal).norm(), 1.0);
   for (const char* name : kPlanners) ExpectSolves(name, *g, q, 7);
@@ -88,7 +90,9 @@ TEST(PlanGraphTest, PlannersRejectAQueryOffTheManifold) {
   PlanQuery q{g->samples[0], g->samples[1]};
   q.goal(0) += 0.1;
   for (const char* name : kPlanners)
-    EXPECT_THROW(MakePlanner(name)->Plan(g->space, q, Limits(1), PlannerOptions{}), std::invalid_argument) << name;
+    EXPECT_THROW(MakePlanner(name)->Plan(g->space, q, Limits(1), PlannerOptions{}),
+                 std::invalid_argument)
+        << name;
 }
 
 // A* on a .cuik manifold whose geodesics are known: the path length is within factor of the
@@ -109,8 +113,10 @@ Manifold Parse(const std::string& text, int k) {
 }
 
 TEST(PlanGraphTest, AStarIsNearTheGeodesicOnASphere) {
-  const Manifold m = Parse("[SYSTEM VARS]\n x : [-2,2]\n y : [-2,2]\n z : [-2,2]\n"
-                           "[SYSTEM EQS]\n x^2 + y^2 + z^2 = 1;\n", 2);
+  const Manifold m = Parse(
+      "[SYSTEM VARS]\n x : [-2,2]\n y : [-2,2]\n z : [-2,2]\n"
+      "[SYSTEM EQS]\n x^2 + y^2 + z^2 = 1;\n",
+      2);
   const double angle = 2.5;
   const PlanQuery q{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, std::sin(angle), std::cos(angle))};
   const PlanResult r = MakePlanner("astar")->Plan(m.space, q, Limits(1), PlannerOptions{});
@@ -120,11 +126,13 @@ TEST(PlanGraphTest, AStarIsNearTheGeodesicOnASphere) {
   // Chords of at most 2 DELTA are shorter than their arcs by a relative (2 DELTA)^2 / 24 at most.
   EXPECT_GE(length, (1 - 1e-3) * angle);
   EXPECT_LE(length, 1.25 * angle) << "A* path " << length << " vs geodesic " << angle;
-  std::printf("A* on the sphere: path %.4f, geodesic %.4f (ratio %.3f)\n", length, angle, length / angle);
+  std::printf("A* on the sphere: path %.4f, geodesic %.4f (ratio %.3f)\n", length, angle,
+              length / angle);
 }
 
 TEST(PlanGraphTest, AStarIsNearTheGeodesicOnACircle) {
-  const Manifold m = Parse("[SYSTEM VARS]\n x : [-2,2]\n y : [-2,2]\n[SYSTEM EQS]\n x^2 + y^2 = 1;\n", 1);
+  const Manifold m =
+      Parse("[SYSTEM VARS]\n x : [-2,2]\n y : [-2,2]\n[SYSTEM EQS]\n x^2 + y^2 = 1;\n", 1);
   const double angle = 2.0;
   const PlanQuery q{Eigen::Vector2d(1, 0), Eigen::Vector2d(std::cos(angle), std::sin(angle))};
   const PlanResult r = MakePlanner("astar")->Plan(m.space, q, Limits(1), PlannerOptions{});
@@ -137,12 +145,14 @@ TEST(PlanGraphTest, AStarIsNearTheGeodesicOnACircle) {
 // The planning examples: two samples (start, goal) that satisfy the equations to EPSILON as
 // written and are collision-free.
 TEST(PlanGraphTest, ExampleStartsAndGoalsAreValid) {
-  for (const std::string name : {"planar_loop5", "planar_loop10", "planar_loop20", "arm_pair_bar"}) {
+  for (const std::string name :
+       {"planar_loop5", "planar_loop10", "planar_loop20", "arm_pair_bar"}) {
     SCOPED_TRACE(name);
     const auto g = LoadGraphProblem(Example(name) + ".world");
     const AtlasProblem& p = *g->problem;
     ASSERT_NE(p.collisions, nullptr);
-    const auto rows = kinematics::ReadSamples(p.loaded.base + ".joints", p.loaded.world->mechanism->dofs().size);
+    const auto rows =
+        kinematics::ReadSamples(p.loaded.base + ".joints", p.loaded.world->mechanism->dofs().size);
     ASSERT_EQ(rows.size(), 2u);
     for (const auto& q : rows) {
       double residual = 0;
@@ -150,15 +160,17 @@ TEST(PlanGraphTest, ExampleStartsAndGoalsAreValid) {
       EXPECT_LE(residual, p.loaded.ready.params.epsilon);
       EXPECT_TRUE(g->space.IsValid(x));
     }
-    EXPECT_EQ(atlas::ManifoldDimensionAt(*p.equations, g->samples[0], p.loaded.ready.params.epsilon),
-              g->space.chart.k);
+    EXPECT_EQ(
+        atlas::ManifoldDimensionAt(*p.equations, g->samples[0], p.loaded.ready.params.epsilon),
+        g->space.chart.k);
   }
   // The atlas starts of the five-bar and cyclooctane worlds.
   for (const std::string name : {"fivebar", "cyclooctane"}) {
     SCOPED_TRACE(name);
     const auto g = LoadGraphProblem(Example(name) + ".world");
     const AtlasProblem& p = *g->problem;
-    const auto rows = kinematics::ReadSamples(p.loaded.base + ".joints", p.loaded.world->mechanism->dofs().size);
+    const auto rows =
+        kinematics::ReadSamples(p.loaded.base + ".joints", p.loaded.world->mechanism->dofs().size);
     ASSERT_FALSE(rows.empty());
     for (const auto& q : rows) {
       double residual = 0;
@@ -193,11 +205,12 @@ TEST(PlanGraphTest, CyclooctaneAtlasCrossesTheBifurcations) {
     std::vector<double> x(s.variables.size());
     for (size_t v = 0; v < x.size(); ++v) x[v] = ref.at(s.variables[v].name).get<double>();
     const std::vector<double> y = p.prepared.map.ToSimplified(x);
-    uncovered += b.atlas.FindChart(Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()))) < 0;
+    uncovered += b.atlas.FindChart(Eigen::Map<const Eigen::VectorXd>(
+                     y.data(), static_cast<Eigen::Index>(y.size()))) < 0;
   }
   EXPECT_EQ(uncovered, 0) << "of " << refs.size() << " reference points";
-  std::printf("cyclooctane atlas: %d charts, %d singular, %d branch charts, %.2f s\n", b.atlas.size(),
-              b.atlas.CountSingular(), b.stats.branch_charts, b.stats.seconds);
+  std::printf("cyclooctane atlas: %d charts, %d singular, %d branch charts, %.2f s\n",
+              b.atlas.size(), b.atlas.CountSingular(), b.stats.branch_charts, b.stats.seconds);
 }
 
 }  // namespace
