@@ -6,6 +6,10 @@
 #include "plan/atlas_rrt.h"
 #include "plan/atlas_rrt_star.h"
 #include "plan/atlas_trrt.h"
+#include "plan/atlas_astar.h"
+#include "plan/atlas_gbf.h"
+#include "plan/cbirrt.h"
+#include "plan/ccrrt.h"
 
 namespace cuik::plan {
 namespace {
@@ -18,6 +22,10 @@ const std::vector<std::pair<std::string, Factory>>& Table() {
       {"atlasrrt", [] { return std::make_unique<AtlasRrt>(); }},
       {"atlasrrtstar", [] { return std::make_unique<AtlasRrtStar>(); }},
       {"atlastrrt", [] { return std::make_unique<AtlasTrrt>(); }},
+      {"astar", [] { return std::make_unique<AtlasAStarPlanner>(); }},
+      {"gbf", [] { return std::make_unique<AtlasGbfPlanner>(); }},
+      {"ccrrt", [] { return std::make_unique<CcRrtPlanner>(); }},
+      {"cbirrt", [] { return std::make_unique<CbiRrtPlanner>(); }},
   };
   return table;
 }
