@@ -22,6 +22,9 @@ void RegisterWorldCommands(CLI::App& app, int* exit_code);
 /// `cuik singular-equations|add-jacobian|workspace|singularities`: singular sets.
 void RegisterSingularCommands(CLI::App& app, int* exit_code);
 
+/// `cuik plot|plot3d|plot-atlas|plot-tree|plot-path|sort`: plots and connected components.
+void RegisterPlotCommands(CLI::App& app, int* exit_code);
+
 /// `cuik submit|watch|result|jobs|cancel`: remote job commands.
 void RegisterRemoteCommands(CLI::App& app, int* exit_code);
 

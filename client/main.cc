@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cuik::RegisterAtlasCommand(app, &exit_code);
   cuik::RegisterRemoteCommands(app, &exit_code);
   cuik::RegisterSingularCommands(app, &exit_code);
+  cuik::RegisterPlotCommands(app, &exit_code);
   app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn); });
   try {
     app.parse(argc, argv);

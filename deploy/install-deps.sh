@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
   iproute2 openssl python3-yaml sqlite3
+  libcairo2-dev assimp-utils  # PNG plots; assimp checks the mesh files in tests
 )
 # --fuzz: also clang and its libFuzzer/ASan runtimes, for tests/fuzz/run_fuzzers.sh.
 if [ "${1:-}" = --fuzz ]; then
