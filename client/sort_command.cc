@@ -46,7 +46,7 @@ std::string BoxLine(const SolFileBox& b, int index) {
 
 int RunSort(const SortOptions& o) {
   const std::string text = ReadTextFile(o.input, 1ULL << 32);
-  const plot::BoxSet set = plot::ReadBoxSet(o.input);
+  const plot::BoxSet set = plot::ParseBoxSet(text, o.input);
   if (!(o.tolerance >= 0)) throw InputError({o.input, 0, 0}, "the tolerance must be >= 0");
   plot::ComponentOptions options;
   options.tolerance = o.tolerance;

@@ -46,9 +46,11 @@ std::vector<Rgb> BoxColours(const BoxSet& set, const BoxPlotOptions& o, double* 
 
 }  // namespace
 
-BoxSet ReadBoxSet(const std::string& path) {
+BoxSet ReadBoxSet(const std::string& path) { return ParseBoxSet(ReadTextFile(path, 1ULL << 32), path); }
+
+BoxSet ParseBoxSet(const std::string& text, const std::string& path) {
   BoxSet set;
-  set.boxes = ReadSolFile(path);
+  set.boxes = ParseSolBoxes(text, path);
   if (set.boxes.empty()) throw InputError({path, 0, 0}, "no boxes (no `{ n ... }` group) in the file");
   set.names = set.boxes[0].names;
   set.dimension = static_cast<int>(set.boxes[0].box.size());

@@ -21,6 +21,8 @@ struct BoxSet {
 
 /// Reads a box file; throws InputError when it has no box or boxes of different sizes.
 BoxSet ReadBoxSet(const std::string& path);
+/// The same from the file's text.
+BoxSet ParseBoxSet(const std::string& text, const std::string& path);
 
 /// Reads a `.cost` file (FORMATS.md §4.4): whitespace-separated numbers, one per item. Throws
 /// InputError (file:line:column) on a malformed number or when the count is not `expected`.
