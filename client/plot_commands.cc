@@ -33,8 +33,10 @@ struct ProjectionOptions {
   std::vector<std::string> axes;    ///< X Y [Z] as names or 1-based indices
   std::string output;               ///< output file (default from the input's name)
   std::string cost;                 ///< `.cost` file (boxes)
+  std::string colour_by;            ///< colour boxes by the midpoint of this variable
   std::string problem;              ///< plot-path: the problem naming the path's variables
   plot::SceneFileOptions scene;     ///< mesh and image settings
+  std::vector<double> view;         ///< --view AZ,EL (degrees)
 };
 
 // "dir/name.ext" -> "dir/name" for the known extensions, keeping other names whole.
@@ -69,15 +71,26 @@ int Finish(const std::string& what, const std::string& output) {
   return 0;
 }
 
-int RunPlot(ProjectionOptions o) {
-  const plot::BoxSet set = plot::ReadBoxSet(o.input);
-  const std::array<int, 3> v = ResolveAxes(o, set.names, set.dimension);
+// Costs from --cost, or the midpoints of the --colour-by variable.
+plot::BoxPlotOptions Colouring(const ProjectionOptions& o, const plot::BoxSet& set) {
   plot::BoxPlotOptions options;
-  options.title = Name(o.input);
+  if (!o.cost.empty() && !o.colour_by.empty()) throw InputError({o.cost, 0, 0}, "give --cost or --colour-by, not both");
   if (!o.cost.empty()) {
     options.costs = plot::ReadCostFile(o.cost, set.boxes.size());
     options.cost_label = "cost";
+  } else if (!o.colour_by.empty()) {
+    const int v = plot::ResolveVariable(o.colour_by, set.names, set.dimension, o.input);
+    for (const SolFileBox& b : set.boxes) options.costs.push_back(b.box[v].Mid());
+    options.cost_label = plot::VariableLabel(set.names, v);
   }
+  return options;
+}
+
+int RunPlot(ProjectionOptions o) {
+  const plot::BoxSet set = plot::ReadBoxSet(o.input);
+  const std::array<int, 3> v = ResolveAxes(o, set.names, set.dimension);
+  plot::BoxPlotOptions options = Colouring(o, set);
+  options.title = Name(o.input);
   const std::string out = o.output.empty() ? Base(o.input) + ".svg" : o.output;
   if (!plot::IsImagePath(out)) throw InputError({out, 0, 0}, "cuik plot writes .svg or .png (plot3d writes meshes)");
   plot::WriteFigure(plot::BoxFigure(set, v[0], v[1], options), o.scene.image, out);
@@ -89,6 +102,7 @@ int RunPlot(ProjectionOptions o) {
 int WriteSceneFile(const plot::Scene& scene, ProjectionOptions& o, const std::string& command,
                    const std::string& default_suffix) {
   o.scene.name = Name(o.input);
+  if (o.view.size() == 2) o.scene.view = plot::ViewAngles{o.view[0], o.view[1]};
   o.scene.command_line = CommandLine(command, o);
   const std::string out = o.output.empty() ? Base(o.input) + default_suffix : o.output;
   return Finish(plot::WriteScene(scene, out, o.scene), out);
@@ -96,8 +110,7 @@ int WriteSceneFile(const plot::Scene& scene, ProjectionOptions& o, const std::st
 
 int RunPlot3d(ProjectionOptions o) {
   const plot::BoxSet set = plot::ReadBoxSet(o.input);
-  plot::BoxPlotOptions options;
-  if (!o.cost.empty()) options.costs = plot::ReadCostFile(o.cost, set.boxes.size());
+  const plot::BoxPlotOptions options = Colouring(o, set);
   return WriteSceneFile(plot::BoxScene(set, ResolveAxes(o, set.names, set.dimension), options), o, "plot3d", ".gcl");
 }
 
@@ -157,6 +170,11 @@ CLI::App* AddProjection(CLI::App& app, const std::string& name, const std::strin
                     "Radius of the tubes drawn for segments and paths in meshes (default 0.3% of the plot's size)");
     cmd->add_option("--min-side", o->scene.mesh.min_side,
                     "Boxes thinner than this are thickened in meshes (default 0.1% of the plot's size)");
+    cmd->add_option("--view", o->view,
+                    "With --out .svg/.png: a shaded 3-D view of X, Y, Z from azimuth,elevation in degrees (e.g. "
+                    "35,25) instead of the 2-D view of X, Y")
+        ->expected(2)
+        ->delimiter(',');
   }
   return cmd;
 }
@@ -174,6 +192,7 @@ void RegisterPlotCommands(CLI::App& app, int* exit_code) {
                                 "Box file (.sol)", 2, plot2);
   cmd->add_option("-o,--out", plot2->output, "Image file, .svg or .png (default NAME.svg)");
   cmd->add_option("--cost", plot2->cost, "Colour the boxes by a .cost file (one number per box)");
+  cmd->add_option("--colour-by", plot2->colour_by, "Colour the boxes by the midpoint of this variable (name or index)");
   Bind(cmd, plot2, exit_code, RunPlot);
 
   auto plot3 = std::make_shared<ProjectionOptions>();
@@ -181,6 +200,7 @@ void RegisterPlotCommands(CLI::App& app, int* exit_code) {
                       plot3);
   cmd->add_option("-o,--out", plot3->output, std::string("Output: ") + plot::kSceneExtensions + " (default NAME.gcl)");
   cmd->add_option("--cost", plot3->cost, "Colour the boxes by a .cost file (one number per box)");
+  cmd->add_option("--colour-by", plot3->colour_by, "Colour the boxes by the midpoint of this variable (name or index)");
   Bind(cmd, plot3, exit_code, RunPlot3d);
 
   auto atlas = std::make_shared<ProjectionOptions>();

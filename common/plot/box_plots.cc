@@ -104,8 +104,10 @@ Figure BoxFigure(const BoxSet& set, int x, int y, const BoxPlotOptions& options)
     const auto [y0, y1] = Side(set.boxes[k], y, e);
     f.rects.push_back({x0, x1, y0, y1, colours[k]});
   }
-  // Dense plots stay readable when each box is fainter.
-  f.fill_alpha = set.boxes.size() > 2000 ? 0.35 : 0.6;
+  // Dense plots stay readable when each box is fainter and outlines do not pile up.
+  const bool dense = set.boxes.size() > 2000;
+  f.fill_alpha = dense ? 0.4 : 0.6;
+  f.edge_width = dense ? 0 : 0.5;
   if (!options.costs.empty()) f.colour_bar = Figure::ColourBar{lo, hi, options.cost_label};
   return f;
 }

@@ -56,6 +56,15 @@ Mapping Layout(const Figure& f, const ImageSize& size) {
     for (const Eigen::Vector2d& v : l.points) m.x.Add(v.x()), m.y.Add(v.y());
   m.x.Finish();
   m.y.Finish();
+  if (!f.axes) {  // a picture: equal scales, centred, small margins
+    m.left = 20, m.top = f.title.empty() ? 20 : 40;
+    m.width = std::max(10.0, size.width - 40.0), m.height = std::max(10.0, size.height - m.top - 20);
+    const double scale = std::min(m.width / (m.x.hi - m.x.lo), m.height / (m.y.hi - m.y.lo));
+    const double cx = (m.x.lo + m.x.hi) / 2, cy = (m.y.lo + m.y.hi) / 2;
+    m.x.lo = cx - m.width / scale / 2, m.x.hi = cx + m.width / scale / 2;
+    m.y.lo = cy - m.height / scale / 2, m.y.hi = cy + m.height / scale / 2;
+    return m;
+  }
   const double right = f.colour_bar ? 130 : 30;
   m.left = 80;
   m.top = f.title.empty() ? 25 : 45;
@@ -71,7 +80,7 @@ void DrawRects(const Figure& f, const Mapping& m, Canvas& c) {
     if (x1 - x0 < 1) x0 = (x0 + x1) / 2 - 0.5, x1 = x0 + 1;
     if (y1 - y0 < 1) y0 = (y0 + y1) / 2 - 0.5, y1 = y0 + 1;
     const Rgb edge{r.fill.r * 0.6, r.fill.g * 0.6, r.fill.b * 0.6};
-    c.Rectangle(x0, y0, x1 - x0, y1 - y0, {r.fill, f.fill_alpha, edge, 0.5, "box"});
+    c.Rectangle(x0, y0, x1 - x0, y1 - y0, {r.fill, f.fill_alpha, edge, f.edge_width, "box"});
   }
 }
 
@@ -81,13 +90,14 @@ void DrawShapes(const Figure& f, const Mapping& m, Canvas& c) {
     px.clear();
     for (const Eigen::Vector2d& v : p.points) px.push_back(m.P(v));
     const Rgb edge{p.fill.r * 0.6, p.fill.g * 0.6, p.fill.b * 0.6};
-    c.Polygon(px, {p.fill, f.fill_alpha, edge, 0.5, "polygon"});
+    c.Polygon(px, {p.fill, f.fill_alpha, edge, f.edge_width, "polygon"});
   }
   for (const Figure::Polyline& l : f.lines) {
     px.clear();
     for (const Eigen::Vector2d& v : l.points) px.push_back(m.P(v));
     c.Polyline(px, {kBlack, 0, l.colour, l.width, "line"});
   }
+  for (const Figure::Label& l : f.labels) c.Text(m.Px(l.at.x()), m.Py(l.at.y()), l.text, kFontSize - 1, Anchor::kMiddle);
 }
 
 void DrawAxes(const Figure& f, const Mapping& m, Canvas& c) {
@@ -141,6 +151,12 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 void DrawFigure(const Figure& figure, const ImageSize& size, Canvas& canvas) {
   const Mapping m = Layout(figure, size);
   canvas.Rectangle(0, 0, size.width, size.height, {kWhite, 1, kWhite, 0, "background"});
+  if (!figure.axes) {
+    DrawRects(figure, m, canvas);
+    DrawShapes(figure, m, canvas);
+    if (!figure.title.empty()) canvas.Text(size.width / 2.0, 26, figure.title, kFontSize + 2, Anchor::kMiddle);
+    return;
+  }
   // Grid lines under the data help to read values off dense plots.
   for (double v : NiceTicks(m.x.lo, m.x.hi))
     canvas.Polyline({{m.Px(v), m.top}, {m.Px(v), m.top + m.height}}, {kGrid, 0, kGrid, 0.7, "grid"});

@@ -33,6 +33,10 @@ std::string WriteScene(const Scene& scene, const std::string& path, const SceneF
     return primitives;
   }
   if (ext == "svg" || ext == "png") {
+    if (o.view) {
+      WriteFigure(SceneView(scene, *o.view, o.mesh, o.name), o.image, path);
+      return primitives + fmt::format(" (3-D view from azimuth {:g}, elevation {:g})", o.view->azimuth, o.view->elevation);
+    }
     WriteFigure(SceneFigure(scene, o.name), o.image, path);
     return primitives + " (2-D view of the first two variables)";
   }

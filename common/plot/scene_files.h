@@ -2,11 +2,13 @@
 // (.gcl) or a 2-D view of the first two axes (.svg, .png).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "plot/figure_render.h"
 #include "plot/mesh.h"
 #include "plot/scene.h"
+#include "plot/scene_view.h"
 
 namespace cuik::plot {
 
@@ -16,6 +18,7 @@ struct SceneFileOptions {
   std::string command_line;  ///< echoed in headers
   MeshOptions mesh;          ///< tube radius, minimal box side
   ImageSize image;           ///< for .svg and .png
+  std::optional<ViewAngles> view;  ///< .svg/.png: a 3-D view from these angles (else X, Y only)
 };
 
 /// The extensions WriteScene accepts, for help texts.

@@ -158,6 +158,46 @@ TEST_F(PlotCliTest, PngHasTheSizeAndShowsTheBoxes) {
   EXPECT_GT(dark, 200);
 }
 
+TEST_F(PlotCliTest, ColourByAVariableAndShaded3dViews) {
+  const std::string sol = BoxFile();
+  const std::string svg = (dir_ / "c.svg").string();
+  CommandRun r = Cuik("plot " + sol + " a c --colour-by b --out " + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream counts(SvgCounts(svg));
+  std::string is_svg;
+  int boxes = 0, bar = 0;
+  counts >> is_svg >> boxes >> bar;
+  EXPECT_EQ(boxes, 7);
+  EXPECT_EQ(bar, 64);
+  EXPECT_NE(Read(svg).find(">b</text>"), std::string::npos);  // the colour bar's caption
+
+  // A 3-D view: one polygon per face of the box meshes (7 boxes x 6 faces), far to near.
+  r = Cuik("plot3d " + sol + " a b c --view 30,20 --out " + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string text = Read(svg);
+  int polygons = 0;
+  for (size_t at = text.find("<polygon class=\"polygon\""); at != std::string::npos;
+       at = text.find("<polygon class=\"polygon\"", at + 1))
+    ++polygons;
+  EXPECT_EQ(polygons, 7 * 6);
+  const std::string png = (dir_ / "v.png").string();
+  ASSERT_EQ(Cuik("plot3d " + sol + " a b c --view 30,20 --out " + png).exit_code, 0);
+  cairo_surface_t* image = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  long coloured = 0;
+  for (int y = 0; y < cairo_image_surface_get_height(image); ++y)
+    for (int x = 0; x < cairo_image_surface_get_width(image); ++x) {
+      const unsigned char* p = data + y * cairo_image_surface_get_stride(image) + 4 * x;
+      coloured += p[0] > p[2] + 30;  // shaded steel blue
+    }
+  cairo_surface_destroy(image);
+  EXPECT_GT(coloured, 2000);
+  EXPECT_EQ(Cuik("plot " + sol + " a c --colour-by b --cost " + Write("x.cost", "1 2 3 4 5 6 7") + " --out " + svg)
+                .exit_code,
+            2);
+}
+
 TEST_F(PlotCliTest, BoxMeshesAreReadByAssimpWithTheExpectedCounts) {
   if (!HaveAssimp()) GTEST_SKIP() << "assimp-utils not installed (deploy/install-deps.sh)";
   const std::string sol = BoxFile();
