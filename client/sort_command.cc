@@ -1,6 +1,6 @@
 // `cuik sort problem.sol [--tolerance t] [--circular a,b]`: writes problem_1.sol, problem_2.sol,
-// ... (one per connected component, in the order of their first box) and prints
-// how many boxes each has. Circular variables are those the echoed problem declares with `~`
+// ... (one per connected component, in the order of their first box; boxes in depth-first order
+// of a spanning tree, see components.h) and prints how many boxes each has. Circular variables are those the echoed problem declares with `~`
 // (FORMATS.md §1.2), plus any given with --circular.
 #include "client/sort_command.h"
 
@@ -70,7 +70,7 @@ int RunSort(const SortOptions& o) {
                            boxes.size(), c.count, c.count == 1 ? "" : "s", o.tolerance,
                            circular_list.empty() ? "none" : circular_list);
   const std::string base = StripExtension(o.input, ".sol");
-  const std::vector<std::vector<int>> members = c.Members();
+  const std::vector<std::vector<int>>& members = c.members;
   for (int k = 0; k < c.count; ++k) {
     std::string out = fmt::format("% Component {} of {} of {} (cuik sort, tolerance {:g}): {} boxes.\n"
                                   "% Each line starts with the box's index in {}.\n",

@@ -19,9 +19,12 @@ class UnionFind {
     while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
     return i;
   }
-  void Unite(int a, int b) {
+  /// Returns true when a and b were in different sets.
+  bool Unite(int a, int b) {
     a = Find(a), b = Find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+    if (a == b) return false;
+    parent_[std::max(a, b)] = std::min(a, b);
+    return true;
   }
 
  private:
@@ -103,10 +106,32 @@ bool BoxesTouch(const Box& a, const Box& b, const ComponentOptions& o) {
   return true;
 }
 
-std::vector<std::vector<int>> Components::Members() const {
-  std::vector<std::vector<int>> m(count);
-  for (size_t k = 0; k < label.size(); ++k) m[label[k]].push_back(static_cast<int>(k));
-  return m;
+// Depth-first preorder of the forest given by its edges, each tree from its smallest box.
+std::vector<std::vector<int>> ForestOrder(const Components& c, const std::vector<std::pair<int, int>>& edges) {
+  const size_t n = c.label.size();
+  std::vector<int> start(n + 1, 0), next(2 * edges.size());
+  for (const auto& [a, b] : edges) ++start[a + 1], ++start[b + 1];
+  for (size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (const auto& [a, b] : edges) next[fill[a]++] = b, next[fill[b]++] = a;
+  std::vector<std::vector<int>> members(c.count);
+  std::vector<bool> seen(n, false);
+  std::vector<int> stack;
+  for (size_t root = 0; root < n; ++root) {
+    if (seen[root]) continue;
+    std::vector<int>& order = members[c.label[root]];
+    stack.assign(1, static_cast<int>(root));
+    seen[root] = true;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      order.push_back(i);
+      // Pushed in reverse so that neighbours are visited in file order.
+      for (int e = start[i + 1] - 1; e >= start[i]; --e)
+        if (!seen[next[e]]) seen[next[e]] = true, stack.push_back(next[e]);
+    }
+  }
+  return members;
 }
 
 Components ConnectedComponents(const std::vector<Box>& boxes, const ComponentOptions& o) {
@@ -117,6 +142,7 @@ Components ConnectedComponents(const std::vector<Box>& boxes, const ComponentOpt
   std::unordered_map<Cell, std::vector<int>, CellHash> grid;
   grid.reserve(boxes.size() * 2);
   std::vector<Cell> cells;
+  std::vector<std::pair<int, int>> tree;  // the pairs that joined two sets: a spanning forest
   for (size_t k = 0; k < boxes.size(); ++k) {
     // Every cell of the product of the per-axis cell lists.
     cells.assign(1, Cell{0, 0, 0});
@@ -132,8 +158,9 @@ Components ConnectedComponents(const std::vector<Box>& boxes, const ComponentOpt
     for (const Cell& cell : cells) {
       std::vector<int>& members = grid[cell];
       for (int j : members)
-        if (sets.Find(j) != sets.Find(static_cast<int>(k)) && BoxesTouch(boxes[j], boxes[k], o))
-          sets.Unite(j, static_cast<int>(k));
+        if (sets.Find(j) != sets.Find(static_cast<int>(k)) && BoxesTouch(boxes[j], boxes[k], o) &&
+            sets.Unite(j, static_cast<int>(k)))
+          tree.emplace_back(j, static_cast<int>(k));
       members.push_back(static_cast<int>(k));
     }
   }
@@ -144,6 +171,7 @@ Components ConnectedComponents(const std::vector<Box>& boxes, const ComponentOpt
     if (l < 0) l = result.count++;
     result.label[k] = l;
   }
+  result.members = ForestOrder(result, tree);
   return result;
 }
 

@@ -21,8 +21,10 @@ struct ComponentOptions {
 struct Components {
   std::vector<int> label;  ///< per box: its component, numbered 0.. in order of first box
   int count = 0;           ///< number of components
-  /// The boxes of each component, in file order.
-  std::vector<std::vector<int>> Members() const;
+  /// The boxes of each component, in depth-first order of a spanning tree of the touching
+  /// relation from the component's first box, so that consecutive boxes are mostly neighbours
+  /// (what an animation stepping through the boxes wants, as the original's cuiksort).
+  std::vector<std::vector<int>> members;
 };
 
 /// True when a and b touch or overlap within options (the relation whose transitive closure the

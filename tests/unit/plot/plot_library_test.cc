@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <random>
 
 #include "atlas/chart_polytope.h"
@@ -100,6 +101,19 @@ std::vector<int> BruteForce(const std::vector<Box>& boxes, const ComponentOption
   return label;
 }
 
+TEST(Components, MembersFollowAChainFromItsFirstBox) {
+  // A chain of 200 boxes, each touching only its neighbours, shuffled with an end box first.
+  std::vector<int> position(200);
+  std::iota(position.begin(), position.end(), 0);
+  std::shuffle(position.begin() + 1, position.end(), std::mt19937(5));
+  std::vector<Box> boxes;
+  for (int p : position) boxes.push_back(B({{p * 1.0, p + 1.0}, {0, 1}}));
+  const Components c = ConnectedComponents(boxes, {});
+  ASSERT_EQ(c.count, 1);
+  ASSERT_EQ(c.members[0].size(), 200u);
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(position[c.members[0][i]], i);
+}
+
 TEST(Components, MatchesAllPairsOnRandomBoxes) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 6; ++trial) {
@@ -135,7 +149,7 @@ TEST(Components, HundredThousandBoxesInTenChainsQuickly) {
   const Components c = ConnectedComponents(boxes, {});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(c.count, 10);
-  for (const auto& m : c.Members()) EXPECT_EQ(m.size(), 10000u);
+  for (const auto& m : c.members) EXPECT_EQ(m.size(), 10000u);
   EXPECT_LT(seconds, 10.0);  // an all-pairs comparison would take minutes
   std::cout << "100k boxes: " << seconds << " s\n";
 }
