@@ -17,6 +17,7 @@ std::vector<Eigen::Vector2d> ChartPolygon(const atlas::ChartPolytope& polytope, 
 
 /// The scene of atlas projected on ambient coordinates v (0-based); names label the axes. Throws
 /// std::invalid_argument for manifolds of dimension other than 1 or 2.
-Scene AtlasScene(const atlas::Atlas& atlas, const std::vector<std::string>& names, const std::array<int, 3>& v);
+Scene AtlasScene(const atlas::Atlas& atlas, const std::vector<std::string>& names,
+                 const std::array<int, 3>& v);
 
 }  // namespace cuik::plot

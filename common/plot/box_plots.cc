@@ -1,8 +1,8 @@
 #include "plot/box_plots.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <tuple>
@@ -27,7 +27,8 @@ std::vector<std::pair<double, double>> FiniteExtremes(const BoxSet& set) {
   return e;
 }
 
-std::pair<double, double> Side(const SolFileBox& b, int i, const std::vector<std::pair<double, double>>& e) {
+std::pair<double, double> Side(const SolFileBox& b, int i,
+                               const std::vector<std::pair<double, double>>& e) {
   const auto clamp = [&](double v) { return std::clamp(v, e[i].first, e[i].second); };
   return {clamp(b.box[i].lo), clamp(b.box[i].hi)};
 }
@@ -46,18 +47,22 @@ std::vector<Rgb> BoxColours(const BoxSet& set, const BoxPlotOptions& o, double* 
 
 }  // namespace
 
-BoxSet ReadBoxSet(const std::string& path) { return ParseBoxSet(ReadTextFile(path, 1ULL << 32), path); }
+BoxSet ReadBoxSet(const std::string& path) {
+  return ParseBoxSet(ReadTextFile(path, 1ULL << 32), path);
+}
 
 BoxSet ParseBoxSet(const std::string& text, const std::string& path) {
   BoxSet set;
   set.boxes = ParseSolBoxes(text, path);
-  if (set.boxes.empty()) throw InputError({path, 0, 0}, "no boxes (no `{ n ... }` group) in the file");
+  if (set.boxes.empty())
+    throw InputError({path, 0, 0}, "no boxes (no `{ n ... }` group) in the file");
   set.names = set.boxes[0].names;
   set.dimension = static_cast<int>(set.boxes[0].box.size());
   for (size_t k = 1; k < set.boxes.size(); ++k)
     if (static_cast<int>(set.boxes[k].box.size()) != set.dimension)
       throw InputError({path, 0, 0}, "box " + std::to_string(k + 1) + " has " +
-                                         std::to_string(set.boxes[k].box.size()) + " intervals, the first has " +
+                                         std::to_string(set.boxes[k].box.size()) +
+                                         " intervals, the first has " +
                                          std::to_string(set.dimension));
   return set;
 }
@@ -80,13 +85,14 @@ std::vector<double> ReadCostFile(const std::string& path, size_t expected) {
     char* stop = nullptr;
     const double v = std::strtod(token.c_str(), &stop);
     if (stop != token.c_str() + token.size())
-      throw InputError({path, line, static_cast<int>(i - line_start + 1)}, "not a number: '" + token + "'");
+      throw InputError({path, line, static_cast<int>(i - line_start + 1)},
+                       "not a number: '" + token + "'");
     costs.push_back(v);
     i = end;
   }
   if (costs.size() != expected)
-    throw InputError({path, 0, 0}, "has " + std::to_string(costs.size()) + " costs for " + std::to_string(expected) +
-                                       " items (one number per item)");
+    throw InputError({path, 0, 0}, "has " + std::to_string(costs.size()) + " costs for " +
+                                       std::to_string(expected) + " items (one number per item)");
   return costs;
 }
 

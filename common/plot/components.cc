@@ -31,7 +31,9 @@ class UnionFind {
   std::vector<int> parent_;
 };
 
-bool Overlap(double alo, double ahi, double blo, double bhi, double tol) { return alo - tol <= bhi && blo - tol <= ahi; }
+bool Overlap(double alo, double ahi, double blo, double bhi, double tol) {
+  return alo - tol <= bhi && blo - tol <= ahi;
+}
 
 // One grid axis: cells of side `cell` from `origin`; circular axes have `cycle` cells per turn.
 struct GridAxis {
@@ -63,7 +65,8 @@ std::vector<GridAxis> ChooseGridAxes(const std::vector<Box>& boxes, const Compon
     const double cells = circular ? a.cycle : (hi - lo) / a.cell;
     if (cells >= 2) ranked.emplace_back(cells, a);
   }
-  std::sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::sort(ranked.begin(), ranked.end(),
+            [](const auto& x, const auto& y) { return x.first > y.first; });
   std::vector<GridAxis> axes;
   for (size_t k = 0; k < ranked.size() && k < kMaxGridAxes; ++k) axes.push_back(ranked[k].second);
   return axes;
@@ -88,7 +91,8 @@ std::vector<int64_t> AxisCells(const GridAxis& a, const Interval& x, double tol)
     for (int64_t c = 0; c < a.cycle; ++c) cells.push_back(c);
     return cells;
   }
-  for (int64_t c = first; c <= last; ++c) cells.push_back(a.cycle > 0 ? ((c % a.cycle) + a.cycle) % a.cycle : c);
+  for (int64_t c = first; c <= last; ++c)
+    cells.push_back(a.cycle > 0 ? ((c % a.cycle) + a.cycle) % a.cycle : c);
   return cells;
 }
 
@@ -107,7 +111,8 @@ bool BoxesTouch(const Box& a, const Box& b, const ComponentOptions& o) {
 }
 
 // Depth-first preorder of the forest given by its edges, each tree from its smallest box.
-std::vector<std::vector<int>> ForestOrder(const Components& c, const std::vector<std::pair<int, int>>& edges) {
+std::vector<std::vector<int>> ForestOrder(const Components& c,
+                                          const std::vector<std::pair<int, int>>& edges) {
   const size_t n = c.label.size();
   std::vector<int> start(n + 1, 0), next(2 * edges.size());
   for (const auto& [a, b] : edges) ++start[a + 1], ++start[b + 1];

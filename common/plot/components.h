@@ -13,8 +13,8 @@ namespace cuik::plot {
 
 /// How boxes are compared.
 struct ComponentOptions {
-  double tolerance = 1e-3;      ///< widening of every interval (the original's INTERSECT_TOL)
-  std::vector<bool> circular;   ///< per variable: period 2·pi (empty: none)
+  double tolerance = 1e-3;     ///< widening of every interval (the original's INTERSECT_TOL)
+  std::vector<bool> circular;  ///< per variable: period 2·pi (empty: none)
 };
 
 /// The component of each box.

@@ -42,15 +42,15 @@ struct Figure {
     std::string text;    ///< the text
   };
 
-  std::string title;                  ///< above the plot (may be empty)
-  std::string x_label, y_label;       ///< axis names
-  std::vector<Rect> rects;            ///< drawn first
-  std::vector<Polygon> polygons;      ///< drawn second
-  std::vector<Polyline> lines;        ///< drawn after polygons
-  std::vector<Label> labels;          ///< drawn last
-  bool axes = true;                   ///< frame, ticks and axis names (false: a picture, e.g. a 3-D view)
-  double fill_alpha = 0.6;            ///< opacity of rectangles and polygons
-  double edge_width = 0.5;            ///< outline of rectangles and polygons in pixels (0: none)
+  std::string title;              ///< above the plot (may be empty)
+  std::string x_label, y_label;   ///< axis names
+  std::vector<Rect> rects;        ///< drawn first
+  std::vector<Polygon> polygons;  ///< drawn second
+  std::vector<Polyline> lines;    ///< drawn after polygons
+  std::vector<Label> labels;      ///< drawn last
+  bool axes = true;         ///< frame, ticks and axis names (false: a picture, e.g. a 3-D view)
+  double fill_alpha = 0.6;  ///< opacity of rectangles and polygons
+  double edge_width = 0.5;  ///< outline of rectangles and polygons in pixels (0: none)
   std::optional<ColourBar> colour_bar;  ///< set when colouring by cost
 };
 

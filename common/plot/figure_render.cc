@@ -58,7 +58,8 @@ Mapping Layout(const Figure& f, const ImageSize& size) {
   m.y.Finish();
   if (!f.axes) {  // a picture: equal scales, centred, small margins
     m.left = 20, m.top = f.title.empty() ? 20 : 40;
-    m.width = std::max(10.0, size.width - 40.0), m.height = std::max(10.0, size.height - m.top - 20);
+    m.width = std::max(10.0, size.width - 40.0),
+    m.height = std::max(10.0, size.height - m.top - 20);
     const double scale = std::min(m.width / (m.x.hi - m.x.lo), m.height / (m.y.hi - m.y.lo));
     const double cx = (m.x.lo + m.x.hi) / 2, cy = (m.y.lo + m.y.hi) / 2;
     m.x.lo = cx - m.width / scale / 2, m.x.hi = cx + m.width / scale / 2;
@@ -97,7 +98,8 @@ void DrawShapes(const Figure& f, const Mapping& m, Canvas& c) {
     for (const Eigen::Vector2d& v : l.points) px.push_back(m.P(v));
     c.Polyline(px, {kBlack, 0, l.colour, l.width, "line"});
   }
-  for (const Figure::Label& l : f.labels) c.Text(m.Px(l.at.x()), m.Py(l.at.y()), l.text, kFontSize - 1, Anchor::kMiddle);
+  for (const Figure::Label& l : f.labels)
+    c.Text(m.Px(l.at.x()), m.Py(l.at.y()), l.text, kFontSize - 1, Anchor::kMiddle);
 }
 
 void DrawAxes(const Figure& f, const Mapping& m, Canvas& c) {
@@ -127,7 +129,8 @@ void DrawColourBar(const Figure::ColourBar& bar, const Mapping& m, Canvas& c) {
   for (int i = 0; i < kSteps; ++i) {
     const Rgb col = CostColour((i + 0.5) / kSteps);
     // Slight overlap so that no background line shows between the steps.
-    c.Rectangle(x, m.top + h - (i + 1) * h / kSteps, w, h / kSteps + 0.5, {col, 1, col, 0, "colourbar"});
+    c.Rectangle(x, m.top + h - (i + 1) * h / kSteps, w, h / kSteps + 0.5,
+                {col, 1, col, 0, "colourbar"});
   }
   c.Rectangle(x, m.top, w, h, {kWhite, 0, kBlack, 1, "colourbar-frame"});
   const double span = bar.hi - bar.lo;
@@ -142,8 +145,9 @@ void DrawColourBar(const Figure::ColourBar& bar, const Mapping& m, Canvas& c) {
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
-  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
-                    [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
+    return a == std::tolower(static_cast<unsigned char>(b));
+  });
 }
 
 }  // namespace
@@ -154,14 +158,17 @@ void DrawFigure(const Figure& figure, const ImageSize& size, Canvas& canvas) {
   if (!figure.axes) {
     DrawRects(figure, m, canvas);
     DrawShapes(figure, m, canvas);
-    if (!figure.title.empty()) canvas.Text(size.width / 2.0, 26, figure.title, kFontSize + 2, Anchor::kMiddle);
+    if (!figure.title.empty())
+      canvas.Text(size.width / 2.0, 26, figure.title, kFontSize + 2, Anchor::kMiddle);
     return;
   }
   // Grid lines under the data help to read values off dense plots.
   for (double v : NiceTicks(m.x.lo, m.x.hi))
-    canvas.Polyline({{m.Px(v), m.top}, {m.Px(v), m.top + m.height}}, {kGrid, 0, kGrid, 0.7, "grid"});
+    canvas.Polyline({{m.Px(v), m.top}, {m.Px(v), m.top + m.height}},
+                    {kGrid, 0, kGrid, 0.7, "grid"});
   for (double v : NiceTicks(m.y.lo, m.y.hi))
-    canvas.Polyline({{m.left, m.Py(v)}, {m.left + m.width, m.Py(v)}}, {kGrid, 0, kGrid, 0.7, "grid"});
+    canvas.Polyline({{m.left, m.Py(v)}, {m.left + m.width, m.Py(v)}},
+                    {kGrid, 0, kGrid, 0.7, "grid"});
   DrawRects(figure, m, canvas);
   DrawShapes(figure, m, canvas);
   DrawAxes(figure, m, canvas);
@@ -180,7 +187,9 @@ std::string FigurePng(const Figure& figure, const ImageSize& size) {
   return canvas.Finish();
 }
 
-bool IsImagePath(const std::string& path) { return EndsWith(path, ".svg") || EndsWith(path, ".png"); }
+bool IsImagePath(const std::string& path) {
+  return EndsWith(path, ".svg") || EndsWith(path, ".png");
+}
 
 void WriteFigure(const Figure& figure, const ImageSize& size, const std::string& path) {
   if (EndsWith(path, ".svg")) {

@@ -8,7 +8,7 @@
 namespace cuik::plot {
 namespace {
 
-constexpr uint32_t kMagic = 0x46546C67;     // "glTF"
+constexpr uint32_t kMagic = 0x46546C67;      // "glTF"
 constexpr uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
 constexpr int kFloat = 5126, kUnsignedByte = 5121, kUnsignedInt = 5125;
@@ -42,22 +42,39 @@ nlohmann::json MeshBuffers(const Mesh& mesh, std::string& bin) {
   for (size_t f = 0; f < mesh.face_count(); ++f) {
     const uint32_t s = mesh.face_start[f];
     for (uint32_t k = 1; k + 1 < mesh.face_size(f); ++k) {
-      Append(bin, mesh.indices[s]), Append(bin, mesh.indices[s + k]), Append(bin, mesh.indices[s + k + 1]);
+      Append(bin, mesh.indices[s]), Append(bin, mesh.indices[s + k]),
+          Append(bin, mesh.indices[s + k + 1]);
       n_indices += 3;
     }
   }
   nlohmann::json j;
   j["bufferViews"] = {
       {{"buffer", 0}, {"byteOffset", 0}, {"byteLength", colour_offset}, {"target", kArrayBuffer}},
-      {{"buffer", 0}, {"byteOffset", colour_offset}, {"byteLength", index_offset - colour_offset}, {"target", kArrayBuffer}},
-      {{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", bin.size() - index_offset},
+      {{"buffer", 0},
+       {"byteOffset", colour_offset},
+       {"byteLength", index_offset - colour_offset},
+       {"target", kArrayBuffer}},
+      {{"buffer", 0},
+       {"byteOffset", index_offset},
+       {"byteLength", bin.size() - index_offset},
        {"target", kElementArrayBuffer}}};
-  j["accessors"] = {
-      {{"bufferView", 0}, {"componentType", kFloat}, {"count", nv}, {"type", "VEC3"},
-       {"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}},
-      {{"bufferView", 1}, {"componentType", kUnsignedByte}, {"normalized", true}, {"count", nv}, {"type", "VEC4"}},
-      {{"bufferView", 2}, {"componentType", kUnsignedInt}, {"count", n_indices}, {"type", "SCALAR"},
-       {"min", nlohmann::json::array({0})}, {"max", nlohmann::json::array({nv - 1})}}};
+  j["accessors"] = {{{"bufferView", 0},
+                     {"componentType", kFloat},
+                     {"count", nv},
+                     {"type", "VEC3"},
+                     {"min", {lo.x(), lo.y(), lo.z()}},
+                     {"max", {hi.x(), hi.y(), hi.z()}}},
+                    {{"bufferView", 1},
+                     {"componentType", kUnsignedByte},
+                     {"normalized", true},
+                     {"count", nv},
+                     {"type", "VEC4"}},
+                    {{"bufferView", 2},
+                     {"componentType", kUnsignedInt},
+                     {"count", n_indices},
+                     {"type", "SCALAR"},
+                     {"min", nlohmann::json::array({0})},
+                     {"max", nlohmann::json::array({nv - 1})}}};
   return j;
 }
 
@@ -75,14 +92,18 @@ std::string GlbBytes(const Mesh& mesh, const std::string& name) {
     gltf["bufferViews"] = buffers["bufferViews"];
     gltf["accessors"] = buffers["accessors"];
     gltf["buffers"] = nlohmann::json::array({nlohmann::json{{"byteLength", bin.size()}}});
-    const bool translucent = std::any_of(mesh.colours.begin(), mesh.colours.end(), [](const auto& c) { return c[3] < 255; });
-    nlohmann::json material = {{"name", "vertex colours"},
-                               {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 1}}, {"metallicFactor", 0.0},
-                                                         {"roughnessFactor", 0.8}}},
-                               {"doubleSided", true}};
+    const bool translucent = std::any_of(mesh.colours.begin(), mesh.colours.end(),
+                                         [](const auto& c) { return c[3] < 255; });
+    nlohmann::json material = {
+        {"name", "vertex colours"},
+        {"pbrMetallicRoughness",
+         {{"baseColorFactor", {1, 1, 1, 1}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}},
+        {"doubleSided", true}};
     if (translucent) material["alphaMode"] = "BLEND";
     gltf["materials"] = nlohmann::json::array({material});
-    nlohmann::json primitive = {{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}}, {"indices", 2}, {"material", 0},
+    nlohmann::json primitive = {{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}},
+                                {"indices", 2},
+                                {"material", 0},
                                 {"mode", 4}};
     nlohmann::json mesh_json = {{"name", name}, {"primitives", nlohmann::json::array({primitive})}};
     gltf["meshes"] = nlohmann::json::array({mesh_json});

@@ -83,7 +83,8 @@ class MeshBuilder {
 
  private:
   static Eigen::Vector3d AnyPerpendicular(const Eigen::Vector3d& t) {
-    const Eigen::Vector3d axis = std::abs(t.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d axis =
+        std::abs(t.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     return t.cross(axis).normalized();
   }
   std::array<uint8_t, 4> Colour(int part, const std::optional<Rgb>& own) const {

@@ -15,10 +15,10 @@ namespace cuik::plot {
 
 /// Vertices with colours and polygonal faces. Value type.
 struct Mesh {
-  std::vector<Eigen::Vector3f> positions;         ///< vertex coordinates
-  std::vector<std::array<uint8_t, 4>> colours;    ///< RGBA per vertex
-  std::vector<uint32_t> indices;                  ///< face vertex indices, face after face
-  std::vector<uint32_t> face_start = {0};         ///< face f is indices[face_start[f] .. face_start[f+1])
+  std::vector<Eigen::Vector3f> positions;       ///< vertex coordinates
+  std::vector<std::array<uint8_t, 4>> colours;  ///< RGBA per vertex
+  std::vector<uint32_t> indices;                ///< face vertex indices, face after face
+  std::vector<uint32_t> face_start = {0};  ///< face f is indices[face_start[f] .. face_start[f+1])
 
   /// Number of faces.
   size_t face_count() const { return face_start.size() - 1; }

@@ -12,9 +12,10 @@
 namespace cuik::plot {
 
 /// The edges of tree projected on coordinates v (0-based); one part per tree (start, goal).
-Scene TreeScene(const plan::SearchTree& tree, const std::vector<std::string>& names, const std::array<int, 3>& v);
-/// The path through points projected on coordinates v (0-based), one part named "path".
-Scene PathScene(const std::vector<std::vector<double>>& points, const std::vector<std::string>& names,
+Scene TreeScene(const plan::SearchTree& tree, const std::vector<std::string>& names,
                 const std::array<int, 3>& v);
+/// The path through points projected on coordinates v (0-based), one part named "path".
+Scene PathScene(const std::vector<std::vector<double>>& points,
+                const std::vector<std::string>& names, const std::array<int, 3>& v);
 
 }  // namespace cuik::plot

@@ -15,8 +15,10 @@ cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned
 }  // namespace
 
 PngCanvas::PngCanvas(int width, int height)
-    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)), cr_(cairo_create(surface_)) {
-  if (cairo_status(cr_) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cairo: cannot create the image");
+    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)),
+      cr_(cairo_create(surface_)) {
+  if (cairo_status(cr_) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("cairo: cannot create the image");
   cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
   cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 }
@@ -72,7 +74,9 @@ void PngCanvas::Text(double x, double y, const std::string& text, double size, A
   cairo_set_font_size(cr_, size);
   cairo_text_extents_t e;
   cairo_text_extents(cr_, text.c_str(), &e);
-  const double shift = anchor == Anchor::kStart ? 0 : anchor == Anchor::kMiddle ? e.x_advance / 2 : e.x_advance;
+  const double shift = anchor == Anchor::kStart    ? 0
+                       : anchor == Anchor::kMiddle ? e.x_advance / 2
+                                                   : e.x_advance;
   cairo_translate(cr_, x, y);
   if (vertical) cairo_rotate(cr_, -M_PI / 2);
   cairo_move_to(cr_, -shift, 0);

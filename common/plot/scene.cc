@@ -37,7 +37,9 @@ Figure SceneFigure(const Scene& scene, const std::string& title) {
   f.title = title;
   f.x_label = scene.axes[0];
   f.y_label = scene.axes[1];
-  auto colour = [&](int part, const std::optional<Rgb>& own) { return own ? *own : scene.parts[part].colour; };
+  auto colour = [&](int part, const std::optional<Rgb>& own) {
+    return own ? *own : scene.parts[part].colour;
+  };
   for (const Scene::Cuboid& c : scene.cuboids)
     f.rects.push_back({c.lo.x(), c.hi.x(), c.lo.y(), c.hi.y(), colour(c.part, c.colour)});
   for (const Scene::Polygon& p : scene.polygons) {

@@ -19,9 +19,9 @@ namespace cuik::plot {
 struct Scene {
   /// A layer.
   struct Part {
-    std::string name;     ///< e.g. "boxes", "frontier"
-    Rgb colour;           ///< default colour of its primitives
-    double alpha = 1;     ///< opacity
+    std::string name;  ///< e.g. "boxes", "frontier"
+    Rgb colour;        ///< default colour of its primitives
+    double alpha = 1;  ///< opacity
   };
   /// An axis-aligned box [lo, hi] (sides may be 0).
   struct Cuboid {

@@ -14,18 +14,20 @@ namespace cuik::plot {
 
 /// What the writers need besides the scene.
 struct SceneFileOptions {
-  std::string name;          ///< object names (the input's base name)
-  std::string command_line;  ///< echoed in headers
-  MeshOptions mesh;          ///< tube radius, minimal box side
-  ImageSize image;           ///< for .svg and .png
+  std::string name;                ///< object names (the input's base name)
+  std::string command_line;        ///< echoed in headers
+  MeshOptions mesh;                ///< tube radius, minimal box side
+  ImageSize image;                 ///< for .svg and .png
   std::optional<ViewAngles> view;  ///< .svg/.png: a 3-D view from these angles (else X, Y only)
 };
 
 /// The extensions WriteScene accepts, for help texts.
-inline constexpr const char* kSceneExtensions = ".ply, .obj, .off, .gcl, .glb (or .svg, .png: 2-D view of X, Y)";
+inline constexpr const char* kSceneExtensions =
+    ".ply, .obj, .off, .gcl, .glb (or .svg, .png: 2-D view of X, Y)";
 
 /// Writes scene to path; throws InputError for an unknown extension or an unwritable file.
 /// Returns a one-line description of what was written (e.g. "120 vertices, 90 faces").
-std::string WriteScene(const Scene& scene, const std::string& path, const SceneFileOptions& options);
+std::string WriteScene(const Scene& scene, const std::string& path,
+                       const SceneFileOptions& options);
 
 }  // namespace cuik::plot

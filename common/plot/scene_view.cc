@@ -15,15 +15,19 @@ struct Normaliser {
     centre = (lo + hi) / 2;
     half = ((hi - lo) / 2).cwiseMax(1e-300);
   }
-  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return (p - centre).cwiseQuotient(half); }
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const {
+    return (p - centre).cwiseQuotient(half);
+  }
 };
 
 }  // namespace
 
-Figure SceneView(const Scene& scene, const ViewAngles& angles, const MeshOptions& mesh_options, const std::string& title) {
+Figure SceneView(const Scene& scene, const ViewAngles& angles, const MeshOptions& mesh_options,
+                 const std::string& title) {
   const double az = angles.azimuth * M_PI / 180, el = angles.elevation * M_PI / 180;
   const Eigen::Vector3d right(-std::sin(az), std::cos(az), 0);
-  const Eigen::Vector3d toward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const Eigen::Vector3d toward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                               std::sin(el));
   const Eigen::Vector3d up = toward.cross(right);
   const Normaliser normalise(scene);
   // Tubes and thin boxes are sized in the normalised space, where the picture is drawn.
@@ -40,7 +44,8 @@ Figure SceneView(const Scene& scene, const ViewAngles& angles, const MeshOptions
   std::vector<double> depth(mesh.face_count());
   for (size_t f = 0; f < mesh.face_count(); ++f) {
     double d = 0;
-    for (uint32_t k = mesh.face_start[f]; k < mesh.face_start[f + 1]; ++k) d += mesh.positions[mesh.indices[k]].cast<double>().dot(toward);
+    for (uint32_t k = mesh.face_start[f]; k < mesh.face_start[f + 1]; ++k)
+      d += mesh.positions[mesh.indices[k]].cast<double>().dot(toward);
     depth[f] = d / mesh.face_size(f);
   }
   std::vector<size_t> order(mesh.face_count());
@@ -62,7 +67,8 @@ Figure SceneView(const Scene& scene, const ViewAngles& angles, const MeshOptions
       normal += a.cross(b);
       p.points.emplace_back(a.dot(right), a.dot(up));
     }
-    const double light = normal.norm() > 0 ? std::abs(normal.normalized().dot((toward + 0.4 * up).normalized())) : 1;
+    const double light =
+        normal.norm() > 0 ? std::abs(normal.normalized().dot((toward + 0.4 * up).normalized())) : 1;
     const auto& c = mesh.colours[mesh.indices[mesh.face_start[f]]];
     const double shade = 0.45 + 0.55 * light;
     p.fill = {c[0] / 255.0 * shade, c[1] / 255.0 * shade, c[2] / 255.0 * shade};

@@ -18,6 +18,7 @@ struct ViewAngles {
 };
 
 /// The picture of scene seen from angles (meshes made with mesh options).
-Figure SceneView(const Scene& scene, const ViewAngles& angles, const MeshOptions& mesh, const std::string& title);
+Figure SceneView(const Scene& scene, const ViewAngles& angles, const MeshOptions& mesh,
+                 const std::string& title);
 
 }  // namespace cuik::plot

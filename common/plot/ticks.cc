@@ -34,7 +34,8 @@ std::string TickLabel(double value, double step) {
   if (step > 0 && (magnitude >= 1e5 || magnitude < 1e-3)) {
     std::snprintf(text, sizeof text, "%.3g", value);
   } else {
-    const int decimals = step > 0 ? std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9))) : 3;
+    const int decimals =
+        step > 0 ? std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9))) : 3;
     std::snprintf(text, sizeof text, "%.*f", decimals, value);
   }
   return text;

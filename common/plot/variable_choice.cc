@@ -11,7 +11,8 @@ namespace {
 
 bool SameIgnoringCase(const std::string& a, const std::string& b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
          });
 }
 
@@ -28,7 +29,8 @@ int ResolveVariable(const std::string& spec, const std::vector<std::string>& nam
   const auto [end, error] = std::from_chars(spec.data(), spec.data() + spec.size(), index);
   if (error == std::errc() && end == spec.data() + spec.size() && !spec.empty()) {
     if (index < 1 || index > count)
-      throw InputError({file, 0, 0}, "variable index " + spec + " out of 1.." + std::to_string(count));
+      throw InputError({file, 0, 0},
+                       "variable index " + spec + " out of 1.." + std::to_string(count));
     return index - 1;
   }
   for (int i = 0; i < static_cast<int>(names.size()); ++i)

@@ -55,8 +55,9 @@ class PlotCliTest : public CliTest {
     std::string text = "SOLUTIONS (to input file t.cuik):\n\n";
     for (int k = 0; k < 7; ++k) {
       const double x = k < 4 ? 0.1 * k : 2 + 0.1 * k;
-      text += "  " + std::to_string(k + 1) + " (err:0 tm:0):{ 4 a[" + std::to_string(x) + "," + std::to_string(x + 0.1) +
-              "] b[" + std::to_string(-x) + "," + std::to_string(-x + 0.05) + "] c[0,0.5] d[1,1] }\n";
+      text += "  " + std::to_string(k + 1) + " (err:0 tm:0):{ 4 a[" + std::to_string(x) + "," +
+              std::to_string(x + 0.1) + "] b[" + std::to_string(-x) + "," +
+              std::to_string(-x + 0.05) + "] c[0,0.5] d[1,1] }\n";
     }
     return Write("t.sol", text);
   }
@@ -66,7 +67,8 @@ class PlotCliTest : public CliTest {
         "python3 -c \"import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); "
         "s = '{http://www.w3.org/2000/svg}'; rs = list(r.iter(s + 'rect')); "
         "print(r.tag == s + 'svg', sum(e.get('class') == 'box' for e in rs), "
-        "sum(e.get('class') == 'colourbar' for e in rs), len(list(r.iter(s + 'text'))))\" '" + svg + "'");
+        "sum(e.get('class') == 'colourbar' for e in rs), len(list(r.iter(s + 'text'))))\" '" +
+        svg + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return r.output;
   }
@@ -103,7 +105,8 @@ TEST_F(PlotCliTest, SvgIsWellFormedWithOneRectanglePerBox) {
   std::set<std::string> fills;
   const std::string t2 = Read(svg);
   const std::regex fill(R"re(class="box" fill="(#[0-9a-f]{6})")re");
-  for (auto it = std::sregex_iterator(t2.begin(), t2.end(), fill); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(t2.begin(), t2.end(), fill); it != std::sregex_iterator();
+       ++it)
     fills.insert((*it)[1]);
   EXPECT_EQ(fills.size(), 7u);
 }
@@ -193,7 +196,8 @@ TEST_F(PlotCliTest, ColourByAVariableAndShaded3dViews) {
     }
   cairo_surface_destroy(image);
   EXPECT_GT(coloured, 2000);
-  EXPECT_EQ(Cuik("plot " + sol + " a c --colour-by b --cost " + Write("x.cost", "1 2 3 4 5 6 7") + " --out " + svg)
+  EXPECT_EQ(Cuik("plot " + sol + " a c --colour-by b --cost " + Write("x.cost", "1 2 3 4 5 6 7") +
+                 " --out " + svg)
                 .exit_code,
             2);
 }
@@ -206,7 +210,8 @@ TEST_F(PlotCliTest, BoxMeshesAreReadByAssimpWithTheExpectedCounts) {
     const CommandRun r = Cuik("plot3d " + sol + " a b d --out " + out);  // d is flat: thickened
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // assimp's OBJ importer gives every face its own vertices.
-    EXPECT_EQ(AssimpCounts(out), (std::pair<long, long>{ext == "obj" ? 7 * 6 * 4 : 7 * 8, 7 * 6})) << ext;
+    EXPECT_EQ(AssimpCounts(out), (std::pair<long, long>{ext == "obj" ? 7 * 6 * 4 : 7 * 8, 7 * 6}))
+        << ext;
   }
   const std::string glb = (dir_ / "t.glb").string();
   ASSERT_EQ(Cuik("plot3d " + sol + " a b c --out " + glb).exit_code, 0);
@@ -230,7 +235,9 @@ TEST_F(PlotCliTest, GclIsBalancedWithOneOffCuboidPerBox) {
   EXPECT_EQ(depth, 0);
   EXPECT_EQ(min_depth, 0);
   int offs = 0;
-  for (size_t at = gcl.find("{OFF\n  8 6 12\n"); at != std::string::npos; at = gcl.find("{OFF\n  8 6 12\n", at + 1)) ++offs;
+  for (size_t at = gcl.find("{OFF\n  8 6 12\n"); at != std::string::npos;
+       at = gcl.find("{OFF\n  8 6 12\n", at + 1))
+    ++offs;
   EXPECT_EQ(offs, 7);
   EXPECT_NE(gcl.find("(geometry sol_t_0 { LIST"), std::string::npos);
   EXPECT_NE(gcl.find("(merge-ap sol_t_0"), std::string::npos);
@@ -268,7 +275,8 @@ TEST_F(PlotCliTest, AtlasChartsBecomePolygons) {
   CommandRun r = Cuik("plot-atlas " + file + " p q r --out " + gcl);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string text = Read(gcl);
-  EXPECT_NE(text.find("{OFF\n  " + std::to_string(n0) + " 1 " + std::to_string(n0)), std::string::npos);
+  EXPECT_NE(text.find("{OFF\n  " + std::to_string(n0) + " 1 " + std::to_string(n0)),
+            std::string::npos);
   EXPECT_EQ(std::count(text.begin(), text.end(), '('), std::count(text.begin(), text.end(), ')'));
   const std::string svg = (dir_ / "m.svg").string();
   ASSERT_EQ(Cuik("plot-atlas " + file + " 1 2 3 --out " + svg).exit_code, 0);
@@ -298,16 +306,21 @@ TEST_F(PlotCliTest, TreeEdgesAndPathTubes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int vects = 0;
   const std::string gcl = Read((dir_ / "tree.gcl").string());
-  for (size_t at = gcl.find("{VECT"); at != std::string::npos; at = gcl.find("{VECT", at + 1)) ++vects;
-  EXPECT_EQ(vects, 7);  // 9 nodes, 2 roots
+  for (size_t at = gcl.find("{VECT"); at != std::string::npos; at = gcl.find("{VECT", at + 1))
+    ++vects;
+  EXPECT_EQ(vects, 7);                                          // 9 nodes, 2 roots
   EXPECT_NE(gcl.find("(geometry sol_p_1"), std::string::npos);  // the goal tree
   // Variables of a path come from the problem's system variables when --problem names it.
-  const std::string cuik = Write("p.cuik", "[SYSTEM VARS]\n s1 : [-5,5]\n s2 : [-5,5]\n s3 : [-5,5]\n s4 : [-5,5]\n"
-                                           "[SYSTEM EQS]\n s1 + s2 + s3 + s4 = 1;\n");
-  r = Cuik("plot-path " + path + " s1 s2 s4 --problem " + cuik + " --out " + (dir_ / "path.svg").string());
+  const std::string cuik =
+      Write("p.cuik",
+            "[SYSTEM VARS]\n s1 : [-5,5]\n s2 : [-5,5]\n s3 : [-5,5]\n s4 : [-5,5]\n"
+            "[SYSTEM EQS]\n s1 + s2 + s3 + s4 = 1;\n");
+  r = Cuik("plot-path " + path + " s1 s2 s4 --problem " + cuik + " --out " +
+           (dir_ / "path.svg").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(Read((dir_ / "path.svg").string()).find(">s2</text>"), std::string::npos);
-  EXPECT_EQ(Cuik("plot-path " + path + " s1 s2 s4 --out " + (dir_ / "x.svg").string()).exit_code, 2);  // no names
+  EXPECT_EQ(Cuik("plot-path " + path + " s1 s2 s4 --out " + (dir_ / "x.svg").string()).exit_code,
+            2);  // no names
   if (!HaveAssimp()) GTEST_SKIP() << "assimp-utils not installed";
   const std::string obj = (dir_ / "tree.obj").string();
   ASSERT_EQ(Cuik("plot-tree " + rrt + " 2 3 4 --out " + obj).exit_code, 0);
@@ -315,7 +328,8 @@ TEST_F(PlotCliTest, TreeEdgesAndPathTubes) {
   const std::string obj_text = Read(obj);
   std::istringstream obj_lines(obj_text);
   int v_lines = 0, f_lines = 0;
-  for (std::string line; std::getline(obj_lines, line);) v_lines += line.rfind("v ", 0) == 0, f_lines += line.rfind("f ", 0) == 0;
+  for (std::string line; std::getline(obj_lines, line);)
+    v_lines += line.rfind("v ", 0) == 0, f_lines += line.rfind("f ", 0) == 0;
   EXPECT_EQ(v_lines, 7 * 12);
   EXPECT_EQ(f_lines, 7 * 6);
   const std::string off = (dir_ / "path.off").string();
@@ -329,8 +343,8 @@ TEST_F(PlotCliTest, TreeEdgesAndPathTubes) {
 // Sign of cross(D - P, Q - P) at a box centre of the four-bar: its assembly mode.
 int AssemblyMode(const SolFileBox& b) {
   const std::vector<double> c = Center(b.box);
-  const double px = c[0], py = c[1];                      // P = a·u, a = 1
-  const double qx = 3 + 2.4 * c[4], qy = 2.4 * c[5];      // Q = D + c·w
+  const double px = c[0], py = c[1];                  // P = a·u, a = 1
+  const double qx = 3 + 2.4 * c[4], qy = 2.4 * c[5];  // Q = D + c·w
   return (3 - px) * (qy - py) - (0 - py) * (qx - px) > 0 ? 1 : -1;
 }
 
@@ -342,7 +356,9 @@ TEST_F(PlotCliTest, SortFindsTheTwoAssemblyModesOfTheFourBar) {
   ASSERT_GT(all.size(), 50u);
   r = Cuik("sort " + base + ".sol");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find(std::to_string(all.size()) + " boxes, 2 connected components"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(all.size()) + " boxes, 2 connected components"),
+            std::string::npos)
+      << r.output;
   size_t total = 0;
   std::set<int> modes;
   for (int k = 1; k <= 2; ++k) {
@@ -357,16 +373,19 @@ TEST_F(PlotCliTest, SortFindsTheTwoAssemblyModesOfTheFourBar) {
   EXPECT_EQ(total, all.size());
   EXPECT_EQ(modes.size(), 2u);
   EXPECT_FALSE(fs::exists(base + "_3.sol"));
-  EXPECT_EQ(Cuik("plot " + base + "_1.sol u_x u_y --out " + (dir_ / "m1.svg").string()).exit_code, 0);
+  EXPECT_EQ(Cuik("plot " + base + "_1.sol u_x u_y --out " + (dir_ / "m1.svg").string()).exit_code,
+            0);
 }
 
 TEST_F(PlotCliTest, SortWrapsCircularVariables) {
   // q is declared circular in the echoed problem; the arc near -pi meets the arc near +pi.
-  std::string text = "[SYSTEM VARS]\n q ~ [-pi,pi]\n x : [0,10]\n\nSOLUTIONS (to input file t.cuik):\n\n";
+  std::string text =
+      "[SYSTEM VARS]\n q ~ [-pi,pi]\n x : [0,10]\n\nSOLUTIONS (to input file t.cuik):\n\n";
   int k = 0;
   auto add = [&](double q0, double q1, double x0, double x1) {
     char line[256];
-    std::snprintf(line, sizeof line, "%d (err:0 tm:0):{ 2 q[%.12g,%.12g] x[%g,%g] }\n", ++k, q0, q1, x0, x1);
+    std::snprintf(line, sizeof line, "%d (err:0 tm:0):{ 2 q[%.12g,%.12g] x[%g,%g] }\n", ++k, q0, q1,
+                  x0, x1);
     text += line;
   };
   for (double q = -M_PI; q < -2.5; q += 0.1) add(q, q + 0.1, 0, 1);
@@ -375,7 +394,8 @@ TEST_F(PlotCliTest, SortWrapsCircularVariables) {
   const std::string sol = Write("w.sol", text);
   CommandRun r = Cuik("sort " + sol);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find(std::to_string(k) + " boxes, 2 connected components"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(k) + " boxes, 2 connected components"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("circular variables: q"), std::string::npos) << r.output;
   EXPECT_EQ(ReadSolFile((dir_ / "w_1.sol").string()).size(), size_t(k - 1));
   r = Cuik("sort " + sol + " --no-circular");
@@ -383,7 +403,8 @@ TEST_F(PlotCliTest, SortWrapsCircularVariables) {
   r = Cuik("sort " + sol + " --no-circular --circular 1");
   EXPECT_NE(r.output.find("2 connected components"), std::string::npos) << r.output;
   // The component files hold exactly the input's intervals.
-  const std::vector<SolFileBox> in = ReadSolFile(sol), part = ReadSolFile((dir_ / "w_2.sol").string());
+  const std::vector<SolFileBox> in = ReadSolFile(sol),
+                                part = ReadSolFile((dir_ / "w_2.sol").string());
   ASSERT_EQ(part.size(), 1u);
   EXPECT_EQ(part[0].box[0].lo, in.back().box[0].lo);
   EXPECT_EQ(part[0].box[1].hi, in.back().box[1].hi);

@@ -29,7 +29,8 @@ TEST(NiceTicks, StepsAreOneTwoOrFiveTimesAPowerOfTenAndCoverTheRange) {
     const double hi = lo + std::pow(10, e(rng));
     const double step = NiceStep(lo, hi);
     const double mantissa = step / std::pow(10, std::floor(std::log10(step) + 1e-12));
-    EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
+    EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                std::abs(mantissa - 5) < 1e-9)
         << step;
     const std::vector<double> t = NiceTicks(lo, hi);
     ASSERT_GE(t.size(), 3u) << lo << " " << hi;
@@ -38,7 +39,8 @@ TEST(NiceTicks, StepsAreOneTwoOrFiveTimesAPowerOfTenAndCoverTheRange) {
     EXPECT_LE(t.back(), hi + step * 1e-6);
     EXPECT_LT(t.front() - lo, step * (1 + 1e-9));
     EXPECT_LT(hi - t.back(), step * (1 + 1e-9));
-    for (size_t i = 1; i < t.size(); ++i) EXPECT_NEAR(t[i] - t[i - 1], step, step * 1e-6 + std::abs(t[i]) * 1e-13);
+    for (size_t i = 1; i < t.size(); ++i)
+      EXPECT_NEAR(t[i] - t[i - 1], step, step * 1e-6 + std::abs(t[i]) * 1e-13);
   }
   EXPECT_EQ(NiceTicks(0, 1), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1}));
   EXPECT_EQ(TickLabel(0.6000000000000001, 0.2), "0.6");
@@ -71,7 +73,8 @@ TEST(Components, WrapAroundOfACircularVariable) {
   // Two arcs meeting only through ±pi on variable 0, and a box elsewhere on variable 1.
   std::vector<Box> boxes;
   for (double a = -M_PI; a < -2.0; a += 0.1) boxes.push_back(B({{a, a + 0.1}, {0, 1}}));
-  for (double a = 2.0; a < M_PI - 1e-9; a += 0.1) boxes.push_back(B({{a, std::min(a + 0.1, M_PI)}, {0, 1}}));
+  for (double a = 2.0; a < M_PI - 1e-9; a += 0.1)
+    boxes.push_back(B({{a, std::min(a + 0.1, M_PI)}, {0, 1}}));
   boxes.push_back(B({{0, 0.1}, {5, 6}}));
   ComponentOptions o;
   EXPECT_EQ(ConnectedComponents(boxes, o).count, 3);
@@ -147,7 +150,8 @@ TEST(Components, HundredThousandBoxesInTenChainsQuickly) {
   std::shuffle(boxes.begin(), boxes.end(), std::mt19937(1));
   const auto start = std::chrono::steady_clock::now();
   const Components c = ConnectedComponents(boxes, {});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(c.count, 10);
   for (const auto& m : c.members) EXPECT_EQ(m.size(), 10000u);
   EXPECT_LT(seconds, 10.0);  // an all-pairs comparison would take minutes
@@ -212,7 +216,8 @@ TEST(Mesh, TubesFollowThePolylineAtTheRadius) {
   EXPECT_EQ(m.face_count(), 4u * 6);
   const std::vector<Eigen::Vector3d> pts = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {2, 2, 2}};
   for (size_t ring = 0; ring < pts.size(); ++ring)
-    for (int j = 0; j < 6; ++j) EXPECT_NEAR((m.positions[ring * 6 + j].cast<double>() - pts[ring]).norm(), 0.05, 1e-6);
+    for (int j = 0; j < 6; ++j)
+      EXPECT_NEAR((m.positions[ring * 6 + j].cast<double>() - pts[ring]).norm(), 0.05, 1e-6);
 }
 
 uint32_t U32(const std::string& s, size_t at) {
@@ -224,8 +229,10 @@ uint32_t U32(const std::string& s, size_t at) {
 TEST(Glb, HeaderChunksAndAccessorsAreConsistent) {
   Scene s;
   s.AddPart("boxes", kBoxColour, 0.5);
-  for (int k = 0; k < 5; ++k) s.cuboids.push_back({{k * 1.0, 0, -1}, {k + 0.5, 1, 2}, 0, std::nullopt});
-  s.polygons.push_back({{{0, 0, 5}, {1, 0, 5}, {1, 1, 5}, {0, 1, 5.5}, {-0.5, 0.5, 5}}, 0, std::nullopt});
+  for (int k = 0; k < 5; ++k)
+    s.cuboids.push_back({{k * 1.0, 0, -1}, {k + 0.5, 1, 2}, 0, std::nullopt});
+  s.polygons.push_back(
+      {{{0, 0, 5}, {1, 0, 5}, {1, 1, 5}, {0, 1, 5.5}, {-0.5, 0.5, 5}}, 0, std::nullopt});
   const Mesh mesh = MeshFromScene(s);
   const std::string glb = GlbBytes(mesh, "test");
   ASSERT_GE(glb.size(), 28u);
@@ -259,7 +266,8 @@ TEST(Gcl, ObjectsAreBalancedWithOneOffPerBox) {
   s.axes = {"a", "b", "c"};
   s.AddPart("boxes", kBoxColour, 0.6);
   s.AddPart("edges", kStartTree);
-  for (int k = 0; k < 4; ++k) s.cuboids.push_back({{k * 1.0, 0, 0}, {k + 0.5, 1, 1}, 0, Rgb{0.1, 0.2, 0.3}});
+  for (int k = 0; k < 4; ++k)
+    s.cuboids.push_back({{k * 1.0, 0, 0}, {k + 0.5, 1, 1}, 0, Rgb{0.1, 0.2, 0.3}});
   s.polylines.push_back({{{0, 0, 0}, {1, 1, 1}, {2, 1, 0}}, 1});
   const std::string gcl = GclText(s, "my-plot", "cuik plot3d x.sol a b c");
   int parens = 0, braces = 0;
