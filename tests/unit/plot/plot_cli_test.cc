@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -287,6 +288,34 @@ TEST_F(PlotCliTest, AtlasChartsBecomePolygons) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Two polygons; the singular chart is a cross of two tubes of 2 rings of 6 vertices.
   EXPECT_EQ(AssimpCounts(ply), (std::pair<long, long>{long(n0 + n1) + 2 * 12, 2 + 2 * 6}));
+}
+
+// `cuik atlas` on the examples (started at their first reference point), then plotted: one
+// polygon per chart of the welding robot's surface, one tube per chart of its curve.
+TEST_F(PlotCliTest, AtlasesOfTheWeldingExamples) {
+  if (!HaveAssimp()) GTEST_SKIP() << "assimp-utils not installed";
+  std::ifstream json(std::string(CUIK_SOURCE_DIR) + "/examples/expected.json");
+  const nlohmann::ordered_json expected = nlohmann::ordered_json::parse(json);
+  for (const auto& [name, faces_per_chart] :
+       {std::pair<std::string, int>{"welding2D", 1}, {"welding1D", 6}}) {
+    const std::string base = CopyExample(name);
+    std::string links;
+    for (const auto& example : expected)  // one object per example
+      if (example["file"].get<std::string>().ends_with(name + ".cuik"))
+        for (const auto& [var, value] : example["reference_points"][0].items())
+          links += value.dump() + " ";
+    ASSERT_FALSE(links.empty()) << name;
+    Write(name + ".links", links + "\n");
+    CommandRun r = Cuik("atlas " + base);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::smatch charts;
+    ASSERT_TRUE(std::regex_search(r.output, charts, std::regex(R"(charts: (\d+))"))) << r.output;
+    const long n = std::stol(charts[1]);
+    const std::string ply = base + ".ply";
+    r = Cuik("plot-atlas " + base + ".atlas x u1_x u2_y --out " + ply);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(AssimpCounts(ply).second, n * faces_per_chart) << name;
+  }
 }
 
 TEST_F(PlotCliTest, TreeEdgesAndPathTubes) {
