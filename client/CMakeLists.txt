@@ -8,3 +8,5 @@ add_executable(cuik main.cc)
 target_link_libraries(cuik PRIVATE cuik_client)
 target_link_libraries(cuik_client PUBLIC cuik_singular)
 include(viewer/viewer.cmake)  # cuik view: three.js and the page, embedded
+# Plots and the viewer are the client's alone: the coordinator and workers need no cairo.
+target_link_libraries(cuik_client PUBLIC cuik_plot)

@@ -26,6 +26,8 @@ void RegisterSingularCommands(CLI::App& app, int* exit_code);
 
 /// `cuik view`: a self-contained HTML WebGL viewer of results and the mechanism.
 void RegisterViewCommand(CLI::App& app, int* exit_code);
+/// `cuik plot|plot3d|plot-atlas|plot-tree|plot-path|sort`: plots and connected components.
+void RegisterPlotCommands(CLI::App& app, int* exit_code);
 
 /// `cuik submit|watch|result|jobs|cancel`: remote job commands.
 void RegisterRemoteCommands(CLI::App& app, int* exit_code);

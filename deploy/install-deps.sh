@@ -11,6 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
   iproute2 openssl python3-yaml sqlite3
   chromium  # the browser test of cuik view (tests/browser/)
+  libcairo2-dev assimp-utils  # PNG plots; assimp checks the mesh files in tests
 )
 # cuik view embeds three.js from npm (client/viewer/): Debian's node and npm, unless some node
 # with its npm is already installed (NodeSource's nodejs bundles npm and conflicts with Debian's).
