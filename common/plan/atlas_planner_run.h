@@ -11,13 +11,10 @@
 #include "plan/planner.h"
 #include "plan/planner_atlas.h"
 #include "plan/planner_trees.h"
+#include "plan/query_check.h"
 #include "plan/random_stream.h"
 
 namespace cuik::plan {
-
-/// Throws std::invalid_argument unless start and goal have the space's dimension, satisfy the
-/// equations to EPSILON, are valid and admit a chart (not singular).
-void CheckQuery(const ConstrainedSpace& space, const PlanQuery& query);
 
 /// One planning run. Borrows its arguments (they must outlive it).
 class AtlasPlannerRun {

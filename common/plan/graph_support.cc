@@ -12,26 +12,6 @@ double ResidualOf(const ConstrainedSpace& space, const Eigen::Ref<const Eigen::V
   return f.norm();
 }
 
-void CheckQuery(const ConstrainedSpace& space, const PlanQuery& query) {
-  if (space.equations == nullptr) throw std::invalid_argument("the space has no equations");
-  if (space.chart.k <= 0) throw std::invalid_argument("the manifold dimension k must be set");
-  const int m = space.ambient_dim();
-  for (const auto& [name, x] :
-       {std::pair<const char*, const Eigen::VectorXd&>{"start", query.start},
-        {"goal", query.goal}}) {
-    if (x.size() != m)
-      throw std::invalid_argument(std::string("the ") + name + " has " + std::to_string(x.size()) +
-                                  " values, the space " + std::to_string(m) + " variables");
-    const double r = ResidualOf(space, x);
-    if (!(r <= space.chart.epsilon))
-      throw std::invalid_argument(std::string("the ") + name +
-                                  " is not on the manifold (residual " + std::to_string(r) + ")");
-    if (!space.IsValid(x))
-      throw std::invalid_argument(std::string("the ") + name +
-                                  " is not valid (outside the ranges or in collision)");
-  }
-}
-
 atlas::PointFilter CountedValidity::Filter() const {
   if (!space_.valid) return {};
   const ConstrainedSpace* space = &space_;

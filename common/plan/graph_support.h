@@ -11,12 +11,9 @@
 #include "atlas/chart.h"
 #include "plan/constrained_space.h"
 #include "plan/planner.h"
+#include "plan/query_check.h"
 
 namespace cuik::plan {
-
-/// Throws std::invalid_argument when start or goal has the wrong size, is off the manifold
-/// (residual > EPSILON) or is not valid (domain, collisions).
-void CheckQuery(const ConstrainedSpace& space, const PlanQuery& query);
 
 /// Residual ||F(x)|| of x.
 double ResidualOf(const ConstrainedSpace& space, const Eigen::Ref<const Eigen::VectorXd>& x);

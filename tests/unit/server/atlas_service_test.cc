@@ -200,7 +200,7 @@ TEST(AtlasServiceTest, BadAtlasRequestsAreRefused) {
 }
 
 TEST(AtlasServiceTest, EmbeddedServiceBuildsTheLocalAtlasOverGrpc) {
-  const AtlasCase c = MakeCase("cyclooctane/cyclooctane", 32);
+  const AtlasCase c = MakeCase("cyclooctane/cyclooctane", 32, {"DETECT_BIFURCATIONS=0"});
   for (int threads : {1, 2}) {
     EmbeddedService service(threads);
     JobClient client(service.channel(), "");
