@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "atlas/atlas_builder.h"
 #include "client/atlas_problem.h"
 #include "client/plan_query.h"
 #include "plan/planner_registry.h"
@@ -27,7 +28,19 @@ struct Example {
 // Add examples here.
 const std::vector<Example> kExamples{
     {"welding_plan", "welding_plan/welding_plan.world", "welding_plan/welding_plan.joints"},
+    {"planar_loop5", "planar_loop5/planar_loop5.world", "planar_loop5/planar_loop5.joints"},
+    {"planar_loop10", "planar_loop10/planar_loop10.world", "planar_loop10/planar_loop10.joints"},
+    {"planar_loop20", "planar_loop20/planar_loop20.world", "planar_loop20/planar_loop20.joints"},
+    {"arm_pair_bar", "arm_pair_bar/arm_pair_bar.world", "arm_pair_bar/arm_pair_bar.joints"},
 };
+
+// N_DOF, or the dimension of the Jacobian's kernel at the query's start.
+int Dimension(const cuik::AtlasProblem& p, const std::string& query) {
+  if (p.options.chart.k > 0) return p.options.chart.k;
+  const std::vector<double> y = p.prepared.map.ToSimplified(p.StartFromFile(query));
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+  return cuik::atlas::ManifoldDimensionAt(*p.equations, x, p.options.chart.epsilon);
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -58,7 +71,7 @@ int main(int argc, char** argv) {
     request.problem = root + e.file;
     request.overrides = overrides;
     const auto p = cuik::LoadAtlasProblem(request);
-    const cuik::plan::ConstrainedSpace space = cuik::PlanningSpace(*p, 2);
+    const cuik::plan::ConstrainedSpace space = cuik::PlanningSpace(*p, Dimension(*p, root + e.query));
     const cuik::plan::PlanQuery query = cuik::ReadPlanQuery(*p, space, root + e.query);
     const cuik::plan::PlannerOptions options = cuik::PlanningOptions(*p);
     for (const std::string& name : cuik::plan::PlannerNames()) {
