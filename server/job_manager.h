@@ -157,6 +157,10 @@ class JobManager {
   // Queues a job whose row is being created by created (a log ticket): waits for it, then makes
   // the job visible. Shared by the job kinds whose state is a sequence of records.
   v1::JobInfo AdmitRecordedJob(std::unique_ptr<Job> job, const std::string& first_record);
+  // A job of kind for request, its problem parsed and prepared; throws kInvalidArgument.
+  std::unique_ptr<Job> NewPreparedJob(const v1::SubmitJobRequest& request, const std::string& owner, v1::JobKind kind);
+  // Records a new lease of job for worker and appends its task (ids and lease time set).
+  v1::Task& GrantLease(Job& job, const std::string& worker, uint64_t lease_id, std::vector<v1::Task>* tasks);
   void ExpiryLoop();
   void FinishIfDone(Job& job);
   // Stops a job's search (leases and pending boxes dropped) and marks it failed.

@@ -31,17 +31,8 @@ std::string Record(char kind, const std::string& data) { return kind + data; }
 }  // namespace
 
 v1::JobInfo JobManager::SubmitAtlas(const v1::SubmitJobRequest& request, const std::string& owner) {
-  auto job = std::make_unique<Job>();
-  job->kind = v1::JOB_KIND_ATLAS;
-  job->problem = request.problem();
+  std::unique_ptr<Job> job = NewPreparedJob(request, owner, v1::JOB_KIND_ATLAS);
   job->atlas_spec = request.atlas();
-  try {
-    job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(job->problem)));
-  } catch (const InputError& e) {
-    throw ServiceError(Code::kInvalidArgument, e.what());
-  }
-  if (job->ready->prepared.inconsistent)
-    throw ServiceError(Code::kInvalidArgument, "no solution: " + job->ready->prepared.inconsistency);
   const v1::AtlasSpec& spec = job->atlas_spec;
   if (spec.batch() > 4096) throw ServiceError(Code::kInvalidArgument, "atlas batch above 4096");
   try {
@@ -50,9 +41,40 @@ v1::JobInfo JobManager::SubmitAtlas(const v1::SubmitJobRequest& request, const s
   } catch (const std::invalid_argument& e) {
     throw ServiceError(Code::kInvalidArgument, std::string("atlas: ") + e.what());
   }
+  return AdmitRecordedJob(std::move(job), Record(kSpecRecord, spec.SerializeAsString()));
+}
+
+std::unique_ptr<JobManager::Job> JobManager::NewPreparedJob(const v1::SubmitJobRequest& request,
+                                                            const std::string& owner, v1::JobKind kind) {
+  auto job = std::make_unique<Job>();
+  job->kind = kind;
+  job->problem = request.problem();
   job->owner = owner;
   job->priority = request.priority();
-  return AdmitRecordedJob(std::move(job), Record(kSpecRecord, spec.SerializeAsString()));
+  try {
+    job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(job->problem)));
+  } catch (const InputError& e) {
+    throw ServiceError(Code::kInvalidArgument, e.what());
+  }
+  if (job->ready->prepared.inconsistent)
+    throw ServiceError(Code::kInvalidArgument, "no solution: " + job->ready->prepared.inconsistency);
+  return job;
+}
+
+v1::Task& JobManager::GrantLease(Job& job, const std::string& worker, uint64_t lease_id, std::vector<v1::Task>* tasks) {
+  if (job.state == v1::JOB_STATE_QUEUED) job.state = v1::JOB_STATE_RUNNING;
+  lease_owner_job_[lease_id] = job.id;
+  lease_worker_[lease_id] = worker;
+  WorkerStats& w = workers_[worker];
+  ++w.tasks_leased;
+  w.last_seen = LeaseClock::now();
+  ++counters_.tasks_leased;
+  v1::Task& t = tasks->emplace_back();
+  t.set_lease_id(lease_id);
+  t.set_job_id(job.id);
+  t.set_problem_hash(job.hash);
+  t.set_lease_seconds(options_.lease_seconds);
+  return t;
 }
 
 v1::JobInfo JobManager::AdmitRecordedJob(std::unique_ptr<Job> job, const std::string& first_record) {
@@ -137,19 +159,8 @@ bool JobManager::LeaseAtlasLocked(Job& job, const std::string& worker, uint64_t 
     FinishIfDone(job);  // starting a round may have found the atlas complete
     return false;
   }
-  if (job.state == v1::JOB_STATE_QUEUED) job.state = v1::JOB_STATE_RUNNING;
-  lease_owner_job_[lease_id] = job.id;
-  lease_worker_[lease_id] = worker;
-  WorkerStats& w = workers_[worker];
-  ++w.tasks_leased;
-  w.last_seen = LeaseClock::now();
-  v1::Task& t = tasks->emplace_back();
-  t.set_lease_id(lease_id);
-  t.set_job_id(job.id);
-  t.set_problem_hash(job.hash);
-  t.set_lease_seconds(options_.lease_seconds);
+  v1::Task& t = GrantLease(job, worker, lease_id, tasks);
   job.atlas->DescribeTask(*lease, &t);
-  ++counters_.tasks_leased;
   return true;
 }
 

@@ -18,24 +18,13 @@ constexpr char kSpecRecord = 'P', kOutcomeRecord = 'O';
 }  // namespace
 
 v1::JobInfo JobManager::SubmitPlan(const v1::SubmitJobRequest& request, const std::string& owner) {
-  auto job = std::make_unique<Job>();
-  job->kind = v1::JOB_KIND_PLAN;
-  job->problem = request.problem();
+  std::unique_ptr<Job> job = NewPreparedJob(request, owner, v1::JOB_KIND_PLAN);
   job->plan_spec = request.plan();
-  try {
-    job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(job->problem)));
-  } catch (const InputError& e) {
-    throw ServiceError(Code::kInvalidArgument, e.what());
-  }
-  if (job->ready->prepared.inconsistent)
-    throw ServiceError(Code::kInvalidArgument, "no solution: " + job->ready->prepared.inconsistency);
   try {
     job->plan = std::make_unique<PlanJob>(*job->ready, job->plan_spec, job->problem.seed());
   } catch (const std::invalid_argument& e) {
     throw ServiceError(Code::kInvalidArgument, std::string("plan: ") + e.what());
   }
-  job->owner = owner;
-  job->priority = request.priority();
   const std::string record = kSpecRecord + job->plan_spec.SerializeAsString();
   return AdmitRecordedJob(std::move(job), record);
 }
@@ -63,19 +52,8 @@ void JobManager::RestorePlan(Job& job, const std::vector<std::string>& records) 
 bool JobManager::LeasePlanLocked(Job& job, const std::string& worker, uint64_t lease_id,
                                  LeaseClock::time_point deadline, std::vector<v1::Task>* tasks) {
   if (!job.plan->LeaseNext(lease_id, deadline)) return false;
-  if (job.state == v1::JOB_STATE_QUEUED) job.state = v1::JOB_STATE_RUNNING;
-  lease_owner_job_[lease_id] = job.id;
-  lease_worker_[lease_id] = worker;
-  WorkerStats& w = workers_[worker];
-  ++w.tasks_leased;
-  w.last_seen = LeaseClock::now();
-  v1::Task& t = tasks->emplace_back();
-  t.set_lease_id(lease_id);
-  t.set_job_id(job.id);
-  t.set_problem_hash(job.hash);
-  t.set_lease_seconds(options_.lease_seconds);
+  v1::Task& t = GrantLease(job, worker, lease_id, tasks);
   job.plan->DescribeTask(lease_id, &t);
-  ++counters_.tasks_leased;
   return true;
 }
 
