@@ -21,6 +21,9 @@ AtlasJob::AtlasJob(const ReadyProblem& ready, const std::vector<double>& start, 
   options_.seed = seed;
   options_.batch = static_cast<int>(batch_);
   const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
+  if (dimension >= static_cast<uint32_t>(equations_->ambient_dim()))
+    throw std::invalid_argument("the manifold dimension " + std::to_string(dimension) + " is not below the " +
+                                std::to_string(equations_->ambient_dim()) + " variables");
   if (dimension > 0) options_.chart.k = static_cast<int>(dimension);
   if (options_.chart.k <= 0) options_.chart.k = atlas::ManifoldDimensionAt(*equations_, x, options_.chart.epsilon);
   if (options_.chart.k <= 0) throw std::invalid_argument("the start point is an isolated solution (dimension 0)");

@@ -189,7 +189,9 @@ TEST(AtlasServiceTest, BadAtlasRequestsAreRefused) {
   v1::SubmitJobRequest short_start = AtlasRequest(c, 4);
   short_start.mutable_atlas()->mutable_start()->RemoveLast();
   v1::SubmitJobRequest huge_batch = AtlasRequest(c, 1 << 20);
-  for (const auto* req : {&off, &short_start, &huge_batch}) {
+  v1::SubmitJobRequest huge_dimension = AtlasRequest(c, 4);
+  huge_dimension.mutable_atlas()->set_dimension(4000000000u);
+  for (const auto* req : {&off, &short_start, &huge_batch, &huge_dimension}) {
     try {
       manager.Submit(*req, "");
       ADD_FAILURE() << "accepted";
