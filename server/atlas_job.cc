@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "proto/atlas_convert.h"
+#include "server/lease_table.h"
 
 namespace cuik {
 
@@ -153,24 +154,13 @@ void AtlasJob::ReplayRound(const std::vector<v1::ExpansionOutcome>& outcomes) {
 }
 
 bool AtlasJob::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
-  auto it = leases_.find(lease_id);
-  if (it == leases_.end()) return false;
-  it->second.deadline = std::max(it->second.deadline, deadline);
-  return true;
+  return ExtendLease(leases_, lease_id, deadline);
 }
 
 std::vector<uint64_t> AtlasJob::ExpireLeases(LeaseClock::time_point now) {
-  std::vector<uint64_t> expired;
-  for (auto it = leases_.begin(); it != leases_.end();) {
-    if (it->second.deadline > now) {
-      ++it;
-      continue;
-    }
-    expired.push_back(it->first);
-    pending_.push_front(std::move(it->second.indices));
-    it = leases_.erase(it);
-    ++leases_expired_;
-  }
+  std::vector<uint64_t> expired = cuik::ExpireLeases(
+      leases_, now, [this](AtlasLease& lease) { pending_.push_front(std::move(lease.indices)); });
+  leases_expired_ += expired.size();
   return expired;
 }
 

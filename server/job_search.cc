@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "server/lease_table.h"
+
 namespace cuik {
 
 JobSearch::JobSearch(SearchOrder order, std::function<double(const Box&)> criterion, int n_solutions)
@@ -36,25 +38,15 @@ bool JobSearch::Complete(uint64_t lease_id, TaskOutcome outcome) {
 }
 
 bool JobSearch::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
-  auto it = leases_.find(lease_id);
-  if (it == leases_.end()) return false;
-  it->second.deadline = std::max(it->second.deadline, deadline);
-  return true;
+  return ExtendLease(leases_, lease_id, deadline);
 }
 
 std::vector<uint64_t> JobSearch::ExpireLeases(LeaseClock::time_point now) {
-  std::vector<uint64_t> expired;
-  for (auto it = leases_.begin(); it != leases_.end();) {
-    if (it->second.deadline > now) {
-      ++it;
-      continue;
-    }
-    expired.push_back(it->first);
-    leased_fraction_ -= std::ldexp(1.0, -it->second.node.depth());
-    frontier_.Push(std::move(it->second.node));
-    it = leases_.erase(it);
-    ++leases_expired_;
-  }
+  std::vector<uint64_t> expired = cuik::ExpireLeases(leases_, now, [this](Lease& lease) {
+    leased_fraction_ -= std::ldexp(1.0, -lease.node.depth());
+    frontier_.Push(std::move(lease.node));
+  });
+  leases_expired_ += expired.size();
   if (leases_.empty()) leased_fraction_ = 0;
   return expired;
 }

@@ -5,6 +5,7 @@
 
 #include "atlas/atlas_builder.h"
 #include "plan/planner_registry.h"
+#include "server/lease_table.h"
 
 namespace cuik {
 namespace {
@@ -104,24 +105,14 @@ void PlanJob::Restore(const v1::PlanOutcome& outcome) {
 }
 
 bool PlanJob::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
-  auto it = leases_.find(lease_id);
-  if (it == leases_.end()) return false;
-  it->second.deadline = std::max(it->second.deadline, deadline);
-  return true;
+  return ExtendLease(leases_, lease_id, deadline);
 }
 
 std::vector<uint64_t> PlanJob::ExpireLeases(LeaseClock::time_point now) {
-  std::vector<uint64_t> expired;
-  for (auto it = leases_.begin(); it != leases_.end();) {
-    if (it->second.deadline > now) {
-      ++it;
-      continue;
-    }
-    expired.push_back(it->first);
-    queue_.insert(std::lower_bound(queue_.begin(), queue_.end(), it->second.seed), it->second.seed);
-    it = leases_.erase(it);
-    ++leases_expired_;
-  }
+  std::vector<uint64_t> expired = cuik::ExpireLeases(leases_, now, [this](const Out& out) {
+    queue_.insert(std::lower_bound(queue_.begin(), queue_.end(), out.seed), out.seed);
+  });
+  leases_expired_ += expired.size();
   return expired;
 }
 
