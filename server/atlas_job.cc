@@ -63,7 +63,7 @@ std::optional<AtlasLease> AtlasJob::LeaseNext(uint64_t lease_id, const std::stri
   if (pending_.empty()) return std::nullopt;
   AtlasLease lease{lease_id, std::move(pending_.front()), deadline, worker};
   pending_.pop_front();
-  leases_[lease_id] = lease;
+  leases_.Add(lease_id, lease);
   return lease;
 }
 
@@ -154,20 +154,18 @@ void AtlasJob::ReplayRound(const std::vector<v1::ExpansionOutcome>& outcomes) {
 }
 
 bool AtlasJob::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
-  return ExtendLease(leases_, lease_id, deadline);
+  return leases_.Extend(lease_id, deadline);
 }
 
 std::vector<uint64_t> AtlasJob::ExpireLeases(LeaseClock::time_point now) {
-  std::vector<uint64_t> expired = cuik::ExpireLeases(
-      leases_, now, [this](AtlasLease& lease) { pending_.push_front(std::move(lease.indices)); });
+  std::vector<uint64_t> expired = leases_.Expire(
+      now, [this](AtlasLease& lease) { pending_.push_front(std::move(lease.indices)); });
   leases_expired_ += expired.size();
   return expired;
 }
 
 std::vector<uint64_t> AtlasJob::Clear() {
-  std::vector<uint64_t> dropped;
-  for (const auto& [id, lease] : leases_) dropped.push_back(id);
-  leases_.clear();
+  std::vector<uint64_t> dropped = leases_.Clear();
   pending_.clear();
   round_.clear();
   results_.clear();

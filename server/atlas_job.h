@@ -95,7 +95,7 @@ class AtlasJob {
   std::vector<atlas::ExpansionRequest> round_;
   std::vector<std::optional<v1::ExpansionOutcome>> results_;
   std::deque<std::vector<uint32_t>> pending_;  // tasks of the round not leased
-  std::map<uint64_t, AtlasLease> leases_;
+  LeaseTable<AtlasLease> leases_;
   std::vector<v1::ExpansionOutcome> last_round_;
   uint64_t rounds_ = 0;
   uint64_t leases_expired_ = 0;

@@ -18,7 +18,7 @@ std::optional<Lease> JobSearch::LeaseNext(uint64_t lease_id, const std::string& 
   if (frontier_.empty() || Finished()) return std::nullopt;
   Lease lease{lease_id, frontier_.Pop().node, deadline, worker};
   leased_fraction_ += std::ldexp(1.0, -lease.node.depth());
-  leases_.emplace(lease_id, lease);
+  leases_.Add(lease_id, lease);
   return lease;
 }
 
@@ -38,11 +38,11 @@ bool JobSearch::Complete(uint64_t lease_id, TaskOutcome outcome) {
 }
 
 bool JobSearch::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
-  return ExtendLease(leases_, lease_id, deadline);
+  return leases_.Extend(lease_id, deadline);
 }
 
 std::vector<uint64_t> JobSearch::ExpireLeases(LeaseClock::time_point now) {
-  std::vector<uint64_t> expired = cuik::ExpireLeases(leases_, now, [this](Lease& lease) {
+  std::vector<uint64_t> expired = leases_.Expire(now, [this](Lease& lease) {
     leased_fraction_ -= std::ldexp(1.0, -lease.node.depth());
     frontier_.Push(std::move(lease.node));
   });
@@ -52,9 +52,7 @@ std::vector<uint64_t> JobSearch::ExpireLeases(LeaseClock::time_point now) {
 }
 
 std::vector<uint64_t> JobSearch::Clear() {
-  std::vector<uint64_t> dropped;
-  for (const auto& [id, lease] : leases_) dropped.push_back(id);
-  leases_.clear();
+  std::vector<uint64_t> dropped = leases_.Clear();
   leased_fraction_ = 0;
   while (!frontier_.empty()) frontier_.Pop();
   return dropped;

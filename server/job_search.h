@@ -12,11 +12,9 @@
 
 #include "solve/frontier.h"
 #include "solve/solve_result.h"
+#include "server/lease_table.h"
 
 namespace cuik {
-
-/// Steady-clock time used for lease deadlines.
-using LeaseClock = std::chrono::steady_clock;
 
 /// A box out with a worker.
 struct Lease {
@@ -85,7 +83,7 @@ class JobSearch {
 
   Frontier frontier_;
   int n_solutions_;
-  std::map<uint64_t, Lease> leases_;
+  LeaseTable<Lease> leases_;
   double leased_fraction_ = 0;
   std::vector<SolutionBox> solutions_;
   SolveStatistics statistics_;

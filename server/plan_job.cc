@@ -45,7 +45,7 @@ PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t s
 
 std::optional<uint64_t> PlanJob::LeaseNext(uint64_t lease_id, LeaseClock::time_point deadline) {
   if (!HasWork()) return std::nullopt;
-  leases_[lease_id] = {queue_.front(), deadline};
+  leases_.Add(lease_id, {queue_.front(), deadline});
   queue_.pop_front();
   return lease_id;
 }
@@ -105,11 +105,11 @@ void PlanJob::Restore(const v1::PlanOutcome& outcome) {
 }
 
 bool PlanJob::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
-  return ExtendLease(leases_, lease_id, deadline);
+  return leases_.Extend(lease_id, deadline);
 }
 
 std::vector<uint64_t> PlanJob::ExpireLeases(LeaseClock::time_point now) {
-  std::vector<uint64_t> expired = cuik::ExpireLeases(leases_, now, [this](const Out& out) {
+  std::vector<uint64_t> expired = leases_.Expire(now, [this](const Out& out) {
     queue_.insert(std::lower_bound(queue_.begin(), queue_.end(), out.seed), out.seed);
   });
   leases_expired_ += expired.size();
@@ -117,9 +117,7 @@ std::vector<uint64_t> PlanJob::ExpireLeases(LeaseClock::time_point now) {
 }
 
 std::vector<uint64_t> PlanJob::Clear() {
-  std::vector<uint64_t> dropped;
-  for (const auto& [id, out] : leases_) dropped.push_back(id);
-  leases_.clear();
+  std::vector<uint64_t> dropped = leases_.Clear();
   queue_.clear();
   cleared_ = true;
   return dropped;

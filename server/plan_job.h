@@ -74,7 +74,7 @@ class PlanJob {
   v1::PlanSpec spec_;
   uint32_t dimension_ = 0;
   std::deque<uint64_t> queue_;  // seeds not leased, lowest first
-  std::map<uint64_t, Out> leases_;
+  LeaseTable<Out> leases_;
   std::map<uint64_t, v1::PlanOutcome> outcomes_;  // by seed
   uint64_t leases_expired_ = 0;
   uint64_t duplicate_completions_ = 0;
