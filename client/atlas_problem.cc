@@ -16,6 +16,15 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// The point of a JOINTS system whose first variables are the `.joints` values q; the variables
+// an [EQUATIONS] file adds after them start at their range centres.
+std::vector<double> JointsPoint(const System& s, const std::vector<double>& q) {
+  std::vector<double> x(s.variables.size(), 0.0);
+  for (size_t v = 0; v < x.size(); ++v)
+    x[v] = v < q.size() ? q[v] : (s.variables[v].range.IsBounded() ? s.variables[v].range.Mid() : 0.0);
+  return x;
+}
+
 std::vector<int> SystemVariables(const System& s) {
   std::vector<int> ids;
   for (size_t v = 0; v < s.variables.size(); ++v)
@@ -49,10 +58,19 @@ Eigen::VectorXd AtlasProblem::SimplifiedStart(const std::vector<double>& origina
 std::vector<double> AtlasProblem::PointOfJoints(const std::vector<double>& q) const {
   const WorldProblem& w = *loaded.world;
   const kinematics::Mechanism& m = *w.mechanism;
+  if (joints_world()) return JointsPoint(loaded.ready.original, q);
   return kinematics::ScalarPoint(*w.generated.scalar, m, m.PosesFromJoints(q), m.LinkLengths(q), q);
 }
 
 std::vector<double> AtlasProblem::StartFromFile(const std::string& file) const {
+  if (joints_world() && EndsWith(file, ".links"))
+    throw InputError({file, 0, 0}, "REPRESENTATION = JOINTS: the start is a .joints file (joint "
+                                   "values); `cuik convert` turns a .links file into one");
+  if (joints_world()) {
+    const auto samples = kinematics::ReadSamples(file, loaded.world->mechanism->dofs().size);
+    if (samples.empty()) throw InputError({file, 0, 0}, "holds no sample");
+    return PointOfJoints(samples[0]);
+  }
   if (loaded.world) {
     const WorldProblem& w = *loaded.world;
     const kinematics::ScalarFormulation& f = *w.generated.scalar;
@@ -99,16 +117,14 @@ std::string AtlasProblem::DefaultStartFile() const {
 
 std::unique_ptr<AtlasProblem> LoadAtlasProblem(const ProblemRequest& request, bool with_collisions) {
   auto p = std::make_unique<AtlasProblem>();
-  p->loaded = LoadProblem(request, /*prepare=*/false);
+  ProblemRequest joints_kept = request;
+  joints_kept.keep_joints = true;
+  p->loaded = LoadProblem(joints_kept, /*prepare=*/false);
   Params params = p->loaded.ready.params;
   params.dummify = 0;
   p->prepared = Prepare(p->loaded.ready.original, params);
   if (p->prepared.inconsistent)
     throw InputError({p->loaded.cuik_path(), 0, 0}, "no solution: " + p->prepared.inconsistency);
-  if (p->prepared.system.HasMatrixEquations())
-    throw InputError(p->prepared.system.matrix_equations.front().where,
-                     "matrix (loop) equations are not supported by the atlas yet: use a scalar "
-                     "representation (LINKS/FLINKS) of the mechanism");
   p->equations = std::make_unique<atlas::ManifoldEquations>(p->prepared.system);
   p->options = atlas::AtlasOptionsFromParams(params);
   const WorldProblem* w = p->loaded.world.get();
@@ -122,7 +138,11 @@ std::unique_ptr<AtlasProblem> LoadAtlasProblem(const ProblemRequest& request, bo
     const VariableMap* map = &p->prepared.map;
     const collide::CollisionModel* model = p->collisions.get();
     p->options.valid = [w, map, model](const Eigen::VectorXd& x) {
-      const std::vector<double> point = map->ToOriginal(std::vector<double>(x.data(), x.data() + x.size()));
+      std::vector<double> point = map->ToOriginal(std::vector<double>(x.data(), x.data() + x.size()));
+      if (!w->generated.scalar) {  // JOINTS: the first variables are the joint values
+        point.resize(static_cast<size_t>(w->mechanism->dofs().size));
+        return model->Check(w->mechanism->PosesFromJoints(point)).collision_free;
+      }
       std::vector<double> lengths;
       return model
           ->Check(kinematics::PosesFromScalarPoint(*w->generated.scalar, *w->mechanism, point, &lengths))

@@ -29,6 +29,9 @@ struct AtlasProblem {
   AtlasProblem(const AtlasProblem&) = delete;
   AtlasProblem& operator=(const AtlasProblem&) = delete;
 
+  /// True for a world generated in the JOINTS representation (REPRESENTATION = JOINTS): the
+  /// variables are the `.joints` values and the loops are matrix equations.
+  bool joints_world() const { return loaded.world && !loaded.world->generated.scalar; }
   /// Names of the simplified variables (the atlas's coordinates).
   std::vector<std::string> VariableNames() const;
   /// A point of the original system in simplified coordinates, projected to the manifold with
@@ -36,17 +39,19 @@ struct AtlasProblem {
   /// the residual before the projection.
   Eigen::VectorXd SimplifiedStart(const std::vector<double>& original, const std::string& where,
                                   double* residual = nullptr) const;
-  /// The original-system point of `.joints` values q (worlds only).
+  /// The original-system point of `.joints` values q (worlds only; for a JOINTS world, q itself,
+  /// the variables of an [EQUATIONS] file beyond it at their range centres).
   std::vector<double> PointOfJoints(const std::vector<double>& q) const;
   /// The original-system point of the first sample of a start file: `.joints`/`.links` for
-  /// worlds; for `.cuik` problems the values of the SYSTEM variables in declaration order (or of
+  /// worlds (`.joints` only for JOINTS worlds); for `.cuik` problems the values of the SYSTEM variables in declaration order (or of
   /// all variables), the others at their range centres.
   std::vector<double> StartFromFile(const std::string& file) const;
   /// The default start file: NAME.joints (worlds), then NAME.links; InputError when none exists.
   std::string DefaultStartFile() const;
 };
 
-/// Loads request for the atlas; with_collisions = false ignores the world's [COLLISIONS].
+/// Loads request for the atlas (a world whose REPRESENTATION is JOINTS keeps it); with_collisions
+/// = false ignores the world's [COLLISIONS].
 std::unique_ptr<AtlasProblem> LoadAtlasProblem(const ProblemRequest& request, bool with_collisions = true);
 
 }  // namespace cuik

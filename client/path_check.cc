@@ -9,6 +9,7 @@
 #include "client/atlas_problem.h"
 #include "client/plan_query.h"
 #include "io/file_text.h"
+#include "numeric/matrix_equation.h"
 #include "plan/path_format.h"
 
 namespace cuik {
@@ -36,7 +37,7 @@ int CheckPathFile(const ProblemRequest& request, const std::string& file, double
   Eigen::VectorXd previous;
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::vector<double> original = OriginalPointOfPathRow(*p, rows[i]);
-    const double residual = MaxResidual(p->loaded.ready.original, original);
+    const double residual = MaxResidualWithMatrices(p->loaded.ready.original, original);
     const std::vector<double> y = p->prepared.map.ToSimplified(original);
     const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
     const bool in_domain = p->equations->InDomain(x, params.epsilon);

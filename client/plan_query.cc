@@ -52,6 +52,9 @@ SourceLocation EndOf(const std::string& text, const std::string& file) {
 
 // Values per sample in file for p, and how to turn a sample into an original-system point.
 int SampleSize(const AtlasProblem& p, const std::string& file) {
+  if (p.joints_world() && EndsWith(file, ".links"))
+    throw InputError({file, 0, 0}, "REPRESENTATION = JOINTS: the query is a .joints file (joint "
+                                   "values); `cuik convert` turns a .links file into one");
   if (p.loaded.world && !EndsWith(file, ".links")) return p.loaded.world->mechanism->dofs().size;
   const System& s = p.loaded.world ? p.loaded.world->generated.scalar->system : p.loaded.ready.original;
   return static_cast<int>(SystemVariables(s).size());
@@ -165,7 +168,8 @@ std::vector<std::vector<double>> PathRows(const AtlasProblem& p, const plan::Pat
 }
 
 std::vector<double> OriginalPointOfPathRow(const AtlasProblem& p, const std::vector<double>& row) {
-  if (p.loaded.world) {
+  // A JOINTS world's rows are its SYSTEM variables (the joint values), as for a `.cuik`.
+  if (p.loaded.world && !p.joints_world()) {
     const kinematics::ScalarFormulation& f = *p.loaded.world->generated.scalar;
     const kinematics::Mechanism& m = *p.loaded.world->mechanism;
     const std::vector<int> ids = SystemVariables(f.system);

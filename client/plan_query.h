@@ -38,14 +38,14 @@ std::vector<double> PathRowOf(const PreparedSystem& prepared, const System& orig
 std::vector<double> PathRow(const AtlasProblem& p, const Eigen::VectorXd& x);
 /// The rows of a path.
 std::vector<std::vector<double>> PathRows(const AtlasProblem& p, const plan::Path& path);
-/// The simplified point of a path-file row (worlds: rebuilt from the link variables as a
-/// `.links` sample; `.cuik`: the other variables are completed by Newton).
+/// The simplified point of a path-file row (scalar worlds: rebuilt from the link variables as a
+/// `.links` sample; `.cuik` and JOINTS worlds: the other variables are completed by Newton).
 Eigen::VectorXd PointOfPathRow(const AtlasProblem& p, const std::vector<double>& row);
 /// The path in a path file, as simplified points. InputError when a row has the wrong size.
 plan::Path ReadPath(const AtlasProblem& p, const std::string& file);
 
-/// The original system's point of a path-file row: for worlds, every variable rebuilt from the
-/// link variables; for `.cuik`, the original of PointOfPathRow.
+/// The original system's point of a path-file row: for scalar worlds, every variable rebuilt
+/// from the link variables; for `.cuik`, the original of PointOfPathRow.
 std::vector<double> OriginalPointOfPathRow(const AtlasProblem& p, const std::vector<double>& row);
 
 }  // namespace cuik

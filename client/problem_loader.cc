@@ -23,8 +23,10 @@ ProblemTexts ReadProblemTexts(const ProblemRequest& request, std::string* base,
     return t;
   }
   const Params params = ParamsFromTexts(t);
+  const bool joints = request.keep_joints && params.representation == Representation::kJoints;
   auto loaded = LoadWorldProblem(*base + ".world", params,
-                                 kinematics::SolvableRepresentation(params.representation));
+                                 joints ? Representation::kJoints
+                                        : kinematics::SolvableRepresentation(params.representation));
   t.cuik_text = kinematics::GeneratedCuikText(loaded->generated);
   if (world) *world = std::move(loaded);
   return t;

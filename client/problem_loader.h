@@ -16,6 +16,9 @@ struct ProblemRequest {
   std::string problem;                 ///< `name`, `name.cuik` or `name.world`
   std::string param_file;              ///< explicit `.param` (empty: `name.param` if it exists)
   std::vector<std::string> overrides;  ///< `KEY=VALUE` strings from --set
+  /// Worlds: generate REPRESENTATION = JOINTS as asked (matrix equations, which the atlas and
+  /// planners read) rather than the solvable representation that replaces it by default.
+  bool keep_joints = false;
 };
 
 /// A loaded problem.

@@ -1,7 +1,6 @@
 #include "atlas/manifold.h"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace cuik::atlas {
 namespace {
@@ -46,9 +45,7 @@ constexpr int kMaxInlineFactors = 16;
 
 }  // namespace
 
-ManifoldEquations::ManifoldEquations(const System& system) {
-  if (system.HasMatrixEquations())
-    throw std::invalid_argument("the atlas handles scalar equations only, not matrix (JOINTS) equations");
+ManifoldEquations::ManifoldEquations(const System& system) : matrix_(system) {
   for (const Variable& v : system.variables) ranges_.emplace_back(v.range.lo, v.range.hi);
   for (const Equation& eq : system.equations) {
     const bool role_ok = eq.role == EquationRole::kSystem || eq.role == EquationRole::kCoord ||
@@ -86,17 +83,21 @@ double ManifoldEquations::Lhs(const Rows& rows, int r, const Eigen::Ref<const Ei
 
 void ManifoldEquations::Residuals(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   Eigen::Ref<Eigen::VectorXd> f) const {
-  for (int r = 0; r < rows(); ++r) f(r) = Lhs(equalities_, r, x) - equalities_.rhs[r];
+  const int n = scalar_rows();
+  for (int r = 0; r < n; ++r) f(r) = Lhs(equalities_, r, x) - equalities_.rhs[r];
+  if (matrix_.rows() > 0) matrix_.Residuals(x, f.tail(matrix_.rows()));
 }
 
 void ManifoldEquations::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x,
                                  Eigen::Ref<Eigen::VectorXd> f,
                                  Eigen::Ref<Eigen::MatrixXd> j) const {
   const Rows& q = equalities_;
-  j.setZero();
+  const int n_scalar = scalar_rows();
+  j.topRows(n_scalar).setZero();
+  if (matrix_.rows() > 0) matrix_.Evaluate(x, f.tail(matrix_.rows()), j.bottomRows(matrix_.rows()));
   double value[kMaxInlineFactors];
   double slope[kMaxInlineFactors];
-  for (int r = 0; r < rows(); ++r) {
+  for (int r = 0; r < n_scalar; ++r) {
     double sum = 0.0;
     for (int t = q.row_start[r]; t < q.row_start[r + 1]; ++t) {
       const int first = q.term_start[t];

@@ -1,6 +1,7 @@
 // The manifold an atlas covers: the solution set of a system's equality equations (roles SYSTEM,
-// COORD and DUMMY, as numeric/jacobian.h's NewtonEquations selects them), within the variables'
-// ranges and the system's inequalities. Compiled once into flat arrays of monomials so that
+// COORD and DUMMY, as numeric/jacobian.h's NewtonEquations selects them) and of its matrix (loop)
+// equations (the entries of atlas/matrix_rows.h, after the scalar rows; they are row-redundant),
+// within the variables' ranges and the system's inequalities. Compiled once into flat arrays of monomials so that
 // residuals and Jacobians are evaluated in floating point without allocating (the atlas's Newton
 // loops call them thousands of times); immutable, so one instance is shared by all threads.
 #pragma once
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "atlas/matrix_rows.h"
 #include "system/system.h"
 
 namespace cuik::atlas {
@@ -16,14 +18,19 @@ namespace cuik::atlas {
 /// F(x) = 0 of a system, in floating point. Self-contained copy: the system may be discarded.
 class ManifoldEquations {
  public:
-  /// Compiles the equality equations (and inequalities, for the domain test) of system. Throws
-  /// std::invalid_argument when the system holds matrix equations (not supported yet).
+  /// Compiles the equality equations (and inequalities, for the domain test) of system and its
+  /// matrix equations. Throws InputError (located at the equation) for matrix factors that
+  /// cannot be evaluated at a point (see MatrixRows).
   explicit ManifoldEquations(const System& system);
 
   /// Number of variables (the ambient dimension m).
   int ambient_dim() const { return static_cast<int>(ranges_.size()); }
-  /// Number of equality equations (rows of F).
-  int rows() const { return static_cast<int>(equalities_.row_start.size()) - 1; }
+  /// Number of rows of F: the scalar equalities, then the matrix equations' entries.
+  int rows() const { return scalar_rows() + matrix_.rows(); }
+  /// Number of scalar equality rows (the first rows of F).
+  int scalar_rows() const { return static_cast<int>(equalities_.row_start.size()) - 1; }
+  /// The matrix equations' rows (the last matrix_rows().rows() rows of F).
+  const MatrixRows& matrix_rows() const { return matrix_; }
 
   /// f = F(x) (lhs - rhs of every equality); f must have rows() entries.
   void Residuals(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f) const;
@@ -54,6 +61,7 @@ class ManifoldEquations {
 
   Rows equalities_;
   Rows inequalities_;
+  MatrixRows matrix_;
   std::vector<std::pair<double, double>> ranges_;
 };
 

@@ -81,6 +81,52 @@ Interval DofRange(const world::Joint& joint, int i, double max_coord, bool* circ
   return Interval(-M_PI, M_PI);
 }
 
+void AddObjectiveTerm(System& s, double coefficient, std::vector<Factor> factors) {
+  if (coefficient == 0.0) return;
+  if (factors.empty()) {
+    s.objective_constant += coefficient;
+    return;
+  }
+  Monomial m{coefficient, std::move(factors)};
+  m.Canonicalize();
+  s.objective.push_back(std::move(m));
+}
+
+// The `avoid limits` cost of the scalar formulation, in joint values: w ((d - mid) / r)^2 for a
+// prismatic joint, w ((1 - cos(q - mid)) / (1 - cos h))^2 for a revolute one with a range (h its
+// half-width), expanded into monomials of sin(q) and cos(q). Other joint kinds have no term here.
+void AddAvoidLimitTerms(const Mechanism& m, System& s) {
+  const world::World& w = m.world();
+  for (size_t j = 0; j < w.joints.size(); ++j) {
+    const world::Joint& joint = w.joints[j];
+    const int v = m.dofs().joint_offset[j];
+    if (!joint.avoid_limits || v < 0) continue;
+    const double mid = joint.range.Mid(), h = joint.range.Width() / 2;
+    if (joint.kind == JointKind::kPrismatic && h > 0) {
+      const double a = joint.avoid_weight / (h * h);
+      AddObjectiveTerm(s, a, {Factor{v, FactorKind::kPower, 2}});
+      AddObjectiveTerm(s, -2 * a * mid, {Factor{v, FactorKind::kPower, 1}});
+      AddObjectiveTerm(s, a * mid * mid, {});
+    } else if (joint.kind == JointKind::kRevolute && joint.has_range && joint.has_reference &&
+               joint.range.Width() < 2 * M_PI) {  // the scalar formulation's limited revolutes
+      const double span = 1.0 - std::cos(std::min(M_PI, h));
+      if (span <= 0) continue;
+      // (1 - c cos q - d sin q)^2 with c = cos(mid), d = sin(mid).
+      const double a = joint.avoid_weight / (span * span), c = std::cos(mid), d = std::sin(mid);
+      const Factor cos1{v, FactorKind::kCos, 1}, sin1{v, FactorKind::kSin, 1};
+      AddObjectiveTerm(s, a, {});
+      AddObjectiveTerm(s, a * c * c, {Factor{v, FactorKind::kCos, 2}});
+      AddObjectiveTerm(s, a * d * d, {Factor{v, FactorKind::kSin, 2}});
+      AddObjectiveTerm(s, -2 * a * c, {cos1});
+      AddObjectiveTerm(s, -2 * a * d, {sin1});
+      AddObjectiveTerm(s, 2 * a * c * d, {sin1, cos1});
+    } else {
+      continue;
+    }
+    s.search = SearchOrder::kMinimize;
+  }
+}
+
 }  // namespace
 
 std::vector<MatrixFactor> JointTransformFactors(const Mechanism& m, int j, int first_var,
@@ -160,6 +206,7 @@ System FormulateJoints(const Mechanism& m) {
     eq.where = {w.source_file, 0, 0};
     s.matrix_equations.push_back(std::move(eq));
   }
+  AddAvoidLimitTerms(m, s);
   return s;
 }
 

@@ -128,7 +128,7 @@ TEST(ChartPolytopeTest, ThreeDimensionalCutKeepsVerticesOnFaces) {
 namespace cuik::atlas {
 namespace {
 
-TEST(ManifoldEquationsTest, JacobianMatchesFiniteDifferencesAndMatrixSystemsAreRefused) {
+TEST(ManifoldEquationsTest, JacobianMatchesFiniteDifferencesAndUnevaluableFactorsAreRefused) {
   const ManifoldEquations eq(testing::ParseSystem(R"([SYSTEM VARS]
  a : [-4, 4]
  b : [-4, 4]
@@ -148,9 +148,13 @@ TEST(ManifoldEquationsTest, JacobianMatchesFiniteDifferencesAndMatrixSystemsAreR
     EXPECT_NEAR((g(0) - f(0)) / 1e-7, j(0, v), 1e-5);
     EXPECT_NEAR((g(1) - f(1)) / 1e-7, j(1, v), 1e-5);
   }
+  // Matrix equations are compiled too (tests/unit/atlas_joints); a factor without a point value
+  // is refused with its location.
   System s = testing::ParseSystem(testing::kCircle);
-  s.matrix_equations.emplace_back();
-  EXPECT_THROW(ManifoldEquations{s}, std::invalid_argument);
+  MatrixFactor patch;
+  patch.function = "dpa_u";
+  s.matrix_equations.emplace_back().products.push_back({patch});
+  EXPECT_THROW(ManifoldEquations{s}, InputError);
 }
 
 }  // namespace
