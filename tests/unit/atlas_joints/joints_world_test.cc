@@ -11,6 +11,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "atlas/atlas_builder.h"
 #include "client/atlas_problem.h"
@@ -78,10 +80,10 @@ TEST(JointsWorldTest, WeldingAtlasesOfBothFormulationsCoverTheSameManifold) {
   ASSERT_FALSE(scalar_problem->joints_world());
   ASSERT_TRUE(joints_problem->joints_world());
   ASSERT_TRUE(joints_problem->prepared.system.HasMatrixEquations());
-  // One start, given as a `.links` sample of the scalar system and as its joint angles.
-  const std::string links = kExamples + "welding2D/welding2D.links";
-  const std::vector<double> scalar_start = scalar_problem->StartFromFile(links);
-  const std::vector<double> q0 = scalar_problem->loaded.world->JointsOfPoint(scalar_start);
+  // One start: the first reference configuration of examples/expected.json, in both systems.
+  std::ifstream in(kExamples + "expected.json");
+  const auto q0 = nlohmann::json::parse(in).at("welding2D_world").at("reference_joints").at(0).get<std::vector<double>>();
+  const std::vector<double> scalar_start = scalar_problem->PointOfJoints(q0);
   const std::vector<double> joints_start = joints_problem->PointOfJoints(q0);
   const auto t0 = std::chrono::steady_clock::now();
   const Built s = BuildFrom(std::move(scalar_problem), scalar_start);
