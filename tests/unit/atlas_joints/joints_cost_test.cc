@@ -3,7 +3,11 @@
 // minimises the same thing in either representation.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
+#include <unistd.h>
+
+#include "io/file_text.h"
 
 #include "client/world_problem.h"
 #include "kinematics/scalar_formulation.h"
@@ -44,6 +48,24 @@ void ExpectSameCost(const std::string& world, int samples) {
 
 TEST(JointsCostTest, LimitedRevoluteAvoidLimitsMatchesTheScalarCost) {
   ExpectSameCost(std::string(CUIK_SOURCE_DIR) + "/tests/unit/world/data/fourbar.world", 50);
+}
+
+TEST(JointsCostTest, OffCentreRevoluteRangeMatchesTheScalarCost) {
+  // The same four-bar with a range not centred on 0 (the sin(q) terms of the expansion count).
+  const std::string data = std::string(CUIK_SOURCE_DIR) + "/tests/unit/world/data/";
+  std::string text = ReadTextFile(data + "fourbar.world", 1 << 20);
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("range [-pi/2,pi/2]", "range [-0.3,1.2]");
+  replace("\"bodies/base.off\"", "\"" + data + "bodies/base.off\"");
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("cuik_cost_" + std::to_string(::getpid()) + ".world")).string();
+  WriteTextFileAtomically(file, text);
+  ExpectSameCost(file, 50);
+  std::filesystem::remove(file);
 }
 
 TEST(JointsCostTest, PrismaticAvoidLimitsMatchesTheScalarCost) {
