@@ -15,7 +15,9 @@
 #include "client/connection.h"
 #include "client/job_client.h"
 #include "client/progress_line.h"
+#include "client/world_geometry.h"
 #include "io/file_text.h"
+#include "proto/convert.h"
 
 namespace cuik {
 namespace {
@@ -35,10 +37,6 @@ struct AtlasCommandOptions {
 // expansions done by its workers. Returns the atlas text and fills *stats from the final counters.
 std::string RemoteAtlas(const AtlasCommandOptions& o, const AtlasProblem& p, const Eigen::VectorXd& start,
                         const atlas::AtlasOptions& options, v1::JobStatistics* stats) {
-  if (p.collisions)
-    throw InputError({p.loaded.cuik_path(), 0, 0},
-                     "a coordinator builds atlases of the equations only (collisions are not checked "
-                     "there yet): give --no-collisions, or build it here without --server");
   ProblemTexts texts = p.loaded.texts;
   texts.overrides.push_back("DUMMIFY=0");  // the atlas's coordinates: simplified, not dummified
   v1::AtlasSpec spec;
@@ -46,7 +44,13 @@ std::string RemoteAtlas(const AtlasCommandOptions& o, const AtlasProblem& p, con
   spec.set_batch(static_cast<uint32_t>(options.batch));
   spec.set_dimension(static_cast<uint32_t>(options.chart.k));
   JobClient client(Connect(o.server), o.server.token);
-  const v1::JobInfo job = client.SubmitAtlas(texts, o.seed, o.priority, spec);
+  v1::SubmitJobRequest req;
+  req.set_kind(v1::JOB_KIND_ATLAS);
+  *req.mutable_problem() = ToProto(texts, o.seed);
+  if (auto geometry = ShippedGeometry(p)) *req.mutable_problem()->mutable_world() = std::move(*geometry);
+  req.set_priority(o.priority);
+  *req.mutable_atlas() = spec;
+  const v1::JobInfo job = client.Submit(req);
   std::cerr << "atlas job " << job.job_id() << " submitted to " << o.server.server << "\n";
   const bool show = StderrIsTerminal();
   const WatchedJob watched = client.Watch(job.job_id(), [&](const v1::JobStatistics& st) {

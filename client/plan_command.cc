@@ -18,6 +18,8 @@
 #include "client/connection.h"
 #include "client/job_client.h"
 #include "client/plan_query.h"
+#include "client/remote_tree.h"
+#include "client/world_geometry.h"
 #include "io/file_text.h"
 #include "proto/convert.h"
 #include "plan/path_format.h"
@@ -46,10 +48,6 @@ struct PlanCommandOptions {
 // planner code; the job's result is the lowest seed that found a path. Returns its outcome.
 v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, const plan::ConstrainedSpace& space,
                            const plan::PlanQuery& query) {
-  if (p.collisions)
-    throw InputError({p.loaded.cuik_path(), 0, 0},
-                     "a coordinator plans on the equations only (collisions are not checked there "
-                     "yet): give --no-collisions, or plan here without --server");
   ProblemTexts texts = p.loaded.texts;
   texts.overrides.push_back("DUMMIFY=0");  // the planner's coordinates: simplified, not dummified
   v1::PlanSpec spec;
@@ -62,6 +60,7 @@ v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, c
   v1::SubmitJobRequest req;
   req.set_kind(v1::JOB_KIND_PLAN);
   *req.mutable_problem() = ToProto(texts, o.seed);
+  if (auto geometry = ShippedGeometry(p)) *req.mutable_problem()->mutable_world() = std::move(*geometry);
   req.set_priority(o.priority);
   *req.mutable_plan() = spec;
   const v1::JobInfo job = client.Submit(req);
@@ -88,9 +87,10 @@ int WriteRemotePath(const AtlasProblem& p, const v1::PlanOutcome& best) {
     path.points.push_back(Eigen::Map<const Eigen::VectorXd>(best.path().data() + i, m));
   const std::string out = p.loaded.base + "_path.sol";
   WriteTextFileAtomically(out, plan::PathFileText(PathRows(p, path)));
-  std::cout << fmt::format("seed {}: solved in {:.4f} s, {} nodes, {} charts; path: {} points, length {:.6g} -> {}\n",
+  WriteRemoteTree(p.loaded.base + ".rrt", best, p.VariableNames());
+  std::cout << fmt::format("seed {}: solved in {:.4f} s, {} nodes, {} charts; path: {} points, length {:.6g} -> {}, {}.rrt\n",
                            best.seed(), best.seconds(), best.nodes(), best.charts(), path.points.size(),
-                           plan::PathLength(path), out);
+                           plan::PathLength(path), out, p.loaded.base);
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "client/problem_loader.h"
 #include "client/plan_query.h"
 #include "client/progress_line.h"
+#include "client/remote_tree.h"
 #include "client/solve_output.h"
 #include "io/file_text.h"
 #include "plan/path_format.h"
@@ -97,7 +98,10 @@ int FinishPlanJob(JobClient& client, const RemoteOptions& o, const LoadedProblem
   if (write) {
     const std::string out = o.output.empty() ? p.base + "_path.sol" : o.output;
     WriteTextFileAtomically(out, plan::PathFileText(rows));
-    std::cerr << "-> " << out << "\n";
+    std::vector<std::string> names;
+    for (const Variable& v : p.ready.prepared.system.variables) names.push_back(v.name);
+    WriteRemoteTree(p.base + ".rrt", best, names);
+    std::cerr << "-> " << out << ", " << p.base << ".rrt\n";
   }
   return 0;
 }

@@ -29,6 +29,7 @@ cuik_library(cuik_io      FOLDERS io problem           DEPS cuik_solve cuik_inpu
 cuik_library(cuik_world   FOLDERS world                DEPS cuik_input cuik_core Eigen3::Eigen)
 cuik_library(cuik_kinematics FOLDERS kinematics        DEPS cuik_world cuik_io cuik_numeric cuik_core Eigen3::Eigen)
 cuik_library(cuik_collide FOLDERS collide              DEPS cuik_world fcl Eigen3::Eigen)
+cuik_library(cuik_worldgeo FOLDERS worldgeo           DEPS cuik_collide cuik_kinematics cuik_atlas cuik_prepare OpenSSL::Crypto)
 cuik_library(cuik_singular FOLDERS singular           DEPS cuik_kinematics cuik_numeric cuik_core Eigen3::Eigen)
 cuik_library(cuik_atlas   FOLDERS atlas                DEPS cuik_numeric cuik_core Eigen3::Eigen fmt::fmt)
 cuik_library(cuik_plan    FOLDERS plan                 DEPS cuik_atlas cuik_core Eigen3::Eigen fmt::fmt)
@@ -37,4 +38,4 @@ cuik_library(cuik_plot    FOLDERS plot                 DEPS cuik_plan cuik_atlas
 
 # Everything the core offers, for the CLI and the tests.
 add_library(cuik_common INTERFACE)
-target_link_libraries(cuik_common INTERFACE cuik_plan cuik_atlas cuik_collide cuik_kinematics cuik_world cuik_io cuik_solve cuik_prune cuik_numeric cuik_prepare cuik_input cuik_core)
+target_link_libraries(cuik_common INTERFACE cuik_worldgeo cuik_plan cuik_atlas cuik_collide cuik_kinematics cuik_world cuik_io cuik_solve cuik_prune cuik_numeric cuik_prepare cuik_input cuik_core)

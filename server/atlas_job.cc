@@ -9,7 +9,7 @@
 namespace cuik {
 
 AtlasJob::AtlasJob(const ReadyProblem& ready, const std::vector<double>& start, uint32_t batch,
-                   uint32_t dimension, uint64_t seed)
+                   uint32_t dimension, uint64_t seed, atlas::PointFilter valid)
     : ready_(ready), batch_(batch == 0 ? 16 : batch) {
   const System& system = ready.prepared.system;
   if (system.HasMatrixEquations())
@@ -21,6 +21,7 @@ AtlasJob::AtlasJob(const ReadyProblem& ready, const std::vector<double>& start, 
   options_ = atlas::AtlasOptionsFromParams(ready.params);
   options_.seed = seed;
   options_.batch = static_cast<int>(batch_);
+  options_.valid = std::move(valid);
   const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
   if (dimension >= static_cast<uint32_t>(equations_->ambient_dim()))
     throw std::invalid_argument("the manifold dimension " + std::to_string(dimension) + " is not below the " +
@@ -78,7 +79,8 @@ void AtlasJob::DescribeTask(const AtlasLease& lease, v1::Task* task) const {
 }
 
 // A new chart from a worker is checked before it enters the atlas: its centre is on the manifold
-// and in the domain, its basis is orthonormal and spans the Jacobian's kernel, its rows exist.
+// and in the domain (and collision free), its basis is orthonormal and spans the Jacobian's
+// kernel, its rows exist.
 bool AtlasJob::ValidChart(const atlas::ChartFrame& frame) const {
   const int m = equations_->ambient_dim();
   const int k = options_.chart.k;
@@ -91,7 +93,8 @@ bool AtlasJob::ValidChart(const atlas::ChartFrame& frame) const {
   const double tol = 1e-6;
   return f.norm() <= options_.chart.epsilon && equations_->InDomain(frame.centre, options_.chart.epsilon) &&
          (frame.tangent.transpose() * frame.tangent - Eigen::MatrixXd::Identity(k, k)).norm() <= tol &&
-         (j * frame.tangent).norm() <= tol * std::max(1.0, j.norm());
+         (j * frame.tangent).norm() <= tol * std::max(1.0, j.norm()) &&
+         (!options_.valid || options_.valid(frame.centre));
 }
 
 AtlasJob::Completion AtlasJob::Complete(uint64_t lease_id,

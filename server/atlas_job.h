@@ -35,10 +35,12 @@ class AtlasJob {
  public:
   /// Starts the atlas at start (prepared-system coordinates) with the problem's parameters.
   /// batch: expansions per round (0: 16); dimension: k (0: N_DOF or the kernel's dimension at
-  /// start). Throws std::invalid_argument when no chart can be built at start. Keeps a reference
-  /// to ready, which must outlive it.
+  /// start). valid: the world's collision test (empty: none), applied to the start, to branch
+  /// charts and to workers' new charts as the local atlas applies it. Throws
+  /// std::invalid_argument when no chart can be built at start. Keeps a reference to ready,
+  /// which must outlive it.
   AtlasJob(const ReadyProblem& ready, const std::vector<double>& start, uint32_t batch, uint32_t dimension,
-           uint64_t seed);
+           uint64_t seed, atlas::PointFilter valid = {});
 
   /// Leases the next task (starting a round when none is in flight); nullopt when there is none.
   std::optional<AtlasLease> LeaseNext(uint64_t lease_id, const std::string& worker, LeaseClock::time_point deadline);

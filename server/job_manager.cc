@@ -133,7 +133,9 @@ void JobManager::RestoreJobs() {
     if (job->state == v1::JOB_STATE_QUEUED && stats.boxes_processed() > 0) job->state = v1::JOB_STATE_RUNNING;
     try {
       job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(job->problem)));
+      if (job->problem.has_world()) RestoreWorld(*job, c.files);
     } catch (const std::exception& e) {
+      job->ready.reset();
       job->state = v1::JOB_STATE_FAILED;
       job->message = std::string("cannot restore: ") + e.what();
     }
@@ -163,7 +165,8 @@ void JobManager::RestoreJobs() {
 
 v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::string& owner) {
   const v1::Problem& problem = request.problem();
-  const uint64_t size = problem.cuik_text().size() + problem.param_text().size();
+  uint64_t size = problem.cuik_text().size() + problem.param_text().size();
+  for (const v1::WorldFile& f : problem.world().files()) size += f.content().size() + f.path().size();
   if (size > options_.max_problem_bytes)
     throw ServiceError(Code::kResourceExhausted, "problem too large (" + std::to_string(size) + " bytes; limit " +
                                                      std::to_string(options_.max_problem_bytes) + ")");
@@ -171,6 +174,9 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
   if (request.kind() == v1::JOB_KIND_PLAN) return SubmitPlan(request, owner);
   if (request.kind() != v1::JOB_KIND_SOLVE && request.kind() != v1::JOB_KIND_UNSPECIFIED)
     throw ServiceError(Code::kInvalidArgument, "unknown job kind " + std::to_string(request.kind()));
+  if (problem.has_world())
+    throw ServiceError(Code::kInvalidArgument, "world geometry is for atlas and planning jobs (branch-and-prune "
+                                               "does not check collisions)");
   auto job = std::make_unique<Job>();
   try {
     job->ready = std::make_unique<ReadyProblem>(ReadyFromTexts(TextsFromProto(problem)));

@@ -106,6 +106,8 @@ class JobManager {
                                   uint32_t threads = 0, uint32_t busy_threads = 0);
   /// The problem behind a content hash; throws kNotFound.
   v1::Problem ProblemByHash(const std::string& hash);
+  /// The bytes of a file of a job's world (WorldGeometry) by SHA-256; throws kNotFound.
+  std::string WorldFileByHash(const std::string& sha256);
 
   /// Appends the events due for cursor to out, waiting up to timeout_s for something new. With
   /// cursor.batch_solutions, solutions that arrive within a short coalescing window (20 ms) after
@@ -157,6 +159,12 @@ class JobManager {
   // Queues a job whose row is being created by created (a log ticket): waits for it, then makes
   // the job visible. Shared by the job kinds whose state is a sequence of records.
   v1::JobInfo AdmitRecordedJob(std::unique_ptr<Job> job, const std::string& first_record);
+  // World geometry (job_manager_world.cc). A submitted job's world: checks the files, builds
+  // the collision test, keeps the bytes in job.world_files and strips them from job.problem;
+  // throws kInvalidArgument. No-op without a world.
+  void AttachWorld(Job& job);
+  // A restored job's world from its stored files; throws std::exception.
+  void RestoreWorld(Job& job, const std::map<std::string, std::string>& files);
   // A job of kind for request, its problem parsed and prepared; throws kInvalidArgument.
   std::unique_ptr<Job> NewPreparedJob(const v1::SubmitJobRequest& request, const std::string& owner, v1::JobKind kind);
   // Records a new lease of job for worker and appends its task (ids and lease time set).

@@ -37,7 +37,8 @@ v1::JobInfo JobManager::SubmitAtlas(const v1::SubmitJobRequest& request, const s
   if (spec.batch() > 4096) throw ServiceError(Code::kInvalidArgument, "atlas batch above 4096");
   try {
     job->atlas = std::make_unique<AtlasJob>(*job->ready, std::vector<double>(spec.start().begin(), spec.start().end()),
-                                            spec.batch(), spec.dimension(), job->problem.seed());
+                                            spec.batch(), spec.dimension(), job->problem.seed(),
+                                            job->CollisionFilter());
   } catch (const std::invalid_argument& e) {
     throw ServiceError(Code::kInvalidArgument, std::string("atlas: ") + e.what());
   }
@@ -58,6 +59,7 @@ std::unique_ptr<JobManager::Job> JobManager::NewPreparedJob(const v1::SubmitJobR
   }
   if (job->ready->prepared.inconsistent)
     throw ServiceError(Code::kInvalidArgument, "no solution: " + job->ready->prepared.inconsistency);
+  AttachWorld(*job);
   return job;
 }
 
@@ -87,8 +89,10 @@ v1::JobInfo JobManager::AdmitRecordedJob(std::unique_ptr<Job> job, const std::st
   StoredJob row{job->id, job->kind, job->state, job->owner, job->priority, job->problem.SerializeAsString(),
                 job->submitted, "", InfoOf(*job, false).statistics().SerializeAsString()};
   // Accepted once its row is durable (see Submit).
-  const uint64_t created = log_.Append(
-      [row = std::move(row), first_record](JobStore& store) { store.CreateJob(row, first_record); });
+  const uint64_t created = log_.Append([row = std::move(row), first_record, files = job->world_files](JobStore& store) {
+    store.CreateJob(row, first_record);
+    if (!files.empty()) store.PutFiles(row.id, files);
+  });
   ++submitting_;
   lock.unlock();
   try {
@@ -128,7 +132,7 @@ void JobManager::RestoreAtlas(Job& job, const std::vector<std::string>& records)
     }
     const v1::AtlasSpec& spec = job.atlas_spec;
     job.atlas = std::make_unique<AtlasJob>(*job.ready, std::vector<double>(spec.start().begin(), spec.start().end()),
-                                           spec.batch(), spec.dimension(), job.problem.seed());
+                                           spec.batch(), spec.dimension(), job.problem.seed(), job.CollisionFilter());
     for (size_t i = 1; i < records.size(); ++i) {
       if (records[i].empty() || records[i][0] != kRoundRecord) continue;  // a final text not yet followed by the state
       v1::TaskResult round;

@@ -21,7 +21,7 @@ v1::JobInfo JobManager::SubmitPlan(const v1::SubmitJobRequest& request, const st
   std::unique_ptr<Job> job = NewPreparedJob(request, owner, v1::JOB_KIND_PLAN);
   job->plan_spec = request.plan();
   try {
-    job->plan = std::make_unique<PlanJob>(*job->ready, job->plan_spec, job->problem.seed());
+    job->plan = std::make_unique<PlanJob>(*job->ready, job->plan_spec, job->problem.seed(), job->CollisionFilter());
   } catch (const std::invalid_argument& e) {
     throw ServiceError(Code::kInvalidArgument, std::string("plan: ") + e.what());
   }
@@ -34,7 +34,7 @@ void JobManager::RestorePlan(Job& job, const std::vector<std::string>& records) 
     if (records.empty() || records[0].empty() || records[0][0] != kSpecRecord ||
         !job.plan_spec.ParseFromString(records[0].substr(1)))
       throw std::runtime_error("no PlanSpec record");
-    job.plan = std::make_unique<PlanJob>(*job.ready, job.plan_spec, job.problem.seed());
+    job.plan = std::make_unique<PlanJob>(*job.ready, job.plan_spec, job.problem.seed(), job.CollisionFilter());
     for (size_t i = 1; i < records.size(); ++i) {
       v1::PlanOutcome outcome;
       if (records[i].empty() || records[i][0] != kOutcomeRecord || !outcome.ParseFromString(records[i].substr(1)))
@@ -75,7 +75,9 @@ bool JobManager::CompletePlanLocked(Job& job, const std::string& worker, const v
   }
   if (job.plan->done() > done_before) {
     const std::string stats = InfoOf(job, false).statistics().SerializeAsString();
-    AppendOrDie([id = job.id, seq = job.plan->done(), data = kOutcomeRecord + result.plan().SerializeAsString(),
+    v1::PlanOutcome outcome = result.plan();
+    if (!outcome.solved()) outcome.clear_tree();  // as PlanJob keeps it
+    AppendOrDie([id = job.id, seq = job.plan->done(), data = kOutcomeRecord + outcome.SerializeAsString(),
                  stats](JobStore& store) { store.AppendRecord(id, seq, data, stats); });
   }
   ForgetLease(result.lease_id());

@@ -20,6 +20,8 @@ CREATE TABLE IF NOT EXISTS solutions(
   PRIMARY KEY(job, seq)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS records(
   job TEXT, seq INTEGER, data BLOB, PRIMARY KEY(job, seq)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS files(
+  job TEXT, hash TEXT, content BLOB, PRIMARY KEY(job, hash)) WITHOUT ROWID;
 )sql";
 
 // Finalizes a statement when it goes out of scope.
@@ -256,7 +258,8 @@ void JobStore::DropPending(const std::string& id) {
 void JobStore::DeleteJob(const std::string& id) {
   Atomically([&] {
     for (const char* sql : {"DELETE FROM nodes WHERE job = ?1", "DELETE FROM solutions WHERE job = ?1",
-                            "DELETE FROM records WHERE job = ?1", "DELETE FROM jobs WHERE id = ?1"}) {
+                            "DELETE FROM records WHERE job = ?1", "DELETE FROM files WHERE job = ?1",
+                            "DELETE FROM jobs WHERE id = ?1"}) {
       Statement s{Prepare(sql)};
       BindText(s.stmt, 1, id);
       if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
@@ -303,8 +306,23 @@ std::vector<StoredJobContents> JobStore::LoadAll() {
     Statement records{Prepare("SELECT data FROM records WHERE job = ?1 ORDER BY seq")};
     BindText(records.stmt, 1, c.job.id);
     while (sqlite3_step(records.stmt) == SQLITE_ROW) c.records.push_back(ColumnText(records.stmt, 0));
+    Statement files{Prepare("SELECT hash, content FROM files WHERE job = ?1")};
+    BindText(files.stmt, 1, c.job.id);
+    while (sqlite3_step(files.stmt) == SQLITE_ROW) c.files[ColumnText(files.stmt, 0)] = ColumnText(files.stmt, 1);
   }
   return out;
+}
+
+void JobStore::PutFiles(const std::string& job, const std::map<std::string, std::string>& files) {
+  Atomically([&] {
+    for (const auto& [hash, content] : files) {
+      Statement s{Prepare("INSERT OR REPLACE INTO files(job, hash, content) VALUES(?1, ?2, ?3)")};
+      BindText(s.stmt, 1, job);
+      BindText(s.stmt, 2, hash);
+      BindBlob(s.stmt, 3, content);
+      if (sqlite3_step(s.stmt) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+    }
+  });
 }
 
 }  // namespace cuik

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,7 @@ struct StoredJobContents {
   std::vector<SearchNode> pending;      ///< boxes pending or leased when it stopped
   std::vector<SolutionBox> solutions;   ///< committed solutions in sequence order
   std::vector<std::string> records;     ///< the job's records in sequence order (atlas jobs)
+  std::map<std::string, std::string> files;  ///< its world's files: SHA-256 -> bytes
 };
 
 /// One task completion to apply: remove root, add unfinished boxes and solutions, store counters.
@@ -74,6 +76,8 @@ class JobStore {
   /// Appends record seq of a job (an atlas job's applied round) and stores its counters,
   /// atomically. Jobs whose state is a sequence of records resume by replaying them.
   void AppendRecord(const std::string& job, uint64_t seq, const std::string& data, const std::string& statistics);
+  /// Stores the files of a job's world (SHA-256 -> bytes), atomically; they go with the job.
+  void PutFiles(const std::string& job, const std::map<std::string, std::string>& files);
   /// Applies completions atomically.
   void ApplyCompletions(const std::vector<StoredCompletion>& completions);
   /// Updates a job's state, message and counters.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -12,6 +13,7 @@
 #include "server/atlas_job.h"
 #include "server/job_manager.h"
 #include "server/plan_job.h"
+#include "worldgeo/world_collision_test.h"
 
 namespace cuik {
 
@@ -26,6 +28,10 @@ struct JobManager::Job {
   v1::Problem problem;                                 ///< the texts, as submitted
   std::string hash;                                    ///< ProblemHash(problem)
   std::unique_ptr<ReadyProblem> ready;                 ///< parsed and prepared (null: failed)
+  /// Atlas and planning jobs of a world with collisions: its files (SHA-256 -> bytes, served to
+  /// workers) and its collision test on ready's prepared points (null: none).
+  std::map<std::string, std::string> world_files;
+  std::unique_ptr<worldgeo::WorldCollisionTest> collisions;
   std::unique_ptr<JobSearch> search;                   ///< solve jobs: frontier, leases, solutions
   std::unique_ptr<AtlasJob> atlas;                     ///< atlas jobs: the atlas and its round
   v1::AtlasSpec atlas_spec;                            ///< atlas jobs: what was asked
@@ -41,6 +47,10 @@ struct JobManager::Job {
   size_t durable_solutions = 0;  ///< solutions known durable
   uint64_t done_ticket = 0;      ///< the write that made the state final (0: restored or not final)
 
+  /// The collision test as a filter of prepared points (empty: none). Borrows this job.
+  atlas::PointFilter CollisionFilter() const {
+    return collisions ? collisions->Filter(ready->prepared.map) : atlas::PointFilter{};
+  }
   /// Leases out with workers.
   size_t leased() const {
     return search ? search->leased() : atlas ? atlas->leased() : plan ? plan->leased() : 0;

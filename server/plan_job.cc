@@ -5,6 +5,7 @@
 
 #include "atlas/atlas_builder.h"
 #include "plan/planner_registry.h"
+#include "proto/plan_convert.h"
 #include "server/lease_table.h"
 
 namespace cuik {
@@ -16,7 +17,8 @@ Eigen::VectorXd Point(const google::protobuf::RepeatedField<double>& values, int
 
 }  // namespace
 
-PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed) : spec_(spec) {
+PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed, atlas::PointFilter valid)
+    : valid_(std::move(valid)), spec_(spec) {
   const System& system = ready.prepared.system;
   if (system.HasMatrixEquations()) throw std::invalid_argument("matrix (loop) equations are not supported by the planners yet");
   if (!plan::MakePlanner(spec.planner())) {
@@ -33,6 +35,7 @@ PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t s
   for (const auto* p : {&spec.start(), &spec.goal()}) {
     equations_->Residuals(Point(*p, 0, m), f);
     if (!(f.norm() <= epsilon_)) throw std::invalid_argument("start or goal is not on the solution set");
+    if (valid_ && !valid_(Point(*p, 0, m))) throw std::invalid_argument("start or goal is in collision");
   }
   dimension_ = spec.dimension() > 0 ? spec.dimension()
                : ready.params.n_dof > 0 ? static_cast<uint32_t>(ready.params.n_dof)
@@ -61,9 +64,12 @@ void PlanJob::DescribeTask(uint64_t lease_id, v1::Task* task) const {
 }
 
 // A solved path must start at the start, end at the goal and stay on the manifold (checked to
-// the planners' tolerance, 10 EPSILON: they project with Newton to EPSILON).
+// the planners' tolerance, 10 EPSILON: they project with Newton to EPSILON), and each of its
+// points (the planner's DELTA steps) must be collision free. Its tree must be well formed.
 bool PlanJob::ValidPath(const v1::PlanOutcome& o) const {
   const int m = equations_->ambient_dim();
+  plan::SearchTree tree;
+  if (o.has_tree() && !FromProto(o.tree(), m, &tree)) return false;
   if (!o.solved()) return o.path_size() == 0;
   if (o.path_size() < 2 * m || o.path_size() % m != 0) return false;
   const int n = o.path_size() / m;
@@ -76,6 +82,7 @@ bool PlanJob::ValidPath(const v1::PlanOutcome& o) const {
     if (!x.allFinite()) return false;
     equations_->Residuals(x, f);
     if (!(f.norm() <= 10 * epsilon_)) return false;
+    if (valid_ && !valid_(x)) return false;
   }
   return true;
 }
@@ -92,7 +99,8 @@ PlanJob::Completion PlanJob::Complete(uint64_t lease_id, const v1::TaskResult& r
     return Completion::kAccepted;
   }
   if (result.plan().seed() != it->second.seed || !ValidPath(result.plan())) return Completion::kMalformed;
-  outcomes_[it->second.seed] = result.plan();
+  v1::PlanOutcome& stored = outcomes_[it->second.seed] = result.plan();
+  if (!stored.solved()) stored.clear_tree();  // only a solved attempt's tree can be the result
   leases_.erase(it);
   return Completion::kAccepted;
 }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "atlas/chart_expansion.h"
 #include "atlas/manifold.h"
 #include "cuik/v1/jobs.pb.h"
 #include "cuik/v1/work.pb.h"
@@ -24,8 +25,10 @@ namespace cuik {
 class PlanJob {
  public:
   /// Checks the spec against the prepared problem (planner known, start and goal of the right
-  /// size and on the manifold); throws std::invalid_argument. Keeps no reference to ready.
-  PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed);
+  /// size and on the manifold, and collision free under valid); throws std::invalid_argument.
+  /// valid: the world's collision test (empty: none), applied to every point of a returned path.
+  /// Keeps no reference to ready.
+  PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed, atlas::PointFilter valid = {});
 
   /// Leases the next attempt; nullopt when none is left to lease.
   std::optional<uint64_t> LeaseNext(uint64_t lease_id, LeaseClock::time_point deadline);
@@ -34,8 +37,8 @@ class PlanJob {
   /// Result of Complete.
   enum class Completion { kDropped, kMalformed, kAccepted };
   /// Records an attempt's outcome. kDropped: not an active lease; kMalformed: the seed does not
-  /// match or a solved path is off the manifold or does not join start and goal (the lease
-  /// stays and expires). No outcome at all (an unset `plan`): returned unstarted by a draining
+  /// match, a solved path is off the manifold, collides or does not join start and goal, or its
+  /// tree is malformed (the lease stays and expires). No outcome at all (an unset `plan`): returned unstarted by a draining
   /// worker, leased again.
   Completion Complete(uint64_t lease_id, const v1::TaskResult& result);
   /// Re-records a stored outcome (restart).
@@ -71,6 +74,7 @@ class PlanJob {
 
   std::unique_ptr<atlas::ManifoldEquations> equations_;
   double epsilon_ = 1e-6;
+  atlas::PointFilter valid_;
   v1::PlanSpec spec_;
   uint32_t dimension_ = 0;
   std::deque<uint64_t> queue_;  // seeds not leased, lowest first

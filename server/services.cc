@@ -133,4 +133,12 @@ grpc::Status WorkServiceImpl::GetProblem(grpc::ServerContext* ctx, const v1::Get
   return Guarded("GetProblem", [&] { *resp->mutable_problem() = manager_.ProblemByHash(req->problem_hash()); });
 }
 
+grpc::Status WorkServiceImpl::GetWorldFile(grpc::ServerContext* ctx, const v1::GetWorldFileRequest* req,
+                                           v1::GetWorldFileResponse* resp) {
+  Caller caller;
+  grpc::Status denied;
+  if (!auth_.Check(ctx, Role::kWorker, &caller, &denied)) return denied;
+  return Guarded("GetWorldFile", [&] { resp->set_content(manager_.WorldFileByHash(req->sha256())); });
+}
+
 }  // namespace cuik

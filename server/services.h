@@ -39,6 +39,8 @@ class WorkServiceImpl final : public v1::WorkService::Service {
                              v1::CompleteTasksResponse* resp) override;
   grpc::Status Heartbeat(grpc::ServerContext* ctx, const v1::HeartbeatRequest* req, v1::HeartbeatResponse* resp) override;
   grpc::Status GetProblem(grpc::ServerContext* ctx, const v1::GetProblemRequest* req, v1::GetProblemResponse* resp) override;
+  grpc::Status GetWorldFile(grpc::ServerContext* ctx, const v1::GetWorldFileRequest* req,
+                            v1::GetWorldFileResponse* resp) override;
 
  private:
   JobManager& manager_;

@@ -55,3 +55,9 @@ add_test(NAME AtlasSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/atlas_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(AtlasSmokeTest PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE)
 add_subdirectory(browser)  # ViewerBrowserTest: cuik view in headless Chromium
+
+# Planning and atlas jobs with collisions on real processes (the world shipped, a coordinator
+# SIGKILL before any worker); path, tree and atlas identical to the local ones.
+add_test(NAME PlanCollisionSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/plan_collision_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(PlanCollisionSmokeTest PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE)

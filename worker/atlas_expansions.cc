@@ -28,9 +28,8 @@ void RunExpansions(const v1::Task& task, const CachedProblem& problem, ManifoldC
     if (!FromProto(e.parent(), m, settings.k, &parent) || e.t_size() != settings.k)
       throw std::runtime_error("malformed chart expansion");
     const Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(e.t().data(), settings.k);
-    // No collision filter: service atlas jobs run on the equations (the client refuses worlds
-    // whose collisions would be ignored).
-    const atlas::ExpansionResult r = atlas::ExpandChart(equations, parent, t, settings, cache.workspace());
+    // The world's collision test (when the problem ships one), as the local atlas applies it.
+    const atlas::ExpansionResult r = atlas::ExpandChart(equations, parent, t, settings, cache.workspace(), problem.valid);
     *result->add_expansions() = ToProto(e.index(), r);
   }
 }

@@ -7,6 +7,7 @@
 #include "atlas/atlas_builder.h"
 #include "plan/objective_cost.h"
 #include "plan/planner_registry.h"
+#include "proto/plan_convert.h"
 
 namespace cuik {
 namespace {
@@ -26,6 +27,7 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
   space.chart.k = static_cast<int>(task.manifold_dimension());
   space.delta = params.delta;
   space.sampling_radius = params.sr;
+  space.valid = problem.valid;  // the world's collision test at every DELTA step, as `cuik plan`
   const int m = space.ambient_dim();
   if (a.start_size() != m || a.goal_size() != m || space.chart.k <= 0 || space.chart.k >= m)
     throw std::runtime_error("malformed planning task");
@@ -54,6 +56,7 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
     out->set_charts(static_cast<uint32_t>(r.stats.charts));
     out->set_seconds(r.stats.seconds);
     out->set_length(plan::PathLength(r.path));
+    *out->mutable_tree() = ToProto(r.tree);
   } catch (const std::exception& e) {
     spdlog::warn("planning attempt {} ({}) failed: {}", a.seed(), a.planner(), e.what());
     out->set_solved(false);

@@ -1,5 +1,5 @@
 // The worker's side of planning jobs: run one attempt of a planner (common/plan) with the task's
-// seed and report its path. Stateless apart from the per-thread cache of compiled manifolds.
+// seed and report its path and trees. Stateless apart from the per-thread cache of compiled manifolds.
 #pragma once
 
 #include "cuik/v1/work.pb.h"

@@ -42,6 +42,20 @@ Worker::Worker(std::shared_ptr<grpc::Channel> channel, WorkerOptions options)
           if (!Retryable(s) || attempt >= 5) throw std::runtime_error("GetProblem: " + s.error_message());
           std::this_thread::sleep_for(std::chrono::milliseconds(100 << attempt));
         }
+      },
+      [this](const std::string& sha256) {
+        for (int attempt = 0;; ++attempt) {
+          grpc::ClientContext ctx;
+          Authorize(ctx);
+          ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
+          v1::GetWorldFileRequest req;
+          req.set_sha256(sha256);
+          v1::GetWorldFileResponse resp;
+          const grpc::Status s = stub_->GetWorldFile(&ctx, req, &resp);
+          if (s.ok()) return std::move(*resp.mutable_content());
+          if (!Retryable(s) || attempt >= 5) throw std::runtime_error("GetWorldFile: " + s.error_message());
+          std::this_thread::sleep_for(std::chrono::milliseconds(100 << attempt));
+        }
       }) {}
 
 void Worker::Authorize(grpc::ClientContext& ctx) const {

@@ -7,6 +7,7 @@
 #include "expr/cuik_writer.h"
 #include "io/file_text.h"
 #include "kinematics/joints_formulation.h"
+#include "world/file_access.h"
 
 namespace cuik::kinematics {
 
@@ -29,7 +30,9 @@ GeneratedSystem GenerateSystem(const Mechanism& mechanism, Representation repres
   }
   const world::World& world = mechanism.world();
   if (!world.equations_file.empty()) {
-    const std::string text = ReadTextFile(world.equations_file, size_t{64} << 20);
+    // Through the world's file access, so that a world rebuilt from shipped files finds it too.
+    const std::string text =
+        world::ReadFileLimited(world.equations_file, size_t{64} << 20, "equations", {world.source_file, 0, 0});
     out.system = ParseCuikExtension(text, world.equations_file, params, out.system, world.constants);
   }
   out.system.source_file = world.source_file;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "diag/diagnostic.h"
@@ -20,6 +21,36 @@ std::string ReadFileLimited(const std::string& path, uint64_t max_bytes, const s
 /// the first candidate when none exists (so that the error names the expected place).
 std::string ResolveWorldPath(const std::string& name, const std::string& naming_file,
                              const std::string& fallback_dir);
+
+/// Files served from memory instead of the disk, by the path the reader resolves them to: while
+/// one is installed on a thread, ReadFileLimited and ResolveWorldPath on that thread see only
+/// these files (a coordinator or worker rebuilding a client's world from the shipped files, with
+/// no access to its own disk). Borrows files; nests (the innermost wins).
+class ScopedFileOverlay {
+ public:
+  /// Installs files on this thread until destruction.
+  explicit ScopedFileOverlay(const std::map<std::string, std::string>& files);
+  ~ScopedFileOverlay();
+  ScopedFileOverlay(const ScopedFileOverlay&) = delete;
+  ScopedFileOverlay& operator=(const ScopedFileOverlay&) = delete;
+
+ private:
+  const std::map<std::string, std::string>* previous_;
+};
+
+/// Records every file ReadFileLimited returns on this thread (resolved path -> bytes) while it
+/// lives: the files a client must ship with a world. Borrows files.
+class ScopedFileRecorder {
+ public:
+  /// Records into *files until destruction.
+  explicit ScopedFileRecorder(std::map<std::string, std::string>* files);
+  ~ScopedFileRecorder();
+  ScopedFileRecorder(const ScopedFileRecorder&) = delete;
+  ScopedFileRecorder& operator=(const ScopedFileRecorder&) = delete;
+
+ private:
+  std::map<std::string, std::string>* previous_;
+};
 
 /// The folder part of a path ("" for a bare file name).
 std::string ParentDir(const std::string& path);

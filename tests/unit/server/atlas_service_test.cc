@@ -62,7 +62,7 @@ class HandAtlasWorker {
     auto& problem = problems_[task.problem_hash()];
     if (!problem) {
       const v1::Problem p = manager_.ProblemByHash(task.problem_hash());
-      problem = std::make_shared<CachedProblem>(CachedProblem{ReadyFromTexts(TextsFromProto(p)), p.seed()});
+      problem = MakeCachedProblem(p, {});
     }
     v1::TaskResult r;
     r.set_lease_id(task.lease_id());
@@ -89,7 +89,7 @@ class HandAtlasWorker {
 
  private:
   JobManager& manager_;
-  std::map<std::string, std::shared_ptr<CachedProblem>> problems_;
+  std::map<std::string, std::shared_ptr<const CachedProblem>> problems_;
   ManifoldCache cache_;
 };
 
