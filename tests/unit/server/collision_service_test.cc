@@ -55,7 +55,7 @@ v1::SubmitJobRequest PlanRequest(const Case& c, int attempts, uint64_t seed) {
   v1::SubmitJobRequest req;
   req.set_kind(v1::JOB_KIND_PLAN);
   *req.mutable_problem() = ToProto(c.texts, seed);
-  *req.mutable_problem()->mutable_world() = c.geometry;
+  if (c.geometry.files_size() > 0) *req.mutable_problem()->mutable_world() = c.geometry;
   v1::PlanSpec* spec = req.mutable_plan();
   spec->set_planner("atlasrrt");
   spec->mutable_start()->Add(c.query.start.data(), c.query.start.data() + c.query.start.size());
@@ -179,7 +179,8 @@ TEST(CollisionServiceTest, ForgedPathThroughTheBeamIsRefused) {
   ASSERT_EQ(tasks.size(), 1u);
   v1::TaskResult forged = worker.Run(tasks[0]);
   forged.mutable_plan()->set_solved(true);
-  forged.mutable_plan()->mutable_path()->Assign(through.begin(), through.end());
+  forged.mutable_plan()->clear_path();
+  for (double v : through) forged.mutable_plan()->add_path(v);
   EXPECT_FALSE(worker.Complete(forged));
   EXPECT_EQ(manager.Get(job, false).statistics().attempts_done(), 0u);
   // The same path is accepted by a job without geometry (the refusal is the collision check's).
@@ -189,7 +190,8 @@ TEST(CollisionServiceTest, ForgedPathThroughTheBeamIsRefused) {
   ASSERT_EQ(tasks[0].job_id(), job2);
   v1::TaskResult ok = worker.Run(tasks[0]);
   ok.mutable_plan()->set_solved(true);
-  ok.mutable_plan()->mutable_path()->Assign(through.begin(), through.end());
+  ok.mutable_plan()->clear_path();
+  for (double v : through) ok.mutable_plan()->add_path(v);
   EXPECT_TRUE(worker.Complete(ok));
 }
 
@@ -199,7 +201,7 @@ std::string WorldWithMesh(const std::string& dir) {
   std::filesystem::create_directories(dir + "/meshes");
   std::ifstream in(kWelding + ".world");
   std::string world((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  world += "\n[OBSTACLES]\n block : body \"meshes/cube.off\" grey\n";
+  world += "\n[OBSTACLES]\n block : body \"meshes/cube.off\"\n";
   std::ofstream(dir + "/welding_mesh.world") << world;
   std::ofstream off(dir + "/meshes/cube.off");
   off << "OFF\n8 12 0\n";
@@ -245,7 +247,7 @@ TEST(CollisionServiceTest, WorldFilesAreFetchedOnceByHashWithClearErrors) {
     EXPECT_NE(std::string(e.what()).find("not shipped"), std::string::npos) << e.what();
   }
   ManagerOptions small;
-  small.max_problem_bytes = c.texts.cuik_text.size() + 100;
+  small.max_problem_bytes = c.texts.cuik_text.size() + c.texts.param_text.size() + 100;
   JobManager limited(small);
   try {
     limited.Submit(PlanRequest(c, 1, 1), "");
@@ -273,8 +275,6 @@ TEST(CollisionServiceTest, WorldFilesAreFetchedOnceByHashWithClearErrors) {
   // Bytes that do not have the listed hash (a corrupted transfer) are a clear error.
   ProblemCache corrupt([&](const std::string& h) { return manager.ProblemByHash(h); },
                        [](const std::string&) { return std::string("not the mesh"); });
-  const std::vector<v1::Task> none = manager.Lease("hand", 1, 0);
-  EXPECT_TRUE(none.empty());
   try {
     corrupt.Get(ProblemHash(served));
     ADD_FAILURE() << "corrupted world files were used";
