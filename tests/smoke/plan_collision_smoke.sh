@@ -10,8 +10,8 @@
 #
 #   plan_collision_smoke.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
-build=$1
-src=$2
+build=$(cd "$1" && pwd)
+src=$(cd "$2" && pwd)
 bin=$build/client/cuik
 coord_bin=$build/server/cuik-coordinator
 worker_bin=$build/worker/cuik-worker
