@@ -217,7 +217,7 @@ void RegisterPlanCommands(CLI::App& app, int* exit_code) {
   AddServerOptions(*cmd, plan->server, /*required=*/false);
   cmd->add_option("--attempts", plan->attempts,
                   "With --server: attempts with seeds SEED, SEED+1, ... run in parallel by the workers; "
-                  "the path is the lowest seed's that succeeds (only NAME_path.sol is written)")
+                  "the path is the lowest seed's that succeeds (NAME_path.sol and NAME.rrt are written)")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--priority", plan->priority, "With --server: the job's priority (higher first)");
   cmd->callback([plan, exit_code] { *exit_code = RunPlan(*plan); });
