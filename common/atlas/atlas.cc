@@ -56,7 +56,9 @@ Atlas::Atlas(int m, const ChartSettings& settings) : m_(m), settings_(settings) 
 int Atlas::AddChart(ChartFrame frame, int parent) {
   const int id = size();
   Chart chart;
-  chart.polytope = ChartPolytope(settings_.k, settings_.radius);
+  // Each chart's border draws have their own stream (seeded by its id): reproducible.
+  chart.polytope = ChartPolytope::ForDimension(settings_.k, settings_.radius, settings_.max_vertex_dim,
+                                               static_cast<uint64_t>(id));
   chart.parent = parent;
   chart.frame = std::move(frame);
   const Eigen::Map<const Eigen::VectorXd> c(chart.frame.centre.data(), m_);

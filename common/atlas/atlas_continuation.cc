@@ -134,16 +134,12 @@ int AtlasContinuation::AddChart(ChartFrame frame, int parent) {
 }
 
 bool AtlasContinuation::HasCorner(int id, const Eigen::VectorXd& corner) const {
-  for (const ChartPolytope::Vertex& v : build_.atlas.chart(id).polytope.vertices())
-    if (v.expandable && v.t == corner) return true;
-  return false;
+  return build_.atlas.chart(id).polytope.HasExpandable(corner);
 }
 
 // The corner is normally cut away by the new chart; if it is still there it is not retried.
 void AtlasContinuation::GiveUpCorner(int id, const Eigen::VectorXd& corner) {
-  ChartPolytope& polytope = mutable_atlas().mutable_chart(id).polytope;
-  for (int i = 0; i < static_cast<int>(polytope.vertices().size()); ++i)
-    if (polytope.vertices()[i].t == corner) polytope.GiveUp(i);
+  mutable_atlas().mutable_chart(id).polytope.GiveUpAt(corner);
 }
 
 void AtlasContinuation::CheckBifurcations(int parent, int child) {

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cstdint>
 #include <cstdlib>
 
 #include "diag/diagnostic.h"
@@ -49,6 +50,13 @@ class Tokens {
     if (v < lo || v > hi) Fail(fmt::format("{} is out of range [{}, {}]", v, lo, hi));
     return v;
   }
+  uint64_t Unsigned() {
+    const std::string w = Word();
+    uint64_t v = 0;
+    const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || ptr != w.data() + w.size()) Fail("expected an unsigned integer, found '" + w + "'");
+    return v;
+  }
   [[noreturn]] void Fail(const std::string& what) const {
     throw InputError({file_, start_line_, start_column_}, what);
   }
@@ -90,6 +98,36 @@ class Tokens {
 
 constexpr int kMaxCount = 100000000;
 
+// The sampled representation's border points and sampling state (docs/atlas-format.md).
+void AppendBorder(std::string& out, const ChartPolytope& p) {
+  const ChartPolytope::Sampling& s = p.sampling();
+  out += fmt::format(" border closed {} seed {} draws {} points {}\n", int{s.closed}, s.seed, s.draws,
+                     p.vertices().size());
+  for (const ChartPolytope::Vertex& v : p.vertices()) {
+    out += fmt::format("  point {}", int{v.expandable});
+    AppendNumbers(out, v.t.data(), p.dim());
+  }
+}
+
+ChartPolytope ReadBorder(Tokens& in, int k, double radius, std::vector<ChartPolytope::Face> faces) {
+  ChartPolytope::Sampling s;
+  in.Expect("closed");
+  s.closed = in.Integer(0, 1) == 1;
+  in.Expect("seed");
+  s.seed = in.Unsigned();
+  in.Expect("draws");
+  s.draws = in.Unsigned();
+  in.Expect("points");
+  std::vector<ChartPolytope::Vertex> points(in.Integer(0, kMaxCount));
+  for (ChartPolytope::Vertex& v : points) {
+    in.Expect("point");
+    v.expandable = in.Integer(0, 1) == 1;
+    v.t.resize(k);
+    for (int i = 0; i < k; ++i) v.t(i) = in.Number();
+  }
+  return ChartPolytope::FromSampled(k, radius, std::move(faces), std::move(points), s);
+}
+
 }  // namespace
 
 std::string AtlasText(const Atlas& atlas, const std::vector<std::string>& variables) {
@@ -122,6 +160,10 @@ std::string AtlasText(const Atlas& atlas, const std::vector<std::string>& variab
     for (const ChartPolytope::Face& f : c.polytope.faces()) {
       out += fmt::format("  face {:.17g} {}", f.offset, f.neighbour);
       AppendNumbers(out, f.normal.data(), k);
+    }
+    if (c.polytope.sampled()) {
+      AppendBorder(out, c.polytope);
+      continue;
     }
     out += fmt::format(" vertices {}\n", c.polytope.vertices().size());
     for (const ChartPolytope::Vertex& v : c.polytope.vertices()) {
@@ -195,7 +237,14 @@ AtlasFile ParseAtlasText(const std::string& text, const std::string& file) {
       f.normal.resize(k);
       for (int i = 0; i < k; ++i) f.normal(i) = in.Number();
     }
-    in.Expect("vertices");
+    const std::string kind = in.Word();
+    if (kind == "border") {
+      ChartPolytope p = ReadBorder(in, k, s.radius, std::move(faces));
+      if (!c.singular) c.polytope = std::move(p);
+      result.atlas.RestoreChart(std::move(c));
+      continue;
+    }
+    if (kind != "vertices") in.Fail("expected 'vertices' or 'border', found '" + kind + "'");
     std::vector<ChartPolytope::Vertex> vertices(in.Integer(0, kMaxCount));
     for (ChartPolytope::Vertex& v : vertices) {
       in.Expect("vertex");

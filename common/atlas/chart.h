@@ -41,6 +41,9 @@ struct ChartSettings {
   double radius = 0.4;        ///< R
   double error = 0.4;         ///< E: projection error bound / tangent-space distance of neighbours
   double curvature = 0.4;     ///< CE: |det(T1^T T2)| must be within CE of 1 for neighbours
+  /// Largest k whose chart polytopes are kept by their vertices (2^k of them); larger k are
+  /// sampled (chart_polytope.h).
+  int max_vertex_dim = 4;
 };
 
 /// The numerical rank of J at x and its kernel, from a column-pivoting QR of J^T.

@@ -103,10 +103,12 @@ class AStarSearch {
   }
 
   // Expands external vertices (chosen at random among them) until the polytope is closed; the
-  // cap only guards against polytopes that keep re-opening.
+  // cap only guards against polytopes that keep re-opening. A sampled polytope (large k) would
+  // need thousands of neighbours to close: it gets 2k expansions per pop, enough to spread the
+  // search in every tangent direction.
   void ExpandAll(int id) {
     const double r = space_.chart.radius;
-    const int cap = 4 << space_.chart.k;
+    const int cap = atlas_.chart(id).polytope.sampled() ? 2 * space_.chart.k : 4 << space_.chart.k;
     for (int attempt = 0; attempt < cap && !deadline_.Expired(); ++attempt) {
       if (atlas_.size() >= limits_.max_nodes) return;
       const atlas::ChartPolytope& polytope = atlas_.chart(id).polytope;
@@ -122,9 +124,7 @@ class AStarSearch {
       } else if (e.status == atlas::ExpansionStatus::kOutOfDomain) {
         atlas_.mutable_chart(id).frontier = true;
       }
-      atlas::ChartPolytope& p = atlas_.mutable_chart(id).polytope;
-      for (int i = 0; i < static_cast<int>(p.vertices().size()); ++i)
-        if (p.vertices()[i].t == corner) p.GiveUp(i);
+      atlas_.mutable_chart(id).polytope.GiveUpAt(corner);
     }
   }
 
@@ -190,7 +190,7 @@ PlanResult AtlasAStarPlanner::Plan(const ConstrainedSpace& space, const PlanQuer
   CheckQuery(space, query);
   const Deadline clock(limits.max_seconds);
   PlanResult result;
-  if (space.chart.k <= kMaxAStarDimension) AStarSearch(space, query, limits, result).Run();
+  AStarSearch(space, query, limits, result).Run();
   result.stats.seconds = clock.Elapsed();
   return result;
 }

@@ -6,16 +6,13 @@
 // queued with the straight distance between the centres (a lower bound of the walk) and the walk
 // is made when that entry is popped, so most edges are never walked. The heuristic is the
 // Euclidean distance of a centre to the goal. Success when a popped chart covers the goal and a
-// walk inside it reaches it. The polytope of a chart has 2^k vertices, so A* refuses k >
-// kMaxAStarDimension (unsolved).
+// walk inside it reaches it. Any k: above ChartSettings::max_vertex_dim the polytopes are
+// sampled (chart_polytope.h) and each pop expands a bounded number of border points.
 #pragma once
 
 #include "plan/planner.h"
 
 namespace cuik::plan {
-
-/// Largest manifold dimension A* accepts (its charts' polytopes start as 2^k-vertex boxes).
-inline constexpr int kMaxAStarDimension = 10;
 
 /// The `astar` planner. Stateless.
 class AtlasAStarPlanner : public Planner {

@@ -4,6 +4,10 @@
 // `cuik plan` loads it (its .param, collisions checked) with the query of its samples file.
 //
 //   cuik_plan_bench [--seeds N] [--planner NAME] [--example NAME] [--set KEY=VALUE ...]
+//                   [--max-vertex-dim K]
+//
+// --max-vertex-dim 99 keeps every chart polytope by its vertices (the behaviour before the
+// sampled representation of chart_polytope.h), for comparisons.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -57,9 +61,11 @@ int main(int argc, char** argv) {
   int seeds = 20;
   std::string only_planner, only_example;
   std::vector<std::string> overrides;
+  int max_vertex_dim = -1;
   app.add_option("--seeds", seeds, "Seeds per planner and example");
   app.add_option("--planner", only_planner, "Run only this planner");
   app.add_option("--example", only_example, "Run only this example");
+  app.add_option("--max-vertex-dim", max_vertex_dim, "Largest k whose polytopes keep vertices");
   app.add_option("--set", overrides, "Parameter override for every example")->allow_extra_args(false);
   CLI11_PARSE(app, argc, argv);
   const std::string root = std::string(CUIK_SOURCE_DIR) + "/examples/";
@@ -71,7 +77,8 @@ int main(int argc, char** argv) {
     request.problem = root + e.file;
     request.overrides = overrides;
     const auto p = cuik::LoadAtlasProblem(request);
-    const cuik::plan::ConstrainedSpace space = cuik::PlanningSpace(*p, Dimension(*p, root + e.query));
+    cuik::plan::ConstrainedSpace space = cuik::PlanningSpace(*p, Dimension(*p, root + e.query));
+    if (max_vertex_dim >= 0) space.chart.max_vertex_dim = max_vertex_dim;
     const cuik::plan::PlanQuery query = cuik::ReadPlanQuery(*p, space, root + e.query);
     const cuik::plan::PlannerOptions options = cuik::PlanningOptions(*p);
     for (const std::string& name : cuik::plan::PlannerNames()) {
