@@ -107,24 +107,37 @@ class AStarSearch {
   // need thousands of neighbours to close: it gets 2k expansions per pop, enough to spread the
   // search in every tangent direction.
   void ExpandAll(int id) {
-    const double r = space_.chart.radius;
-    const int cap = atlas_.chart(id).polytope.sampled() ? 2 * space_.chart.k : 4 << space_.chart.k;
+    const bool sampled = atlas_.chart(id).polytope.sampled();
+    const int cap = sampled ? 2 * space_.chart.k : 4 << space_.chart.k;
+    // In many dimensions random border points seldom head for the goal: a sampled chart expands
+    // toward it first, when that part of its border is uncovered.
+    if (sampled) {
+      const Eigen::VectorXd toward = atlas::ManifoldToChart(atlas_.chart(id).frame, query_.goal);
+      const double n = toward.norm();
+      if (n > 0 && atlas_.chart(id).polytope.Contains(toward * (space_.chart.radius / n)))
+        ExpandFrom(id, toward * (space_.chart.radius / n));
+    }
     for (int attempt = 0; attempt < cap && !deadline_.Expired(); ++attempt) {
       if (atlas_.size() >= limits_.max_nodes) return;
       const atlas::ChartPolytope& polytope = atlas_.chart(id).polytope;
       const int v = polytope.ExternalVertex(random_.Uniform());
       if (v < 0) return;
       const Eigen::VectorXd corner = polytope.vertices()[v].t;
-      const atlas::ChartFrame parent = atlas_.chart(id).frame;  // AddChart may reallocate
-      atlas::ExpansionResult e = atlas::ExpandChart(
-          *space_.equations, parent, corner * (r / corner.norm()), space_.chart, ws_, filter_);
-      if (e.status == atlas::ExpansionStatus::kNewChart) {
-        atlas_.AddChart(std::move(e.frame), id);
-        nodes_.emplace_back();
-      } else if (e.status == atlas::ExpansionStatus::kOutOfDomain) {
-        atlas_.mutable_chart(id).frontier = true;
-      }
+      ExpandFrom(id, corner);
       atlas_.mutable_chart(id).polytope.GiveUpAt(corner);
+    }
+  }
+
+  // One expansion of chart id toward tangent point t (scaled to the ball's border).
+  void ExpandFrom(int id, const Eigen::VectorXd& t) {
+    const atlas::ChartFrame parent = atlas_.chart(id).frame;  // AddChart may reallocate
+    atlas::ExpansionResult e = atlas::ExpandChart(*space_.equations, parent,
+                                                  t * (space_.chart.radius / t.norm()), space_.chart, ws_, filter_);
+    if (e.status == atlas::ExpansionStatus::kNewChart) {
+      atlas_.AddChart(std::move(e.frame), id);
+      nodes_.emplace_back();
+    } else if (e.status == atlas::ExpansionStatus::kOutOfDomain) {
+      atlas_.mutable_chart(id).frontier = true;
     }
   }
 

@@ -20,6 +20,7 @@ struct GbfChart {
   int pred = -1;                     // chart it was started from
   int penalties = 0;                 // blocked expansions
   bool goal_tried = false;           // the goal test ran on it
+  bool aimed = false;                // an extension toward the goal's direction was drawn
   std::vector<Eigen::VectorXd> via;  // the walk from pred's centre (ends at the centre)
 };
 
@@ -44,7 +45,7 @@ class GbfSearch {
     std::optional<atlas::ChartFrame> first =
         atlas::MakeChartFrame(*space_.equations, query_.start, space_.chart, ws_, &why);
     if (!first) throw std::invalid_argument("no chart at the start: " + why);
-    charts_.push_back({std::move(*first), -1, 0, false, {}});
+    charts_.push_back({std::move(*first), -1, 0, false, false, {}});
     Push(0);
     while (!heap_.empty() && !deadline_.Expired() &&
            static_cast<int>(charts_.size()) < limits_.max_nodes) {
@@ -89,11 +90,22 @@ class GbfSearch {
   }
 
   // A point of the ball's boundary whose ambient image is not within 0.9 R of another centre.
+  // In many dimensions (those whose atlas polytopes are sampled) random directions seldom head
+  // for the goal: the first candidate of a chart's first extension is then the goal's direction
+  // in the tangent space.
   bool DrawBoundary(int id, Eigen::VectorXd& t) {
     const atlas::ChartFrame& frame = charts_[id].frame;
     const double r = space_.chart.radius;
-    for (int draw = 0; draw < kBoundaryDraws; ++draw) {
-      t = r * random_.Direction(space_.chart.k);
+    const bool toward_goal = space_.chart.k > space_.chart.max_vertex_dim && !charts_[id].aimed;
+    charts_[id].aimed = true;
+    for (int draw = toward_goal ? -1 : 0; draw < kBoundaryDraws; ++draw) {
+      if (draw < 0) {
+        t = atlas::ManifoldToChart(frame, query_.goal);
+        if (!(t.norm() > 0)) continue;
+        t *= r / t.norm();
+      } else {
+        t = r * random_.Direction(space_.chart.k);
+      }
       const Eigen::VectorXd y = frame.centre + frame.tangent * t;
       bool covered = false;
       for (size_t j = 0; j < charts_.size() && !covered; ++j)
@@ -114,7 +126,7 @@ class GbfSearch {
         atlas::MakeChartFrame(*space_.equations, walk.points.back(), space_.chart, ws_);
     if (!next) return Penalise(id);
     atlas::OrientLike(frame, *next);
-    charts_.push_back({std::move(*next), id, 0, false, std::move(walk.points)});
+    charts_.push_back({std::move(*next), id, 0, false, false, std::move(walk.points)});
     Push(static_cast<int>(charts_.size()) - 1);
     if (walk.complete) {
       Push(id);
