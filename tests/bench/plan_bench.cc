@@ -4,7 +4,7 @@
 // `cuik plan` loads it (its .param, collisions checked) with the query of its samples file.
 //
 //   cuik_plan_bench [--seeds N] [--planner NAME] [--example NAME] [--set KEY=VALUE ...]
-//                   [--max-vertex-dim K]
+//                   [--max-vertex-dim K] [--no-smooth]
 //
 // --max-vertex-dim 99 keeps every chart polytope by its vertices (the behaviour before the
 // sampled representation of chart_polytope.h), for comparisons.
@@ -62,10 +62,12 @@ int main(int argc, char** argv) {
   std::string only_planner, only_example;
   std::vector<std::string> overrides;
   int max_vertex_dim = -1;
+  bool no_smooth = false;
   app.add_option("--seeds", seeds, "Seeds per planner and example");
   app.add_option("--planner", only_planner, "Run only this planner");
   app.add_option("--example", only_example, "Run only this example");
   app.add_option("--max-vertex-dim", max_vertex_dim, "Largest k whose polytopes keep vertices");
+  app.add_flag("--no-smooth", no_smooth, "Skip the smoothing of the paths (smoothed column 0)");
   app.add_option("--set", overrides, "Parameter override for every example")->allow_extra_args(false);
   CLI11_PARSE(app, argc, argv);
   const std::string root = std::string(CUIK_SOURCE_DIR) + "/examples/";
@@ -93,6 +95,10 @@ int main(int argc, char** argv) {
         nodes.push_back(r.stats.nodes);
         if (!r.solved) continue;
         length.push_back(cuik::plan::PathLength(r.path));
+        if (no_smooth) {
+          smoothed.push_back(0);
+          continue;
+        }
         cuik::plan::SmoothingOptions so;
         smoothed.push_back(cuik::plan::PathLength(cuik::plan::SmoothPath(space, r.path, so)));
       }
