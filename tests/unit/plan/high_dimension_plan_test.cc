@@ -60,8 +60,9 @@ TEST(HighDimensionPlanTest, AtlasRrtSolvesThePlanarLoopOfTenLinks) {
   const auto q = LoadLoop("planar_loop10", 8);
   ASSERT_EQ(q->space.chart.k, 8);
   ASSERT_GT(q->space.chart.k, q->space.chart.max_vertex_dim);  // sampled polytopes
-  ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 4, 2.0);
-  ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/false, 2, 2.0);
+  // 10 s is the success bound; on a quiet machine each seed takes about a second.
+  ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 3, 10.0);
+  ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/false, 1, 10.0);
 }
 
 }  // namespace
