@@ -201,7 +201,8 @@ class ScalarGenerator {
   std::optional<double> LimitOf(int j) const {
     const world::Joint& joint = w_.joints[j];
     if (joint.kind == JointKind::kSpherical)
-      return joint.has_range && joint.has_reference ? std::optional<double>(joint.range.hi)
+      // A cone wider than pi is no limit (and cos would wrap to a narrower one).
+      return joint.has_range && joint.has_reference ? std::optional<double>(std::min(M_PI, joint.range.hi))
                                                     : std::nullopt;
     if (HasLimit(joint)) return joint.range.Width() / 2;
     if (joint.kind == JointKind::kCRevolute && joint.coupled_to >= 0 && joint.has_reference &&

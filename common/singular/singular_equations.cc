@@ -108,8 +108,11 @@ int LinkIndex(const kinematics::Mechanism& m, const std::string& name) {
 }
 
 // t in [0,1], t^2 - cos = -cos(h): the old lower bound of cos becomes the fold t = 0.
+// A cosine range reaching -1 (a half range of pi: a full turn or a cone of pi) is no limit: the
+// fold t = 0 would sit at the opposite configuration, which is not one.
 void ReencodeAngle(int cos_var, SingularSystem& s) {
   System& sys = s.system();
+  if (sys.variables[cos_var].range.lo <= -1.0) return;
   const int t = AddVariable(sys, sys.variables[cos_var].name + "_sing", Interval(0.0, 1.0));
   const double lower = sys.variables[cos_var].range.lo;
   AddEquation(sys, Polynomial::Variable(t) * Polynomial::Variable(t) - Polynomial::Variable(cos_var) +

@@ -79,6 +79,50 @@ std::vector<int> ReportRows(const System& sys, const std::vector<int>& reported)
   return rows;
 }
 
+// True when x occurs in eq only as one term c*x (c constant): eq then fixes x from the rest.
+bool DefinesLinearly(const Equation& eq, int x) {
+  int terms = 0;
+  for (const Monomial& m : eq.terms)
+    for (const Factor& f : m.factors)
+      if (f.var == x) {
+        if (m.factors.size() != 1 || f.kind != FactorKind::kPower || f.exponent != 1) return false;
+        ++terms;
+      }
+  return terms == 1;
+}
+
+std::vector<int> VariablesOf(const Equation& eq) {
+  std::vector<int> vars;
+  for (const Monomial& m : eq.terms)
+    for (const Factor& f : m.factors)
+      if (std::find(vars.begin(), vars.end(), f.var) == vars.end()) vars.push_back(f.var);
+  return vars;
+}
+
+// The kept variables and those they determine: a row whose variables are all kept but one, x,
+// which it holds linearly, makes x a function of the kept ones (e.g. cos(a) = c for a kept angle
+// a). Projecting on that larger set has the same critical points (its image is a graph over the
+// kept coordinates), and rows left with only kept variables are that image's own equations: by
+// the Lagrange condition over the remaining rows alone, they need no multiplier. Their
+// multipliers would be free at every point (lambda^T dF/dx_j is 0 for every differentiated x_j).
+std::vector<int> KeptClosure(const System& sys, const std::vector<int>& rows, std::vector<int> kept) {
+  std::vector<bool> is_kept(sys.variables.size(), false);
+  for (int v : kept) is_kept[v] = true;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int r : rows) {
+      std::vector<int> free;
+      for (int v : VariablesOf(sys.equations[r]))
+        if (!is_kept[v]) free.push_back(v);
+      if (free.size() != 1 || !DefinesLinearly(sys.equations[r], free[0])) continue;
+      is_kept[free[0]] = true;
+      kept.push_back(free[0]);
+      grew = true;
+    }
+  }
+  return kept;
+}
+
 // Extends p.base, differentiating the independent rows of its simplified system and keeping
 // the coordinates `keep` that vary independently on the solution set (the others are
 // differentiated too, and noted); `reported` are only computed.
@@ -110,7 +154,19 @@ void Extend(SingularProblem& p, const Params& params, std::vector<int> keep,
       p.notes.push_back("not independent on the solution set (constant or determined by the "
                         "others), so differentiated: " + Names(sys, dropped));
   }
-  p.extension = AddJacobian(sys, kept, rows);
+  const std::vector<int> closure = KeptClosure(sys, rows, kept);
+  const size_t before = rows.size();
+  std::erase_if(rows, [&](int r) {
+    for (int v : VariablesOf(sys.equations[r]))
+      if (std::find(closure.begin(), closure.end(), v) == closure.end()) return false;
+    return true;
+  });
+  if (closure.size() > kept.size())
+    p.notes.push_back("kept as functions of the kept coordinates: " +
+                      Names(sys, std::vector<int>(closure.begin() + kept.size(), closure.end())) +
+                      "; " + std::to_string(before - rows.size()) +
+                      " rows on kept variables only get no multiplier");
+  p.extension = AddJacobian(sys, closure, rows);
 }
 
 }  // namespace
