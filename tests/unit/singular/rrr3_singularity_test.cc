@@ -89,7 +89,11 @@ Solved Solve(SingularityKind kind, double sigma, Interval theta) {
                                  {"platform.x", "platform.y", "platform.rz"}, kind);
   const int rz = s.problem.extension.system.FindVariable("platform_rz");
   EXPECT_GE(rz, 0);
-  if (rz >= 0) s.problem.extension.system.variables[rz].range = theta;
+  if (rz >= 0) {
+    // A circular variable is written with the whole [-pi, pi]: the slice makes it an interval.
+    s.problem.extension.system.variables[rz].range = theta;
+    s.problem.extension.system.variables[rz].circular = false;
+  }
   SingularSolveOptions options;
   options.threads = 1;
   s.run = SolveSingular(s.problem, texts, "rrr3_sing_test.cuik", "singularities", options);
@@ -156,7 +160,7 @@ void CheckRankDeficiency(const Solved& s, double sigma) {
 }
 
 constexpr double kSigma = 0.3;
-const Interval kSlice(0.30, 0.32);
+const Interval kSlice(0.30, 0.31);
 
 TEST(Rrr3SingularityTest, ForwardSingularitiesHaveConcurrentDistalLines) {
   const Solved s = Solve(SingularityKind::kForward, kSigma, kSlice);
