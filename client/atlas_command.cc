@@ -3,6 +3,7 @@
 // world), problem.links, or --start; the atlas is written to problem.atlas
 // (docs/atlas-format.md) over the variables of the simplified (not dummified) system.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "client/connection.h"
 #include "client/job_client.h"
 #include "client/progress_line.h"
+#include "client/singular_margin.h"
 #include "io/file_text.h"
 
 namespace cuik {
@@ -29,7 +31,18 @@ struct AtlasCommandOptions {
   bool no_collisions = false;  ///< worlds: ignore the [COLLISIONS] section
   ServerOptions server;     ///< a coordinator to run the atlas on ("" = here)
   int priority = 0;         ///< the job's priority on the coordinator
+  SingularMarginOptions singular;  ///< --inputs: flag charts near the forward-singularity locus
 };
+
+// The atlas text, with the near-singular line when --inputs was given (then also printed).
+std::string FlaggedText(const AtlasCommandOptions& o, const AtlasProblem& p, const atlas::Atlas& a,
+                        const singular::ForwardSingularityMeasure* measure) {
+  if (!measure) return atlas::AtlasText(a, p.VariableNames());
+  const atlas::NearSingularFlags flags = NearSingularCharts(a, *measure, o.singular.margin, o.singular.inputs);
+  std::cout << fmt::format("near-singular charts: {} of {} (centre sigma_min < {:g} for inputs {})\n",
+                           flags.charts.size(), a.size(), flags.margin, fmt::join(flags.inputs, ","));
+  return atlas::AtlasText(a, p.VariableNames(), &flags);
+}
 
 // Runs the atlas as a job of the coordinator: the same continuation, with each round's
 // expansions done by its workers. Returns the atlas text and fills *stats from the final counters.
@@ -73,9 +86,13 @@ int RunAtlas(const AtlasCommandOptions& o) {
   const int k = atlas::ManifoldDimensionAt(*p->equations, start, params.epsilon);
   if (options.chart.k <= 0) options.chart.k = k;
   const std::string out = o.output.empty() ? p->loaded.base + ".atlas" : o.output;
+  // Built before the atlas, so that bad inputs fail at once.
+  const auto measure = o.singular.inputs.empty() ? nullptr : MakeForwardMeasure(*p, o.singular.inputs);
   if (!o.server.server.empty()) {
     v1::JobStatistics st;
-    WriteTextFileAtomically(out, RemoteAtlas(o, *p, start, options, &st));
+    std::string text = RemoteAtlas(o, *p, start, options, &st);
+    if (measure) text = FlaggedText(o, *p, atlas::ParseAtlasText(text, out).atlas, measure.get());
+    WriteTextFileAtomically(out, text);
     std::cout << fmt::format("atlas of {}: dimension {} in {} variables, on {}\n"
                              "charts: {}  open: {}  frontier: {}  singular: {}\nexpansions: {} in {} rounds\n"
                              "time: {:.4f} s ({:.0f} charts/s) -> {}\n",
@@ -92,7 +109,6 @@ int RunAtlas(const AtlasCommandOptions& o) {
       throw InputError({start_file, 0, 0}, e.what());
     }
   }();
-  WriteTextFileAtomically(out, atlas::AtlasText(build.atlas, p->VariableNames()));
   const atlas::Atlas& a = build.atlas;
   const atlas::AtlasStatistics& s = build.stats;
   std::cout << fmt::format(
@@ -106,6 +122,7 @@ int RunAtlas(const AtlasCommandOptions& o) {
       p->collisions ? ", collisions checked" : "", a.size(), a.CountOpen(), a.CountFrontier(),
       a.CountSingular(), s.expansions, s.out_of_domain, s.failed, s.duplicates, s.projections, s.bifurcations,
       s.branch_charts, s.seconds, a.size() / std::max(s.seconds, 1e-9), out);
+  WriteTextFileAtomically(out, FlaggedText(o, *p, a, measure.get()));
   if (k != options.chart.k)
     std::cerr << fmt::format("warning: N_DOF = {} but the Jacobian at the start has a {}-dimensional "
                              "kernel\n", options.chart.k, k);
@@ -135,6 +152,10 @@ void RegisterAtlasCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--no-collisions", o->no_collisions, "Worlds: ignore the [COLLISIONS] section");
   AddServerOptions(*cmd, o->server, /*required=*/false);
   cmd->add_option("--priority", o->priority, "With --server: the job's priority (higher first)");
+  AddSingularMarginOptions(*cmd, o->singular,
+                           "with them, charts whose centre is within --singular-margin of the locus are "
+                           "flagged near-singular in NAME.atlas and counted",
+                           /*with_avoid=*/false);
   cmd->callback([o, exit_code] { *exit_code = RunAtlas(*o); });
 }
 

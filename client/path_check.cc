@@ -1,9 +1,11 @@
 #include "client/path_check.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "client/atlas_problem.h"
@@ -25,8 +27,12 @@ bool IsPathFile(const std::string& file) {
 }
 
 int CheckPathFile(const ProblemRequest& request, const std::string& file, double tolerance,
-                  double max_step_deltas) {
+                  double max_step_deltas, const SingularMarginOptions* singular) {
   const std::unique_ptr<AtlasProblem> p = LoadAtlasProblem(request, /*with_collisions=*/true);
+  const bool measured = singular && !singular->inputs.empty();
+  const auto measure = measured ? MakeForwardMeasure(*p, singular->inputs) : nullptr;
+  double smallest_sigma = std::numeric_limits<double>::infinity();
+  size_t smallest_at = 0;
   const Params& params = p->loaded.ready.params;
   if (tolerance <= 0) tolerance = params.epsilon;
   const double max_step = max_step_deltas * params.delta;
@@ -44,18 +50,26 @@ int CheckPathFile(const ProblemRequest& request, const std::string& file, double
     const double step = i == 0 ? 0.0 : (x - previous).norm();
     longest = std::max(longest, step);
     previous = x;
-    const bool ok = residual <= tolerance && in_domain && free && step <= max_step;
+    const double sigma = measure ? measure->SmallestSingularValue(x) : 0.0;
+    if (measure && sigma < smallest_sigma) smallest_sigma = sigma, smallest_at = i;
+    const bool regular = !measure || sigma >= singular->margin;
+    const bool ok = residual <= tolerance && in_domain && free && step <= max_step && regular;
     failures += !ok;
     if (!ok)
-      std::cout << fmt::format("point {}: residual {:.3g}{}{}{}{}\n", i, residual,
+      std::cout << fmt::format("point {}: residual {:.3g}{}{}{}{}{}\n", i, residual,
                                residual <= tolerance ? "" : " VIOLATES THE EQUATIONS",
                                in_domain ? "" : "; OUTSIDE THE DOMAIN", free ? "" : "; COLLIDES",
-                               step <= max_step ? "" : fmt::format("; STEP {:.4g} > {:.4g}", step, max_step));
+                               step <= max_step ? "" : fmt::format("; STEP {:.4g} > {:.4g}", step, max_step),
+                               regular ? "" : fmt::format("; NEAR SINGULAR (sigma_min {:.4g} < {:g})", sigma,
+                                                          singular->margin));
   }
   std::cout << fmt::format("{}: {} points, {} failing (tolerance {:g}{}); longest step {:.4g} (limit "
                            "{:g} = {:g} DELTA)\n",
                            file, rows.size(), failures, tolerance, p->collisions ? ", collisions checked" : "",
                            longest, max_step, max_step_deltas);
+  if (measure && !rows.empty())
+    std::cout << fmt::format("smallest sigma_min {:.6g} at point {} (margin {:g}, inputs {})\n", smallest_sigma,
+                             smallest_at, singular->margin, fmt::join(singular->inputs, ","));
   return failures == 0 && !rows.empty() ? 0 : 1;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "client/problem_loader.h"
+#include "client/singular_margin.h"
 
 namespace cuik {
 
@@ -14,8 +15,10 @@ bool IsPathFile(const std::string& file);
 
 /// Checks the path in file against the problem of request; prints one line per failing point
 /// and a summary. tolerance <= 0 means EPSILON. Steps longer than max_step_deltas * DELTA fail.
-/// Returns the exit code: 0 when every check passes, 1 otherwise.
+/// With singular->inputs, also prints the smallest forward-singularity measure along the path
+/// and fails points below singular->margin. Returns the exit code: 0 when every check passes, 1
+/// otherwise.
 int CheckPathFile(const ProblemRequest& request, const std::string& file, double tolerance,
-                  double max_step_deltas = 3);
+                  double max_step_deltas = 3, const SingularMarginOptions* singular = nullptr);
 
 }  // namespace cuik

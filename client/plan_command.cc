@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <iostream>
 #include <memory>
 
@@ -18,6 +20,7 @@
 #include "client/connection.h"
 #include "client/job_client.h"
 #include "client/plan_query.h"
+#include "client/singular_margin.h"
 #include "io/file_text.h"
 #include "proto/convert.h"
 #include "plan/path_format.h"
@@ -40,7 +43,32 @@ struct PlanCommandOptions {
   ServerOptions server;              ///< plan: a coordinator to plan on ("" = here)
   int attempts = 1;                  ///< plan --server: seeds tried (seed .. seed + attempts - 1)
   int priority = 0;                  ///< plan --server: the job's priority
+  SingularMarginOptions singular;    ///< plan: --avoid-singularities, --inputs, --singular-margin
 };
+
+// Adds the forward-singularity margin to space's validity test after checking start and goal
+// against it (so that a query too close to the locus is reported as such, not as a collision).
+void AvoidSingularities(const PlanCommandOptions& o, const singular::ForwardSingularityMeasure* measure,
+                        const std::string& start_file, const plan::PlanQuery& query, plan::ConstrainedSpace& space) {
+  if (!o.singular.avoid) return;
+  const Eigen::VectorXd* ends[2] = {&query.start, &query.goal};
+  for (int i = 0; i < 2; ++i) {
+    const double sigma = measure->SmallestSingularValue(*ends[i]);
+    if (sigma < o.singular.margin)
+      throw InputError({start_file, 0, 0}, fmt::format("the {} configuration is within the singularity margin: "
+                                                       "sigma_min {:.4g} < --singular-margin {:g}",
+                                                       i == 0 ? "start" : "goal", sigma, o.singular.margin));
+  }
+  space.valid = WithSingularMargin(space.valid, std::shared_ptr<const singular::ForwardSingularityMeasure>(
+                                                    measure, [](const singular::ForwardSingularityMeasure*) {}),
+                                   o.singular.margin);
+}
+
+double SmallestSigma(const singular::ForwardSingularityMeasure& measure, const plan::Path& path) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const Eigen::VectorXd& x : path.points) smallest = std::min(smallest, measure.SmallestSingularValue(x));
+  return smallest;
+}
 
 // Plans as a job of the coordinator: one attempt per seed, each run by a worker with the same
 // planner code; the job's result is the lowest seed that found a path. Returns its outcome.
@@ -121,14 +149,20 @@ int RunPlan(const PlanCommandOptions& o) {
   const std::unique_ptr<AtlasProblem> p = LoadAtlasProblem(o.request, !o.no_collisions);
   const Params& params = p->loaded.ready.params;
   const std::string start_file = o.start.empty() ? p->DefaultStartFile() : o.start;
-  const plan::ConstrainedSpace space = PlanningSpace(*p, ManifoldDimension(*p, start_file));
+  plan::ConstrainedSpace space = PlanningSpace(*p, ManifoldDimension(*p, start_file));
   const plan::PlanQuery query = ReadPlanQuery(*p, space, start_file);
   const plan::PlannerOptions options = PlanningOptions(*p);
+  const auto measure = o.singular.inputs.empty() ? nullptr : MakeForwardMeasure(*p, o.singular.inputs);
+  AvoidSingularities(o, measure.get(), start_file, query, space);
   if (o.planner == "atlastrrt" && !options.cost)
     throw InputError({p->loaded.cuik_path(), 0, 0},
                      "atlastrrt needs a cost: this problem has no [SEARCH] MIN criterion and no "
                      "joint with 'avoid limits'");
-  if (!o.server.server.empty()) return WriteRemotePath(*p, RemotePlan(o, *p, space, query));
+  if (!o.server.server.empty()) {
+    if (o.singular.avoid)
+      throw InputError({}, "--avoid-singularities is not passed to a coordinator yet: plan here, without --server");
+    return WriteRemotePath(*p, RemotePlan(o, *p, space, query));
+  }
   const plan::PlanResult r = [&] {
     try {
       return planner->Plan(space, query, PlanningLimits(params, o.seed), options);
@@ -141,8 +175,11 @@ int RunPlan(const PlanCommandOptions& o) {
   WriteTextFileAtomically(base + ".rrt", plan::TreeFileText(r.tree, names));
   if (r.atlas) WriteTextFileAtomically(base + ".atlas", atlas::AtlasText(*r.atlas, names));
   const plan::PlanStatistics& s = r.stats;
-  std::cout << fmt::format("{} on {}: dimension {} in {} variables{}; seed {}\n", o.planner, o.request.problem,
+  std::cout << fmt::format("{} on {}: dimension {} in {} variables{}{}; seed {}\n", o.planner, o.request.problem,
                            space.chart.k, space.ambient_dim(), p->collisions ? ", collisions checked" : "",
+                           o.singular.avoid ? fmt::format(", forward singularities avoided (sigma_min >= {:g})",
+                                                          o.singular.margin)
+                                            : "",
                            o.seed);
   std::cout << fmt::format("{} in {:.4f} s: {} iterations, {} nodes, {} charts, {} validity checks\n",
                            r.solved ? "solved" : "NOT SOLVED", s.seconds, s.iterations, s.nodes, s.charts,
@@ -159,6 +196,9 @@ int RunPlan(const PlanCommandOptions& o) {
                            "-> {}_path.sol, {}.rrt{}\n",
                            r.path.points.size(), plan::PathLength(r.path), RowsLength(rows), base, base,
                            r.atlas ? ", " + base + ".atlas" : "");
+  if (measure)
+    std::cout << fmt::format("smallest sigma_min along the path: {:.6g} (inputs {})\n", SmallestSigma(*measure, r.path),
+                             fmt::join(o.singular.inputs, ","));
   return 0;
 }
 
@@ -220,6 +260,9 @@ void RegisterPlanCommands(CLI::App& app, int* exit_code) {
                   "the path is the lowest seed's that succeeds (only NAME_path.sol is written)")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--priority", plan->priority, "With --server: the job's priority (higher first)");
+  AddSingularMarginOptions(*cmd, plan->singular,
+                           "with them the smallest value along the path is printed",
+                           /*with_avoid=*/true);
   cmd->callback([plan, exit_code] { *exit_code = RunPlan(*plan); });
 
   auto smooth = std::make_shared<PlanCommandOptions>();

@@ -92,7 +92,8 @@ constexpr int kMaxCount = 100000000;
 
 }  // namespace
 
-std::string AtlasText(const Atlas& atlas, const std::vector<std::string>& variables) {
+std::string AtlasText(const Atlas& atlas, const std::vector<std::string>& variables,
+                      const NearSingularFlags* near) {
   const ChartSettings& s = atlas.settings();
   const int m = atlas.ambient_dim();
   const int k = atlas.dim();
@@ -130,6 +131,13 @@ std::string AtlasText(const Atlas& atlas, const std::vector<std::string>& variab
       AppendNumbers(out, v.t.data(), k);
     }
   }
+  if (near) {
+    out += fmt::format("near_singular margin {:.17g} inputs {}", near->margin, near->inputs.size());
+    for (const std::string& name : near->inputs) out += " " + name;
+    out += fmt::format(" charts {}", near->charts.size());
+    for (int id : near->charts) out += fmt::format(" {}", id);
+    out += '\n';
+  }
   out += "end\n";
   return out;
 }
@@ -155,7 +163,7 @@ AtlasFile ParseAtlasText(const std::string& text, const std::string& file) {
   in.Expect("variables");
   const int nv = in.Integer(0, kMaxCount);
   if (nv != m && nv != 0) in.Fail(fmt::format("{} variable names for {} coordinates", nv, m));
-  AtlasFile result{{}, Atlas(m, s)};
+  AtlasFile result{{}, Atlas(m, s), std::nullopt};
   for (int i = 0; i < nv; ++i) result.variables.push_back(in.Word());
   in.Expect("charts");
   const int n = in.Integer(0, kMaxCount);
@@ -208,7 +216,24 @@ AtlasFile ParseAtlasText(const std::string& text, const std::string& file) {
     if (!c.singular) c.polytope = ChartPolytope(k, s.radius, std::move(faces), std::move(vertices));
     result.atlas.RestoreChart(std::move(c));
   }
-  in.Expect("end");
+  std::string word = in.Word();
+  if (word == "near_singular") {
+    NearSingularFlags near;
+    in.Expect("margin");
+    near.margin = in.Number();
+    in.Expect("inputs");
+    const int ni = in.Integer(1, m);
+    for (int i = 0; i < ni; ++i) near.inputs.push_back(in.Word());
+    in.Expect("charts");
+    const int nc = in.Integer(0, n);
+    for (int i = 0; i < nc; ++i) {
+      near.charts.push_back(in.Integer(0, n - 1));
+      if (i > 0 && near.charts[i] <= near.charts[i - 1]) in.Fail("near-singular chart ids must increase");
+    }
+    result.near_singular = std::move(near);
+    word = in.Word();
+  }
+  if (word != "end") in.Fail("expected 'end', found '" + word + "'");
   if (!in.AtEnd()) in.Fail("text after 'end'");
   return result;
 }
