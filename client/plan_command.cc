@@ -4,6 +4,8 @@
 // and, for the atlas planners, problem.atlas (docs/plan-format.md). The path is not smoothed
 // (as the original's planners): `cuik smooth problem` writes problem_path_s.sol from it.
 // `cuik path-length FILE` prints the length of a path file. Exit code 1 when no path is found.
+// `--avoid-singularities --inputs …` adds a forward-singularity margin to the validity test every
+// planner applies at each step (client/singular_margin.h).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -48,7 +50,8 @@ struct PlanCommandOptions {
 
 // Adds the forward-singularity margin to space's validity test after checking start and goal
 // against it (so that a query too close to the locus is reported as such, not as a collision).
-void AvoidSingularities(const PlanCommandOptions& o, const singular::ForwardSingularityMeasure* measure,
+void AvoidSingularities(const PlanCommandOptions& o,
+                        const std::shared_ptr<const singular::ForwardSingularityMeasure>& measure,
                         const std::string& start_file, const plan::PlanQuery& query, plan::ConstrainedSpace& space) {
   if (!o.singular.avoid) return;
   const Eigen::VectorXd* ends[2] = {&query.start, &query.goal};
@@ -59,9 +62,7 @@ void AvoidSingularities(const PlanCommandOptions& o, const singular::ForwardSing
                                                        "sigma_min {:.4g} < --singular-margin {:g}",
                                                        i == 0 ? "start" : "goal", sigma, o.singular.margin));
   }
-  space.valid = WithSingularMargin(space.valid, std::shared_ptr<const singular::ForwardSingularityMeasure>(
-                                                    measure, [](const singular::ForwardSingularityMeasure*) {}),
-                                   o.singular.margin);
+  space.valid = WithSingularMargin(space.valid, measure, o.singular.margin);
 }
 
 double SmallestSigma(const singular::ForwardSingularityMeasure& measure, const plan::Path& path) {
@@ -153,7 +154,7 @@ int RunPlan(const PlanCommandOptions& o) {
   const plan::PlanQuery query = ReadPlanQuery(*p, space, start_file);
   const plan::PlannerOptions options = PlanningOptions(*p);
   const auto measure = o.singular.inputs.empty() ? nullptr : MakeForwardMeasure(*p, o.singular.inputs);
-  AvoidSingularities(o, measure.get(), start_file, query, space);
+  AvoidSingularities(o, measure, start_file, query, space);
   if (o.planner == "atlastrrt" && !options.cost)
     throw InputError({p->loaded.cuik_path(), 0, 0},
                      "atlastrrt needs a cost: this problem has no [SEARCH] MIN criterion and no "
@@ -214,10 +215,14 @@ int RunSmooth(const PlanCommandOptions& o) {
   const plan::Path path = ReadPath(*p, in);
   if (path.points.size() < 2) throw InputError({in, 1, 1}, "the path has fewer than two points");
   const int k = atlas::ManifoldDimensionAt(*p->equations, path.points.front(), p->options.chart.epsilon);
-  const plan::ConstrainedSpace space = PlanningSpace(*p, k);
+  plan::ConstrainedSpace space = PlanningSpace(*p, k);
+  if (o.singular.avoid)
+    space.valid = WithSingularMargin(space.valid, MakeForwardMeasure(*p, o.singular.inputs), o.singular.margin);
   for (size_t i = 0; i < path.points.size(); ++i)
     if (!space.IsValid(path.points[i]))
-      throw InputError({in, 0, 0}, fmt::format("point {} of the path is not valid (domain or collision)", i));
+      throw InputError({in, 0, 0}, fmt::format("point {} of the path is not valid ({})", i,
+                                               o.singular.avoid ? "domain, collision or singularity margin"
+                                                                : "domain or collision"));
   plan::SmoothingStats stats;
   const plan::Path smooth = plan::SmoothPath(space, path, so, &stats);
   const std::string out = base + "_path_s.sol";
@@ -271,6 +276,8 @@ void RegisterPlanCommands(CLI::App& app, int* exit_code) {
   cmd->add_option("--path", smooth->path, "Path file (default NAME_path.sol)");
   cmd->add_option("--method", smooth->method, "shortcut (systematic, default) or random (random pairs)");
   cmd->add_option("--iterations", smooth->iterations, "Passes at most (shortcut) or pairs tried (random)");
+  AddSingularMarginOptions(*cmd, smooth->singular, "with --avoid-singularities shortcuts keep the margin",
+                           /*with_avoid=*/true);
   cmd->callback([smooth, exit_code] { *exit_code = RunSmooth(*smooth); });
 
   auto length = std::make_shared<std::string>();

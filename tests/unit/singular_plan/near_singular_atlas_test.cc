@@ -21,11 +21,11 @@ struct Built {
 };
 
 Built BuildAtlas() {
-  Built b{LoadAvoid(), {}};
-  atlas::AtlasOptions options = b.q->problem->options;
+  auto q = LoadAvoid();
+  atlas::AtlasOptions options = q->problem->options;
   options.chart.k = 2;
-  b.build = atlas::BuildAtlas(*b.q->problem->equations, b.q->query.start, options);
-  return b;
+  atlas::AtlasBuild build = atlas::BuildAtlas(*q->problem->equations, q->query.start, options);
+  return Built{std::move(q), std::move(build)};
 }
 
 TEST(NearSingularAtlasTest, FlagsAgreeWithSigmaAtTheCentres) {
@@ -48,8 +48,10 @@ TEST(NearSingularAtlasTest, FlagsAgreeWithSigmaAtTheCentres) {
     next += flagged;
     const Eigen::VectorXd& c = a.chart(id).frame.centre;
     EXPECT_EQ(flagged, other.SmallestSingularValue(c) < kMargin) << "chart " << id;
-    near_knees += KneeDistance(p, c) < 0.05;
-    if (KneeDistance(p, c) < 0.05) EXPECT_TRUE(flagged) << "chart " << id << " has the knees almost together";
+    if (KneeDistance(p, c) < 0.05) {
+      ++near_knees;
+      EXPECT_TRUE(flagged) << "chart " << id << " has the knees almost together";
+    }
   }
   EXPECT_EQ(next, flags.charts.size());
   EXPECT_GT(near_knees, 0) << "the atlas should reach the locus (the knees coincide on this surface)";
