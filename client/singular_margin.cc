@@ -11,11 +11,12 @@
 namespace cuik {
 namespace {
 
-// The simplified variable that original variable v became, or -1 when Prepare replaced it by
-// an expression of others (or dropped it).
-int SimplifiedVariable(const AtlasProblem& p, int v) {
+// The simplified variable that original variable v became (v = *scale times it), or -1 when
+// Prepare replaced it by another expression (or dropped it).
+int SimplifiedVariable(const AtlasProblem& p, int v, double* scale) {
   const VariableImage& image = p.prepared.map.images()[v];
-  if (image.free || image.terms.size() != 1 || image.terms[0].second != 1.0 || image.constant != 0.0) return -1;
+  if (image.free || image.terms.size() != 1 || image.terms[0].second == 0.0 || image.constant != 0.0) return -1;
+  *scale = image.terms[0].second;
   return image.terms[0].first;
 }
 
@@ -39,8 +40,8 @@ singular::MeasureInput Resolve(const AtlasProblem& p, const std::string& text) {
   if (axis[0] < 0 || axis[1] < 0)
     throw std::invalid_argument("input '" + text + "': the link has no axis variables in this representation");
   in.variable = -1;
-  in.cos_variable = SimplifiedVariable(p, axis[0]);
-  in.sin_variable = SimplifiedVariable(p, axis[1]);
+  in.cos_variable = SimplifiedVariable(p, axis[0], &in.cos_scale);
+  in.sin_variable = SimplifiedVariable(p, axis[1], &in.sin_scale);
   if (in.cos_variable < 0 || in.sin_variable < 0)
     throw std::invalid_argument("input '" + text + "': the link's axis variables were simplified away");
   return in;

@@ -12,11 +12,11 @@ namespace {
 
 constexpr int kSamples = 6;  // as singular_problem.cc: the rows are chosen the same way
 
-// cos(a) - c = 0 or sin(a) - s = 0, a COORD row like AddCoordinate's for LINK.rz.
-Equation AngleRow(int angle, int value, FactorKind kind) {
+// cos(a) - scale * x = 0 or sin(a) - scale * x = 0, a COORD row like AddCoordinate's for LINK.rz.
+Equation AngleRow(int angle, int value, double scale, FactorKind kind) {
   Equation e;
   e.role = EquationRole::kCoord;
-  e.terms = {Monomial{1.0, {Factor{angle, kind, 1}}}, Monomial{-1.0, {Factor{value}}}};
+  e.terms = {Monomial{1.0, {Factor{angle, kind, 1}}}, Monomial{-scale, {Factor{value}}}};
   e.Normalize();
   return e;
 }
@@ -40,8 +40,8 @@ ForwardSingularityMeasure::ForwardSingularityMeasure(const System& system, const
       a.circular = true;
       extended_.variables.push_back(a);
       id = static_cast<int>(extended_.variables.size()) - 1;
-      extended_.equations.push_back(AngleRow(id, in.cos_variable, FactorKind::kCos));
-      extended_.equations.push_back(AngleRow(id, in.sin_variable, FactorKind::kSin));
+      extended_.equations.push_back(AngleRow(id, in.cos_variable, in.cos_scale, FactorKind::kCos));
+      extended_.equations.push_back(AngleRow(id, in.sin_variable, in.sin_scale, FactorKind::kSin));
       angles_.push_back(in);
       angle_ids_.push_back(id);
     } else if (id >= base_variables_) {
@@ -69,7 +69,8 @@ std::vector<double> ForwardSingularityMeasure::Extend(const Eigen::Ref<const Eig
   std::vector<double> point(x.data(), x.data() + x.size());
   point.resize(extended_.variables.size(), 0.0);
   for (size_t a = 0; a < angles_.size(); ++a)
-    point[angle_ids_[a]] = std::atan2(x(angles_[a].sin_variable), x(angles_[a].cos_variable));
+    point[angle_ids_[a]] = std::atan2(angles_[a].sin_scale * x(angles_[a].sin_variable),
+                                         angles_[a].cos_scale * x(angles_[a].cos_variable));
   return point;
 }
 

@@ -21,12 +21,15 @@
 namespace cuik::singular {
 
 /// One input coordinate: a variable of the system, or a planar angle a given by the variables
-/// holding cos(a) and sin(a) (a link's rotated +X axis).
+/// holding cos(a) and sin(a) up to a factor (a link's rotated +X axis, which simplification may
+/// have replaced by ± the components of another axis).
 struct MeasureInput {
   std::string name;  ///< as the user wrote it (for messages)
   int variable = -1;  ///< the variable, or -1 for an angle
   int cos_variable = -1;  ///< angle: the variable equal to cos(a)
   int sin_variable = -1;  ///< angle: the variable equal to sin(a)
+  double cos_scale = 1;   ///< angle: cos(a) = cos_scale * x[cos_variable]
+  double sin_scale = 1;   ///< angle: sin(a) = sin_scale * x[sin_variable]
 };
 
 /// σ_min of the forward Jacobian block at points of a system. Thread-safe (one Jacobian,

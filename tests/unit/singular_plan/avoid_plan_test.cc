@@ -25,9 +25,7 @@ double SmallestSigma(const singular::ForwardSingularityMeasure& m, const plan::P
 
 // A measure independent of the planner's: other samples for its rows, inputs by variables.
 std::unique_ptr<singular::ForwardSingularityMeasure> Independent(const AtlasProblem& p) {
-  std::vector<singular::MeasureInput> inputs(2);
-  inputs[0] = {"t1", -1, Var(p, "thigh1_v_x"), Var(p, "thigh1_v_y")};
-  inputs[1] = {"t2", -1, Var(p, "thigh2_v_x"), Var(p, "thigh2_v_y")};
+  const std::vector<singular::MeasureInput> inputs = HipAngleInputs(p);
   return std::make_unique<singular::ForwardSingularityMeasure>(p.prepared.system, inputs, 1234);
 }
 

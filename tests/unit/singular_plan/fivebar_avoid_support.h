@@ -40,10 +40,23 @@ inline std::unique_ptr<AvoidQuery> LoadAvoid() {
 /// The index of a simplified variable (ASSERTs in the caller are on its result).
 inline int Var(const AtlasProblem& p, const std::string& name) { return p.prepared.system.FindVariable(name); }
 
+/// A link's +X axis from its +Y axis v (the planner keeps v; +X = (v_y, -v_x) in the plane).
+inline Eigen::Vector2d XAxis(const AtlasProblem& p, const Eigen::VectorXd& x, const std::string& link) {
+  return Eigen::Vector2d(x(Var(p, link + "_v_y")), -x(Var(p, link + "_v_x")));
+}
+
 /// World knee positions of a planner point.
 inline void Knees(const AtlasProblem& p, const Eigen::VectorXd& x, Eigen::Vector2d* k1, Eigen::Vector2d* k2) {
-  *k1 = Eigen::Vector2d(-kHip, 0) + kThigh * Eigen::Vector2d(x(Var(p, "thigh1_v_x")), x(Var(p, "thigh1_v_y")));
-  *k2 = Eigen::Vector2d(kHip, 0) + kThigh * Eigen::Vector2d(x(Var(p, "thigh2_v_x")), x(Var(p, "thigh2_v_y")));
+  *k1 = Eigen::Vector2d(-kHip, 0) + kThigh * XAxis(p, x, "thigh1");
+  *k2 = Eigen::Vector2d(kHip, 0) + kThigh * XAxis(p, x, "thigh2");
+}
+
+/// An independent description of the hip angles: cos from v_y, sin from -v_x.
+inline std::vector<singular::MeasureInput> HipAngleInputs(const AtlasProblem& p) {
+  std::vector<singular::MeasureInput> inputs(2);
+  inputs[0] = {"t1", -1, Var(p, "thigh1_v_y"), Var(p, "thigh1_v_x"), 1.0, -1.0};
+  inputs[1] = {"t2", -1, Var(p, "thigh2_v_y"), Var(p, "thigh2_v_x"), 1.0, -1.0};
+  return inputs;
 }
 
 /// Distance between the knees: zero exactly on the forward-singularity locus of this leg (the
@@ -61,10 +74,10 @@ inline Eigen::VectorXd PointOf(const AtlasProblem& p, double t1, double t2, cons
   const Eigen::Vector2d k1(-kHip + kThigh * std::cos(t1), kThigh * std::sin(t1));
   const Eigen::Vector2d k2(kHip + kThigh * std::cos(t2), kThigh * std::sin(t2));
   const Eigen::Vector2d s1 = (foot - k1) / kShin, s2 = (foot - k2) / kShin;
-  x(Var(p, "thigh1_v_x")) = std::cos(t1), x(Var(p, "thigh1_v_y")) = std::sin(t1);
-  x(Var(p, "thigh2_v_x")) = std::cos(t2), x(Var(p, "thigh2_v_y")) = std::sin(t2);
-  x(Var(p, "shin1_v_x")) = s1.x(), x(Var(p, "shin1_v_y")) = s1.y();
-  x(Var(p, "shin2_v_x")) = s2.x(), x(Var(p, "shin2_v_y")) = s2.y();
+  x(Var(p, "thigh1_v_x")) = -std::sin(t1), x(Var(p, "thigh1_v_y")) = std::cos(t1);
+  x(Var(p, "thigh2_v_x")) = -std::sin(t2), x(Var(p, "thigh2_v_y")) = std::cos(t2);
+  x(Var(p, "shin1_v_x")) = -s1.y(), x(Var(p, "shin1_v_y")) = s1.x();
+  x(Var(p, "shin2_v_x")) = -s2.y(), x(Var(p, "shin2_v_y")) = s2.x();
   return x;
 }
 

@@ -37,9 +37,7 @@ TEST(NearSingularAtlasTest, FlagsAgreeWithSigmaAtTheCentres) {
   // An independent measure: the rows chosen from other Newton samples, the angles given by
   // their variables directly.
   const AtlasProblem& p = *b.q->problem;
-  std::vector<singular::MeasureInput> inputs(2);
-  inputs[0] = {"t1", -1, Var(p, "thigh1_v_x"), Var(p, "thigh1_v_y")};
-  inputs[1] = {"t2", -1, Var(p, "thigh2_v_x"), Var(p, "thigh2_v_y")};
+  const std::vector<singular::MeasureInput> inputs = HipAngleInputs(p);
   const singular::ForwardSingularityMeasure other(p.prepared.system, inputs, /*seed=*/99);
   size_t next = 0;
   int near_knees = 0;
