@@ -30,6 +30,9 @@ ForwardSingularityMeasure::ForwardSingularityMeasure(const System& system, const
   std::vector<int> input_ids;
   for (const MeasureInput& in : inputs) {
     int id = in.variable;
+    for (const MeasureInput& a : angles_)
+      if (id < 0 && a.cos_variable == in.cos_variable && a.sin_variable == in.sin_variable)
+        throw std::invalid_argument("input '" + in.name + "' is given twice");
     if (id < 0) {
       if (in.cos_variable < 0 || in.sin_variable < 0 || in.cos_variable >= base_variables_ ||
           in.sin_variable >= base_variables_)
