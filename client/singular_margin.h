@@ -18,8 +18,8 @@
 
 namespace cuik {
 
-/// Default margin: about a tenth of σ_min at typical configurations of the examples (the
-/// planar five-bar's median is near 0.5), so that only a thin band around the locus is refused.
+/// Default margin: a thin band around the locus (on the planar five-bar σ_min is 0.28 to 0.34
+/// times the knee distance, so 0.05 keeps the knees about 0.16 apart, with links of 1 and 1.6).
 inline constexpr double kDefaultSingularMargin = 0.05;
 
 /// The options, as given.
