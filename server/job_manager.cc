@@ -1,6 +1,5 @@
 #include "server/job_manager.h"
 
-#include <openssl/sha.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -14,23 +13,14 @@
 #include "proto/convert.h"
 #include "atlas/atlas_format.h"
 #include "server/managed_job.h"
+#include "worldgeo/world_collision_test.h"
 
 namespace cuik {
 
 using Code = ServiceError::Code;
 
-
 std::string ProblemHash(const v1::Problem& problem) {
-  const std::string bytes = problem.SerializeAsString();  // deterministic for one message
-  unsigned char digest[SHA256_DIGEST_LENGTH];
-  SHA256(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), digest);
-  std::string hex;
-  char buf[3];
-  for (unsigned char c : digest) {
-    std::snprintf(buf, sizeof buf, "%02x", c);
-    hex += buf;
-  }
-  return hex;
+  return Sha256Hex(problem.SerializeAsString());  // deterministic for one message
 }
 
 namespace {

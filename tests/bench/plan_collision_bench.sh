@@ -14,18 +14,11 @@ workers=${3:-2}
 attempts=${4:-8}
 runs=${5:-3}
 bin=$build/client/cuik
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$src/tests/smoke/processes.sh"
 "$build/server/cuik-coordinator" --listen 127.0.0.1:0 --data "$work/data" --port-file "$work/port" --log-level warn \
   >"$work/coordinator.log" 2>&1 &
 pids+=("$!")
-for _ in $(seq 100); do [ -s "$work/port" ] && break; sleep 0.05; done
+wait_for_port "$work/port"
 server=127.0.0.1:$(cat "$work/port")
 for w in $(seq "$workers"); do
   "$build/worker/cuik-worker" --coordinator "$server" --threads 1 --id "w$w" --log-level error >/dev/null 2>&1 &

@@ -7,14 +7,7 @@
 set -euo pipefail
 build=$1
 src=$2
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$src/tests/smoke/processes.sh"
 command -v sqlite3 >/dev/null || { echo "FAILED: sqlite3 not installed (deploy/install-deps.sh)"; exit 1; }
 cp "$src/examples/welding2D/welding2D.cuik" "$src/examples/welding2D/welding2D.param" "$work/"
 problem=$work/welding2D
@@ -23,7 +16,7 @@ start() {  # start DATA_DIR THREADS: a coordinator and one worker; sets $port
   "$build/server/cuik-coordinator" --listen 127.0.0.1:0 --data "$1" --port-file "$work/port" --lease-seconds 1 \
     --log-level warn >>"$work/coordinator.log" 2>&1 &
   pids+=("$!")
-  for _ in $(seq 100); do [ -s "$work/port" ] && break; sleep 0.05; done
+  wait_for_port "$work/port"
   [ -s "$work/port" ] || { echo "coordinator did not start"; cat "$work/coordinator.log"; exit 1; }
   port=$(cat "$work/port")
   "$build/worker/cuik-worker" --coordinator "127.0.0.1:$port" --threads "$2" --log-level error \

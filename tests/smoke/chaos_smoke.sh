@@ -13,15 +13,7 @@ RANDOM=${3:-$$}
 bin=$build/client/cuik
 coord_bin=$build/server/cuik-coordinator
 worker_bin=$build/worker/cuik-worker
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-trap "exit 1" INT TERM
+source "$src/tests/smoke/processes.sh"
 deadline=$((SECONDS + 80))
 
 problem=$work/welding2D
@@ -33,7 +25,7 @@ echo "embedded reference run"
 "$coord_bin" --listen 127.0.0.1:0 --data "$work/data" --port-file "$work/port" --lease-seconds 1 \
   --task-boxes 32 --task-ms 20 --log-level warn >>"$work/coordinator.log" 2>&1 &
 pids+=("$!")
-for _ in $(seq 100); do [ -s "$work/port" ] && break; sleep 0.05; done
+wait_for_port "$work/port"
 [ -s "$work/port" ] || { echo "coordinator did not start"; cat "$work/coordinator.log"; exit 1; }
 server=127.0.0.1:$(cat "$work/port")
 

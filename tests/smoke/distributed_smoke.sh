@@ -15,17 +15,11 @@ src=$2
 bin=$build/client/cuik
 coord_bin=$build/server/cuik-coordinator
 worker_bin=$build/worker/cuik-worker
-work=$(mktemp -d)
-pids=()
+source "$src/tests/smoke/processes.sh"
 namespaces=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
+extra_cleanup() {
   for ns in "${namespaces[@]}"; do ip netns del "$ns" 2>/dev/null || true; done
-  rm -rf "$work"
 }
-trap cleanup EXIT
-trap "exit 1" INT TERM
 deadline=$((SECONDS + 240))
 
 # Network namespaces: cns (coordinator and CLI) and one per worker, linked by veth pairs.
@@ -82,7 +76,7 @@ start_coordinator() {
     --port-file "$work/port" --lease-seconds 2 --task-boxes 64 --task-ms 30 --log-level warn
   coord=$!
   pids+=("$coord")
-  for _ in $(seq 100); do [ -s "$work/port" ] && break; sleep 0.05; done
+  wait_for_port "$work/port"
   [ -s "$work/port" ] || { echo "coordinator did not start"; cat "$work/coordinator.log"; exit 1; }
   port=$(cat "$work/port")
 }

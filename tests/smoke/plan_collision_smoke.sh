@@ -15,15 +15,7 @@ src=$(cd "$2" && pwd)
 bin=$build/client/cuik
 coord_bin=$build/server/cuik-coordinator
 worker_bin=$build/worker/cuik-worker
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-trap "exit 1" INT TERM
+source "$src/tests/smoke/processes.sh"
 deadline=$((SECONDS + 100))
 attempts=4
 

@@ -186,8 +186,9 @@ TEST_P(JointCase, PointsMapBackToTheSamePoses) {
   const Poses back = PosesFromScalarPoint(f, m, x, &lengths);
   for (size_t l = 0; l < poses.size(); ++l) {
     EXPECT_LT((back[l].translation() - poses[l].translation()).norm(), 1e-9) << c.name;
-    if (w.links[l].kind == world::LinkKind::kRigid)
+    if (w.links[l].kind == world::LinkKind::kRigid) {
       EXPECT_LT((back[l].linear() - poses[l].linear()).norm(), 1e-9) << c.name;
+    }
   }
 }
 

@@ -4,7 +4,7 @@
 // seeds tried here with a valid path.
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <cstdio>
 
 #include "plan/planner_registry.h"
 #include "plan_test_support.h"
@@ -33,23 +33,24 @@ std::unique_ptr<LoopQuery> LoadLoop(const std::string& name, int k) {
   return q;
 }
 
-// Solves with the given planner and bidirectionality for seeds 1..seeds, each within
-// max_seconds, with a valid path.
+// Solves with the given planner and bidirectionality for seeds 1..seeds, each within max_nodes
+// tree nodes (a bound on work, not on time, so the test does not depend on the machine's load),
+// with a valid path.
 void ExpectSolvesEverySeed(const LoopQuery& q, const std::string& planner, bool bidirectional,
-                           int seeds, double max_seconds) {
+                           int seeds, int max_nodes) {
   PlannerOptions options = q.options;
   options.bidirectional = bidirectional;
   const std::unique_ptr<Planner> p = MakePlanner(planner);
   ASSERT_NE(p, nullptr);
   for (int seed = 1; seed <= seeds; ++seed) {
     PlannerLimits limits = PlanningLimits(q.problem->loaded.ready.params, seed);
-    limits.max_seconds = max_seconds;
-    const auto begin = std::chrono::steady_clock::now();
+    limits.max_nodes = max_nodes;
+    limits.max_seconds = 300;  // only a guard: the node bound decides
     const PlanResult r = p->Plan(q.space, q.query, limits, options);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     ASSERT_TRUE(r.solved) << planner << " seed " << seed << " after " << r.stats.seconds << " s, "
-                          << r.stats.charts << " charts";
-    EXPECT_LT(s, max_seconds + 0.5) << "seed " << seed;
+                          << r.stats.nodes << " nodes, " << r.stats.charts << " charts";
+    std::printf("%s seed %d: %.2f s, %d nodes, %d charts\n", planner.c_str(), seed, r.stats.seconds,
+                static_cast<int>(r.stats.nodes), static_cast<int>(r.stats.charts));
     ExpectValidPath(q.space, q.query, r.path);
     // Lazy charts: a handful per DELTA-long stretch at most, not one per node.
     EXPECT_LT(r.stats.charts, r.stats.nodes) << "seed " << seed;
@@ -60,10 +61,10 @@ TEST(HighDimensionPlanTest, AtlasRrtSolvesThePlanarLoopOfTenLinks) {
   const auto q = LoadLoop("planar_loop10", 8);
   ASSERT_EQ(q->space.chart.k, 8);
   ASSERT_GT(q->space.chart.k, q->space.chart.max_vertex_dim);  // sampled polytopes
-  // 10 s is the success bound. Not every seed succeeds yet: 11 of seeds 1..20 did at
-  // load 13-18 on 2 cores (cuik_plan_bench), seeds 1 and 2 among them; the vertex polytopes
-  // solved none.
-  ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 2, 10.0);
+  // Not every seed succeeds yet: 11 of seeds 1..20 did within 10 s at load 13-18 on 2 cores
+  // (cuik_plan_bench), seeds 1 and 2 among them (14,633 and 25,906 nodes, 1.3 and 2.0 s at load
+  // 3); the vertex polytopes solved none. The node bound leaves room above those.
+  ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 2, 60000);
 }
 
 }  // namespace
