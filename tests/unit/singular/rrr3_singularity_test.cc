@@ -123,12 +123,23 @@ std::vector<double> CentreOf(const Solved& s, const SolutionBox& box) {
   return point;
 }
 
-// Median of the same singular value at random regular configurations, for scale.
+// Median of the same singular value at random regular configurations of the slice, for scale.
+// theta is pinned at the slice's middle by an equation: with only its narrow range, Newton's
+// steps from random starts leave the slice and no sample is found.
 double RegularScale(const JacobianExtension& ext) {
   System kinematic = ext.system;
   kinematic.equations.resize(ext.base_equations);
+  const int rz = kinematic.FindVariable("platform_rz");
+  EXPECT_GE(rz, 0);
+  if (rz >= 0) {
+    Equation fix;
+    fix.terms = {Monomial{1.0, {Factor{rz}}}};
+    fix.rhs = kinematic.variables[rz].range.Mid();
+    kinematic.equations.push_back(fix);
+  }
   const auto samples = SampleSolutions(kinematic, 15, 11);
   EXPECT_GE(samples.size(), 9u);
+  if (samples.empty()) return 0.0;
   std::vector<double> values;
   for (auto p : samples) values.push_back(SmallestSingularValue(ext, p));
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
@@ -153,17 +164,17 @@ void CheckRankDeficiency(const Solved& s, double sigma) {
   std::cerr << "smallest singular value: worst box centre " << worst_centre << ", after Newton "
             << worst_refined << " (" << refined << " refined), median regular configuration "
             << regular << "\n";
-  EXPECT_LT(worst_centre, sigma / 5);
+  const double bound = sigma / 5;  // a singular value bound (sigma is a box size, not one)
+  EXPECT_LT(worst_centre, bound);
   EXPECT_GT(refined, 0);
   EXPECT_LT(worst_refined, 1e-8);
-  EXPECT_GT(regular, sigma) << "the bound does not separate singular from regular configurations";
+  EXPECT_GT(regular, bound) << "the bound does not separate singular from regular configurations";
 }
 
 constexpr double kSigma = 0.3;
 const Interval kSlice(0.30, 0.31);
 
-// DISABLED: not yet run (the slice costs about 14 s CPU per kind); enable once checked.
-TEST(Rrr3SingularityTest, DISABLED_ForwardSingularitiesHaveConcurrentDistalLines) {
+TEST(Rrr3SingularityTest, ForwardSingularitiesHaveConcurrentDistalLines) {
   const Solved s = Solve(SingularityKind::kForward, kSigma, kSlice);
   ASSERT_GT(s.run.projected.size(), 20u);
   double worst = 0;
@@ -177,7 +188,8 @@ TEST(Rrr3SingularityTest, DISABLED_ForwardSingularitiesHaveConcurrentDistalLines
   CheckRankDeficiency(s, kSigma);
 }
 
-// DISABLED: not yet run (the slice costs about 14 s CPU per kind); enable once checked.
+// DISABLED: passes but takes 78 s (measured 2026-12-14, load ~2.8: the solve gives 2687 boxes
+// in 69 s, then Newton on 807 box centres); too slow for the unit binary's 60 s budget.
 TEST(Rrr3SingularityTest, DISABLED_InverseSingularitiesHaveALegStretchedOrFolded) {
   const Solved s = Solve(SingularityKind::kInverse, kSigma, kSlice);
   ASSERT_GT(s.run.projected.size(), 20u);

@@ -79,21 +79,26 @@ double SmallestSingularValue(const JacobianExtension& ext, const std::vector<dou
 }
 
 // At each limit the block is rank-deficient; strictly inside every range it is not.
-void CheckFolds(const Workspace& ws) {
+// half_ranges[k] is limit k's half range h: its t satisfies t^2 = cos - cos h, so t lies in
+// [0, sqrt(1 - cos h)] (about 0.35 for h = 0.5), and interior values are fractions of that.
+void CheckFolds(const Workspace& ws, const std::vector<double>& half_ranges) {
   const JacobianExtension& ext = ws.problem.extension;
   ASSERT_FALSE(ws.limits.empty());
+  ASSERT_EQ(ws.limits.size(), half_ranges.size());
+  std::vector<double> t_max;
+  for (double h : half_ranges) t_max.push_back(std::sqrt(1 - std::cos(h)));
   for (size_t k = 0; k < ws.limits.size(); ++k) {
     const auto at_limit = Configurations(ws, static_cast<int>(k), 0.0, 6);
     ASSERT_GE(at_limit.size(), 3u) << "no configuration at limit " << k;
     for (const auto& p : at_limit) EXPECT_LT(SmallestSingularValue(ext, p), 1e-8) << "limit " << k;
   }
-  // Inside: every t away from 0 (each limit's t fixed in turn at 0.6, the others random; those
-  // with some other t near 0 are skipped).
+  // Inside: every t away from 0 (each limit's t fixed in turn at half its maximum, the others
+  // random; those with some other t near 0 are skipped).
   int interior = 0;
   for (size_t k = 0; k < ws.limits.size(); ++k)
-    for (const auto& p : Configurations(ws, static_cast<int>(k), 0.6, 8)) {
+    for (const auto& p : Configurations(ws, static_cast<int>(k), t_max[k] / 2, 8)) {
       bool inside = true;
-      for (int t : ws.limits) inside &= p[t] > 0.2;
+      for (size_t i = 0; i < ws.limits.size(); ++i) inside &= p[ws.limits[i]] > 0.25 * t_max[i];
       if (!inside) continue;
       ++interior;
       EXPECT_GT(SmallestSingularValue(ext, p), 0.05);
@@ -139,8 +144,7 @@ TEST(SpatialLimitsTest, UniversalRangesGiveTwoLimitVariables) {
   EXPECT_EQ(ws.limits.size(), 2u);
 }
 
-// DISABLED: failed when first run (see the report of branch sing-rrr); to be fixed.
-TEST(SpatialLimitsTest, DISABLED_FullTurnRangeIsNoLimit) {
+TEST(SpatialLimitsTest, FullTurnRangeIsNoLimit) {
   // A second range of a full turn has no limit: re-encoding it would put a fold at q1 = pi.
   const std::string text =
       "[LINKS]\n ground\n arm\n[JOINTS]\n"
@@ -149,15 +153,16 @@ TEST(SpatialLimitsTest, DISABLED_FullTurnRangeIsNoLimit) {
   const kinematics::Mechanism m(w);
   EXPECT_EQ(SingularEquations(m, Params{}).limit_variables.size(), 1u);
   const std::string cone = "[LINKS]\n ground\n arm\n[JOINTS]\n spherical: ground (0,0,0) arm (0,0,0) range [pi] +(0,0,1) +(0,0,1)\n";
-  const kinematics::Mechanism m2(world::ParseWorld(cone, "full_cone.world", Params{}));
+  // Mechanism keeps a reference to its World: the World must outlive it (a temporary here
+  // left a dangling reference, read as garbage sizes: std::bad_alloc).
+  const world::World w2 = world::ParseWorld(cone, "full_cone.world", Params{});
+  const kinematics::Mechanism m2(w2);
   EXPECT_TRUE(SingularEquations(m2, Params{}).limit_variables.empty());
 }
 
-// DISABLED: failed when first run (see the report of branch sing-rrr); to be fixed.
-TEST(SpatialLimitsTest, DISABLED_UniversalLimitsAreFolds) { CheckFolds(MakeWorkspace(kUniversal)); }
+TEST(SpatialLimitsTest, UniversalLimitsAreFolds) { CheckFolds(MakeWorkspace(kUniversal), {kA, kB}); }
 
-// DISABLED: failed when first run (see the report of branch sing-rrr); to be fixed.
-TEST(SpatialLimitsTest, DISABLED_SphericalConeLimitIsAFold) { CheckFolds(MakeWorkspace(kSpherical)); }
+TEST(SpatialLimitsTest, SphericalConeLimitIsAFold) { CheckFolds(MakeWorkspace(kSpherical), {kCone}); }
 
 TEST(SpatialLimitsTest, UniversalWorkspaceBoundaryIsTheLimitRectangleImage) {
   // The map (q0, q1) -> (x, y) has no critical point inside the ranges: the critical set is the

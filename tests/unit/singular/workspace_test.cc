@@ -3,6 +3,7 @@
 // the embedded service, as `cuik workspace` does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "client/singular_solve.h"
@@ -59,11 +60,22 @@ SingularRun* WeldingWorkspaceTest::run_ = nullptr;
 TEST_F(WeldingWorkspaceTest, KeepsThePlanarCoordinatesOnly) {
   ASSERT_EQ(run_->coordinates.size(), 3u);
   EXPECT_EQ(run_->coordinates[0], "link2_p_x");
-  // z is constant for a planar arm: it is differentiated, not kept (a note says so).
-  EXPECT_EQ(problem_->extension.kept.size(), 2u);
-  bool noted = false;
-  for (const std::string& n : problem_->notes) noted |= n.find("link2_p_z") != std::string::npos;
-  EXPECT_TRUE(noted);
+  // z is constant for a planar arm: it is not an independent coordinate (a note says so). x
+  // and y are kept; z (its row z = c) may then join them only as a function of the kept ones
+  // (the kept closure, noted), whose rows need no multiplier.
+  const JacobianExtension& ext = problem_->extension;
+  std::string notes;
+  for (const std::string& n : problem_->notes) notes += n + "\n";
+  std::vector<std::string> kept;
+  for (int v : ext.kept) kept.push_back(ext.system.variables[v].name);
+  ASSERT_GE(kept.size(), 2u) << notes;
+  EXPECT_EQ(kept[0], "link2_p_x") << notes;
+  EXPECT_EQ(kept[1], "link2_p_y") << notes;
+  for (size_t k = 2; k < kept.size(); ++k)
+    EXPECT_NE(notes.find("kept as functions of the kept coordinates"), std::string::npos) << kept[k];
+  const size_t dropped = notes.find("not independent on the solution set");
+  ASSERT_NE(dropped, std::string::npos) << notes;
+  EXPECT_NE(notes.find("link2_p_z", dropped), std::string::npos) << notes;
 }
 
 TEST_F(WeldingWorkspaceTest, EveryBoxLiesWithinSigmaOfACircle) {
