@@ -189,7 +189,8 @@ TEST(Rrr3SingularityTest, ForwardSingularitiesHaveConcurrentDistalLines) {
 }
 
 // DISABLED: passes but takes 78 s (measured 2026-12-14, load ~2.8: the solve gives 2687 boxes
-// in 69 s, then Newton on 807 box centres); too slow for the unit binary's 60 s budget.
+// in 69 s, then Newton on 807 box centres; a slice of 0.002 instead of 0.01 still takes 76 s);
+// too slow for the unit binary's 60 s budget.
 TEST(Rrr3SingularityTest, DISABLED_InverseSingularitiesHaveALegStretchedOrFolded) {
   const Solved s = Solve(SingularityKind::kInverse, kSigma, kSlice);
   ASSERT_GT(s.run.projected.size(), 20u);
