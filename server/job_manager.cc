@@ -20,7 +20,7 @@ namespace cuik {
 using Code = ServiceError::Code;
 
 std::string ProblemHash(const v1::Problem& problem) {
-  return Sha256Hex(problem.SerializeAsString());  // deterministic for one message
+  return worldgeo::Sha256Hex(problem.SerializeAsString());  // deterministic for one message
 }
 
 namespace {
