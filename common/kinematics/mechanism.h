@@ -32,6 +32,8 @@ class Mechanism {
   /// Analyses world (tree, joint geometry, DOF layout). Throws InputError at a joint with
   /// degenerate geometry and std::invalid_argument when the world is not connected.
   explicit Mechanism(const world::World& world);
+  /// Refused: the mechanism keeps a reference to its world, which a temporary would leave dangling.
+  explicit Mechanism(world::World&& world) = delete;
 
   /// The world described.
   const world::World& world() const { return world_; }
