@@ -13,6 +13,7 @@
 #include "numeric/newton.h"
 #include "singular/regular_rows.h"
 #include "singular/singular_problem.h"
+#include "singular_support.h"
 
 namespace cuik::singular {
 namespace {
@@ -41,23 +42,6 @@ Solved Solve(SingularityKind kind, double sigma, int n_solutions, int threads) {
   options.threads = threads;
   s.run = SolveSingular(s.problem, texts, "fivebar_sing_test.cuik", "singularities", options);
   return s;
-}
-
-// Smallest singular value of the differentiated rows over the differentiated variables at a
-// point of the extension system.
-double SmallestSingularValue(const JacobianExtension& ext, const std::vector<double>& point) {
-  Jacobian jac(ext.system, ext.rows);
-  Eigen::MatrixXd j;
-  jac.EvaluateAt(point, j);
-  std::vector<int> columns;
-  for (size_t v = 0; v < ext.system.variables.size(); ++v) {
-    const bool kept = std::find(ext.kept.begin(), ext.kept.end(), v) != ext.kept.end();
-    const bool multiplier = std::find(ext.multipliers.begin(), ext.multipliers.end(), v) != ext.multipliers.end();
-    if (!kept && !multiplier) columns.push_back(static_cast<int>(v));
-  }
-  Eigen::MatrixXd block(j.rows(), columns.size());
-  for (size_t c = 0; c < columns.size(); ++c) block.col(c) = j.col(columns[c]);
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(block).singularValues().tail(1)(0);
 }
 
 // A solved box centre in the extension system's indexing.

@@ -13,6 +13,7 @@
 #include "numeric/newton.h"
 #include "singular/regular_rows.h"
 #include "singular/singular_problem.h"
+#include "singular_support.h"
 
 namespace cuik::singular {
 namespace {
@@ -98,20 +99,6 @@ Solved Solve(SingularityKind kind, double sigma, Interval theta) {
   options.threads = 1;
   s.run = SolveSingular(s.problem, texts, "rrr3_sing_test.cuik", "singularities", options);
   return s;
-}
-
-double SmallestSingularValue(const JacobianExtension& ext, const std::vector<double>& point) {
-  Jacobian jac(ext.system, ext.rows);
-  Eigen::MatrixXd j;
-  jac.EvaluateAt(point, j);
-  std::vector<int> columns;
-  for (size_t v = 0; v < ext.system.variables.size(); ++v) {
-    const auto is = [&](const std::vector<int>& list) { return std::find(list.begin(), list.end(), v) != list.end(); };
-    if (!is(ext.kept) && !is(ext.multipliers)) columns.push_back(static_cast<int>(v));
-  }
-  Eigen::MatrixXd block(j.rows(), columns.size());
-  for (size_t c = 0; c < columns.size(); ++c) block.col(c) = j.col(columns[c]);
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(block).singularValues().tail(1)(0);
 }
 
 std::vector<double> CentreOf(const Solved& s, const SolutionBox& box) {

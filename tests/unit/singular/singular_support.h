@@ -2,11 +2,16 @@
 // boxes over the original variables.
 #pragma once
 
+#include <Eigen/Dense>
+
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "expr/cuik_writer.h"
+#include "numeric/jacobian.h"
+#include "singular/add_jacobian.h"
 #include "problem/problem_texts.h"
 #include "solve/local_driver.h"
 
@@ -42,6 +47,23 @@ inline std::string CuikText(const System& system) {
   std::ostringstream out;
   WriteCuik(system, out);
   return out.str();
+}
+
+/// Smallest singular value of an extension's differentiated rows over its differentiated
+/// variables (neither kept nor multipliers) at a point of the extension system: near 0 on the
+/// singular set.
+inline double SmallestSingularValue(const JacobianExtension& ext, const std::vector<double>& point) {
+  Jacobian jac(ext.system, ext.rows);
+  Eigen::MatrixXd j;
+  jac.EvaluateAt(point, j);
+  std::vector<int> columns;
+  for (size_t v = 0; v < ext.system.variables.size(); ++v) {
+    const auto is = [&](const std::vector<int>& list) { return std::find(list.begin(), list.end(), v) != list.end(); };
+    if (!is(ext.kept) && !is(ext.multipliers)) columns.push_back(static_cast<int>(v));
+  }
+  Eigen::MatrixXd block(j.rows(), columns.size());
+  for (size_t c = 0; c < columns.size(); ++c) block.col(c) = j.col(columns[c]);
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(block).singularValues().tail(1)(0);
 }
 
 }  // namespace cuik::singular

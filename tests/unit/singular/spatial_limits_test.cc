@@ -12,6 +12,7 @@
 #include "numeric/jacobian.h"
 #include "singular/regular_rows.h"
 #include "singular/singular_problem.h"
+#include "singular_support.h"
 #include "world/world_reader.h"
 
 namespace cuik::singular {
@@ -61,21 +62,6 @@ std::vector<std::vector<double>> Configurations(const Workspace& ws, int k, doub
   fix.rhs = value;
   kinematic.equations.push_back(fix);
   return SampleSolutions(kinematic, count, 7 + k);
-}
-
-// Smallest singular value of the differentiated rows over the differentiated variables.
-double SmallestSingularValue(const JacobianExtension& ext, const std::vector<double>& point) {
-  Jacobian jac(ext.system, ext.rows);
-  Eigen::MatrixXd j;
-  jac.EvaluateAt(point, j);
-  std::vector<int> columns;
-  for (size_t v = 0; v < ext.system.variables.size(); ++v) {
-    const auto is = [&](const std::vector<int>& list) { return std::find(list.begin(), list.end(), v) != list.end(); };
-    if (!is(ext.kept) && !is(ext.multipliers)) columns.push_back(static_cast<int>(v));
-  }
-  Eigen::MatrixXd block(j.rows(), columns.size());
-  for (size_t c = 0; c < columns.size(); ++c) block.col(c) = j.col(columns[c]);
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(block).singularValues().tail(1)(0);
 }
 
 // At each limit the block is rank-deficient; strictly inside every range it is not.
