@@ -137,6 +137,8 @@ int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
   ForEachNear(frame.centre, [&](int j) {
     const Chart& chart = charts_[j];
     if (chart.singular) return true;
+    // Neighbours are closer than 2R: this cheap test skips most of the grid's candidates.
+    if ((chart.frame.centre - frame.centre).squaredNorm() >= 4 * r * r) return true;
     if (ManifoldToChart(chart.frame, frame.centre).squaredNorm() > r * r) return true;
     if (!AreNeighbours(chart.frame, frame, settings_)) return true;
     found = j;

@@ -1,5 +1,6 @@
 #include "atlas/bifurcation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cuik::atlas {
@@ -11,6 +12,34 @@ bool DegreeChanges(const ManifoldEquations& equations, const ChartFrame& a,
   return sa * sb < 0;
 }
 
+namespace {
+
+// The unit right singular vector of the nearly singular square m for its smallest singular value,
+// by inverse iteration on m^T m with one LU of m: at a located singular point that value is
+// orders of magnitude below the next one, so three iterations converge, at a fraction of the cost
+// of a full SVD. The SVD remains for an exactly singular m, where the LU solves overflow.
+Eigen::VectorXd SmallestRightSingularVector(const Eigen::MatrixXd& m, Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+  lu.compute(m);
+  Eigen::VectorXd v = Eigen::VectorXd::Ones(m.cols()).normalized();
+  for (int it = 0; it < 3; ++it) {
+    v = lu.solve(lu.transpose().solve(v));
+    const double norm = v.norm();
+    if (!std::isfinite(norm) || norm == 0) {
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullV);
+      return svd.matrixV().rightCols(1);
+    }
+    v /= norm;
+  }
+  return v;
+}
+
+}  // namespace
+
+// Next to the singular point the chart map is ill-conditioned and the located point is only good
+// to about sqrt(EPSILON) (design-notes.md), so the bracket is bisected to sqrt(EPSILON)·R rather
+// than to EPSILON: half the chart maps, with nothing lost. (False position was tried: its first
+// tries land next to the singular point, where Newton from the far bracket end can reach the
+// other branch, and the bracket is then wrong.)
 std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
                                                  const ChartFrame& a,
                                                  const Eigen::VectorXd& b_centre,
@@ -23,7 +52,8 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
   Eigen::VectorXd x = b_centre;  // warm start of every projection: the last point mapped
   Eigen::VectorXd mid_point = b_centre;
   const double length = tb.norm();
-  for (int it = 0; it < 60 && (hi - lo) * length > settings.epsilon; ++it) {
+  const double tolerance = std::max(settings.epsilon, std::sqrt(settings.epsilon) * settings.radius);
+  for (int it = 0; it < 60 && (hi - lo) * length > tolerance; ++it) {
     const double mid = 0.5 * (lo + hi);
     const Eigen::VectorXd t = mid * tb;
     if (!(ChartToManifold(equations, a, t, x, settings, ws) < settings.epsilon)) return std::nullopt;
@@ -39,8 +69,7 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
   equations.Evaluate(p.x, ws.f, ws.j);
   for (int i = 0; i < b; ++i) ws.square.row(i) = ws.j.row(a.rows[i]);
   ws.square.bottomRows(k) = a.tangent.transpose();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(ws.square, Eigen::ComputeFullV);
-  p.null_vector = svd.matrixV().rightCols(1);
+  p.null_vector = SmallestRightSingularVector(ws.square, ws.lu);
   return p;
 }
 

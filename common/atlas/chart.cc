@@ -114,8 +114,8 @@ bool AreNeighbours(const ChartFrame& a, const ChartFrame& b, const ChartSettings
   return std::fabs(det) >= 1 - settings.curvature;
 }
 
-int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
-               const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws) {
+double DegreeDeterminant(const ManifoldEquations& equations, const ChartFrame& frame,
+                         const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws) {
   const int b = static_cast<int>(frame.rows.size());
   const int k = static_cast<int>(frame.tangent.cols());
   ws.Reserve(equations, k);
@@ -123,7 +123,12 @@ int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
   for (int i = 0; i < b; ++i) ws.square.row(i) = ws.j.row(frame.rows[i]);
   ws.square.bottomRows(k) = frame.tangent.transpose();
   ws.lu.compute(ws.square);
-  const double det = ws.lu.determinant();
+  return ws.lu.determinant();
+}
+
+int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
+               const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws) {
+  const double det = DegreeDeterminant(equations, frame, x, ws);
   return det > 0 ? 1 : (det < 0 ? -1 : 0);
 }
 
