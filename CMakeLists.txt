@@ -31,6 +31,9 @@ find_package(OpenSSL REQUIRED)
 find_package(fcl CONFIG REQUIRED)  # collision checking (collide/)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # PNG plots (plot/)
+# The coordinator allocates many small protobuf and tree objects across its handler threads;
+# jemalloc avoids glibc malloc's consolidation cost there (server/CMakeLists.txt).
+pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
 
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libglpk-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libfcl-dev
+  libjemalloc-dev  # the coordinator's allocator
   iproute2 openssl python3-yaml sqlite3
   chromium  # the browser test of cuik view (tests/browser/)
   libcairo2-dev assimp-utils  # PNG plots; assimp checks the mesh files in tests

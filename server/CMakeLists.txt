@@ -4,4 +4,5 @@ add_library(cuik_server STATIC job_search.cc job_store.cc commit_log.cc job_mana
 target_link_libraries(cuik_server PUBLIC cuik_proto cuik_common SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog)
 
 add_executable(cuik-coordinator coordinator_main.cc)
-target_link_libraries(cuik-coordinator PRIVATE cuik_server gRPC::grpc++ CLI11::CLI11)
+target_link_libraries(cuik-coordinator PRIVATE cuik_server gRPC::grpc++ absl::synchronization CLI11::CLI11
+                      PkgConfig::JEMALLOC)  # its malloc replaces glibc's for the whole process

@@ -1,4 +1,5 @@
 // `cuik-coordinator`: holds every job's search tree, leases tasks to workers, stores results.
+#include <absl/synchronization/mutex.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/spdlog.h>
@@ -91,6 +92,21 @@ bool LockDataDir(const std::string& dir, std::string* why) {
   return true;  // fd stays open (and locked) until exit
 }
 
+constexpr int kMaxIdlePollers = 256;
+
+// Per-call costs that buy nothing here: absl's mutex deadlock detection (on in Debian's build; it
+// keeps a lock graph, about 2% of the coordinator's CPU under load) and channelz call counters
+// (atomic updates on every call; no channelz service is registered to read them).
+void ConfigureForThroughput(grpc::ServerBuilder& builder) {
+  absl::SetMutexDeadlockDetectionMode(absl::OnDeadlockCycle::kIgnore);
+  builder.AddChannelArgument(GRPC_ARG_ENABLE_CHANNELZ, 0);
+  // Lease requests wait (long-poll) in their handler thread. With the default of at most two idle
+  // pollers, every wait makes the server start a thread and every return makes one exit: with
+  // 64 workers that churn (clone, stack mapping, arena teardown) cost more than the handlers.
+  // Idle pollers sleep on the queue, so keeping more of them is cheap.
+  builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MAX_POLLERS, kMaxIdlePollers);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,7 +117,7 @@ int main(int argc, char** argv) {
   app.set_config("--config", "", "Read options from a file of `key = value` lines (keys: the long flags)");
   app.allow_config_extras(CLI::config_extras_mode::error);  // a misspelt key must not pass silently
   app.add_option("--listen", listen, "Address to serve gRPC on")->envname("CUIK_LISTEN")->capture_default_str();
-  app.add_option("--data", data_dir, "Job store directory (SQLite, WAL)")->envname("CUIK_DATA")->capture_default_str();
+  app.add_option("--data", data_dir, "Job store directory (SQLite, WAL); empty: in memory, lost on exit")->envname("CUIK_DATA")->capture_default_str();
   app.add_option("--tokens", tokens_file, "Token file: lines 'client|worker|admin SUBJECT TOKEN' (default: open)")
       ->envname("CUIK_TOKENS");
   app.add_option("--tls-cert", tls_cert, "Server certificate (PEM); enables TLS")->envname("CUIK_TLS_CERT");
@@ -136,7 +152,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   options.data_dir = data_dir;
-  if (std::string why; !LockDataDir(data_dir, &why)) {
+  // An in-memory store (empty --data) has no directory to guard.
+  if (std::string why; !data_dir.empty() && !LockDataDir(data_dir, &why)) {
     std::cerr << "cuik-coordinator: " << why << "\n";
     return 1;
   }
@@ -156,6 +173,7 @@ int main(int argc, char** argv) {
       creds = grpc::SslServerCredentials(ssl);
     }
     grpc::ServerBuilder builder;
+    ConfigureForThroughput(builder);
     int port = 0;
     builder.AddListeningPort(listen, creds, &port);
     builder.RegisterService(&jobs);
