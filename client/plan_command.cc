@@ -27,6 +27,7 @@
 #include "client/singular_margin.h"
 #include "io/file_text.h"
 #include "proto/convert.h"
+#include "proto/singular_convert.h"
 #include "plan/path_format.h"
 #include "plan/planner_registry.h"
 #include "plan/smoothing.h"
@@ -85,6 +86,9 @@ v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, c
   spec.mutable_goal()->Add(query.goal.data(), query.goal.data() + query.goal.size());
   spec.set_attempts(static_cast<uint32_t>(o.attempts));
   spec.set_dimension(static_cast<uint32_t>(space.chart.k));
+  // Resolved here (LINK.rz needs the world), so that the workers build the same measure.
+  if (o.singular.avoid)
+    *spec.mutable_avoid_singularities() = ToProto(ResolveMeasureInputs(p, o.singular.inputs), o.singular.margin);
   JobClient client(Connect(o.server), o.server.token);
   v1::SubmitJobRequest req;
   req.set_kind(v1::JOB_KIND_PLAN);
@@ -105,7 +109,12 @@ v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, c
   return client.Get(job.job_id(), false, /*include_result=*/true).plan_result();
 }
 
-int WriteRemotePath(const AtlasProblem& p, const v1::PlanOutcome& best) {
+// Writes what the local command writes for a solved query: NAME_path.sol, NAME.rrt and, for the
+// atlas planners, NAME.atlas (the chosen attempt's, byte for byte what the local run of that seed
+// writes). Unlike the local command, nothing is written when no attempt succeeds: the service
+// keeps the trees and atlases of solved attempts only.
+int WriteRemotePath(const PlanCommandOptions& o, const AtlasProblem& p, const v1::PlanOutcome& best,
+                    const singular::ForwardSingularityMeasure* measure) {
   if (!best.solved()) {
     std::cout << "NOT SOLVED: no attempt found a path within its limits\n";
     return 1;
@@ -117,9 +126,14 @@ int WriteRemotePath(const AtlasProblem& p, const v1::PlanOutcome& best) {
   const std::string out = p.loaded.base + "_path.sol";
   WriteTextFileAtomically(out, plan::PathFileText(PathRows(p, path)));
   WriteRemoteTree(p.loaded.base + ".rrt", best, p.VariableNames());
-  std::cout << fmt::format("seed {}: solved in {:.4f} s, {} nodes, {} charts; path: {} points, length {:.6g} -> {}, {}.rrt\n",
+  if (!best.atlas_text().empty()) WriteTextFileAtomically(p.loaded.base + ".atlas", best.atlas_text());
+  std::cout << fmt::format("seed {}: solved in {:.4f} s, {} nodes, {} charts; path: {} points, length {:.6g} -> {}, {}.rrt{}\n",
                            best.seed(), best.seconds(), best.nodes(), best.charts(), path.points.size(),
-                           plan::PathLength(path), out, p.loaded.base);
+                           plan::PathLength(path), out, p.loaded.base,
+                           best.atlas_text().empty() ? "" : ", " + p.loaded.base + ".atlas");
+  if (measure)
+    std::cout << fmt::format("smallest sigma_min along the path: {:.6g} (inputs {})\n", SmallestSigma(*measure, path),
+                             fmt::join(o.singular.inputs, ","));
   return 0;
 }
 
@@ -159,11 +173,7 @@ int RunPlan(const PlanCommandOptions& o) {
     throw InputError({p->loaded.cuik_path(), 0, 0},
                      "atlastrrt needs a cost: this problem has no [SEARCH] MIN criterion and no "
                      "joint with 'avoid limits'");
-  if (!o.server.server.empty()) {
-    if (o.singular.avoid)
-      throw InputError({}, "--avoid-singularities is not passed to a coordinator yet: plan here, without --server");
-    return WriteRemotePath(*p, RemotePlan(o, *p, space, query));
-  }
+  if (!o.server.server.empty()) return WriteRemotePath(o, *p, RemotePlan(o, *p, space, query), measure.get());
   const plan::PlanResult r = [&] {
     try {
       return planner->Plan(space, query, PlanningLimits(params, o.seed), options);

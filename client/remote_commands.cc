@@ -78,7 +78,8 @@ int FinishAtlasJob(JobClient& client, const RemoteOptions& o, const std::string&
   return fin.state() == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
 }
 
-// A planning job's end: its counters, and with write the chosen attempt's path as BASE_path.sol.
+// A planning job's end: its counters, and with write the chosen attempt's path as BASE_path.sol
+// (with BASE.rrt and, for the atlas planners, BASE.atlas).
 int FinishPlanJob(JobClient& client, const RemoteOptions& o, const LoadedProblem& p, const WatchedJob& watched,
                   bool write) {
   const v1::JobInfo& fin = watched.final_info;
@@ -101,7 +102,10 @@ int FinishPlanJob(JobClient& client, const RemoteOptions& o, const LoadedProblem
     std::vector<std::string> names;
     for (const Variable& v : p.ready.prepared.system.variables) names.push_back(v.name);
     WriteRemoteTree(p.base + ".rrt", best, names);
-    std::cerr << "-> " << out << ", " << p.base << ".rrt\n";
+    // The atlas planners' charts, as `cuik plan` writes them.
+    if (!best.atlas_text().empty()) WriteTextFileAtomically(p.base + ".atlas", best.atlas_text());
+    std::cerr << "-> " << out << ", " << p.base << ".rrt" << (best.atlas_text().empty() ? "" : ", " + p.base + ".atlas")
+              << "\n";
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 
 #include "diag/diagnostic.h"
 #include "kinematics/scalar_formulation.h"
+#include "proto/singular_convert.h"
 #include "singular/singular_equations.h"
 
 namespace cuik {
@@ -67,11 +68,20 @@ void AddSingularMarginOptions(CLI::App& cmd, SingularMarginOptions& o, const std
         ->needs(inputs);
 }
 
-std::shared_ptr<const singular::ForwardSingularityMeasure> MakeForwardMeasure(const AtlasProblem& p,
-                                                                              const std::vector<std::string>& inputs) {
+std::vector<singular::MeasureInput> ResolveMeasureInputs(const AtlasProblem& p, const std::vector<std::string>& inputs) {
   try {
     std::vector<singular::MeasureInput> resolved;
     for (const std::string& text : inputs) resolved.push_back(Resolve(p, text));
+    return resolved;
+  } catch (const std::invalid_argument& e) {
+    throw InputError({p.loaded.cuik_path(), 0, 0}, e.what());
+  }
+}
+
+std::shared_ptr<const singular::ForwardSingularityMeasure> MakeForwardMeasure(const AtlasProblem& p,
+                                                                              const std::vector<std::string>& inputs) {
+  const std::vector<singular::MeasureInput> resolved = ResolveMeasureInputs(p, inputs);
+  try {
     return std::make_shared<const singular::ForwardSingularityMeasure>(p.prepared.system, resolved);
   } catch (const std::invalid_argument& e) {
     throw InputError({p.loaded.cuik_path(), 0, 0}, e.what());
@@ -81,9 +91,7 @@ std::shared_ptr<const singular::ForwardSingularityMeasure> MakeForwardMeasure(co
 atlas::PointFilter WithSingularMargin(atlas::PointFilter valid,
                                       std::shared_ptr<const singular::ForwardSingularityMeasure> measure,
                                       double margin) {
-  return [valid = std::move(valid), measure = std::move(measure), margin](const Eigen::VectorXd& x) {
-    return (!valid || valid(x)) && measure->SmallestSingularValue(x) >= margin;
-  };
+  return WithMargin(std::move(valid), std::move(measure), margin);
 }
 
 atlas::NearSingularFlags NearSingularCharts(const atlas::Atlas& atlas, const singular::ForwardSingularityMeasure& measure,

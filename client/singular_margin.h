@@ -33,6 +33,10 @@ struct SingularMarginOptions {
 void AddSingularMarginOptions(CLI::App& cmd, SingularMarginOptions& o, const std::string& purpose,
                               bool with_avoid);
 
+/// inputs resolved to p's simplified variables (what MakeForwardMeasure measures with, and what
+/// `cuik plan --server` sends, cuik/v1/jobs.proto SingularInput). Throws InputError as MakeForwardMeasure.
+std::vector<singular::MeasureInput> ResolveMeasureInputs(const AtlasProblem& p, const std::vector<std::string>& inputs);
+
 /// The measure of p for inputs: each a variable of p's simplified system (the names of the
 /// `.atlas` file) or, for worlds, LINK.rz (the angle of the link's +X axis about world Z, from
 /// its axis variables). Throws InputError (located at the problem) on unknown inputs or a split
@@ -40,7 +44,8 @@ void AddSingularMarginOptions(CLI::App& cmd, SingularMarginOptions& o, const std
 std::shared_ptr<const singular::ForwardSingularityMeasure> MakeForwardMeasure(const AtlasProblem& p,
                                                                               const std::vector<std::string>& inputs);
 
-/// valid (may be empty) and σ_min(x) >= margin.
+/// valid (may be empty) and σ_min(x) >= margin (proto/singular_convert.h WithMargin, which the
+/// service's workers plan with).
 atlas::PointFilter WithSingularMargin(atlas::PointFilter valid,
                                       std::shared_ptr<const singular::ForwardSingularityMeasure> measure,
                                       double margin);

@@ -11,10 +11,8 @@ namespace cuik {
 AtlasJob::AtlasJob(const ReadyProblem& ready, const std::vector<double>& start, uint32_t batch,
                    uint32_t dimension, uint64_t seed, atlas::PointFilter valid)
     : ready_(ready), batch_(batch == 0 ? 16 : batch) {
-  const System& system = ready.prepared.system;
-  if (system.HasMatrixEquations())
-    throw std::invalid_argument("matrix (loop) equations are not supported by the atlas yet");
-  equations_ = std::make_unique<atlas::ManifoldEquations>(system);
+  // Scalar and matrix (JOINTS) systems alike: ManifoldEquations appends the matrix entries.
+  equations_ = std::make_unique<atlas::ManifoldEquations>(ready.prepared.system);
   if (static_cast<int>(start.size()) != equations_->ambient_dim())
     throw std::invalid_argument("the start point has " + std::to_string(start.size()) + " values, the prepared system " +
                                 std::to_string(equations_->ambient_dim()) + " variables");

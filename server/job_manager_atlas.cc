@@ -41,6 +41,8 @@ v1::JobInfo JobManager::SubmitAtlas(const v1::SubmitJobRequest& request, const s
                                             job->CollisionFilter());
   } catch (const std::invalid_argument& e) {
     throw ServiceError(Code::kInvalidArgument, std::string("atlas: ") + e.what());
+  } catch (const InputError& e) {  // matrix factors the manifold cannot evaluate
+    throw ServiceError(Code::kInvalidArgument, std::string("atlas: ") + e.what());
   }
   return AdmitRecordedJob(std::move(job), Record(kSpecRecord, spec.SerializeAsString()));
 }

@@ -24,6 +24,8 @@ v1::JobInfo JobManager::SubmitPlan(const v1::SubmitJobRequest& request, const st
     job->plan = std::make_unique<PlanJob>(*job->ready, job->plan_spec, job->problem.seed(), job->CollisionFilter());
   } catch (const std::invalid_argument& e) {
     throw ServiceError(Code::kInvalidArgument, std::string("plan: ") + e.what());
+  } catch (const InputError& e) {  // matrix factors the manifold cannot evaluate
+    throw ServiceError(Code::kInvalidArgument, std::string("plan: ") + e.what());
   }
   const std::string record = kSpecRecord + job->plan_spec.SerializeAsString();
   return AdmitRecordedJob(std::move(job), record);
@@ -76,7 +78,10 @@ bool JobManager::CompletePlanLocked(Job& job, const std::string& worker, const v
   if (job.plan->done() > done_before) {
     const std::string stats = InfoOf(job, false).statistics().SerializeAsString();
     v1::PlanOutcome outcome = result.plan();
-    if (!outcome.solved()) outcome.clear_tree();  // as PlanJob keeps it
+    if (!outcome.solved()) {  // as PlanJob keeps it
+      outcome.clear_tree();
+      outcome.clear_atlas_text();
+    }
     AppendOrDie([id = job.id, seq = job.plan->done(), data = kOutcomeRecord + outcome.SerializeAsString(),
                  stats](JobStore& store) { store.AppendRecord(id, seq, data, stats); });
   }

@@ -18,7 +18,8 @@ using Code = ServiceError::Code;
 
 std::unique_ptr<worldgeo::WorldCollisionTest> BuildTest(const v1::Problem& problem, const worldgeo::WorldFiles& files) {
   return std::make_unique<worldgeo::WorldCollisionTest>(problem.world().world_path(), files,
-                                                        ParamsFromTexts(TextsFromProto(problem)), problem.cuik_text());
+                                                        ParamsFromTexts(TextsFromProto(problem)), problem.cuik_text(),
+                                                        problem.world().keep_joints());
 }
 
 }  // namespace

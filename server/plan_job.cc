@@ -4,8 +4,10 @@
 #include <stdexcept>
 
 #include "atlas/atlas_builder.h"
+#include "atlas/atlas_format.h"
 #include "plan/planner_registry.h"
 #include "proto/plan_convert.h"
+#include "proto/singular_convert.h"
 #include "server/lease_table.h"
 
 namespace cuik {
@@ -15,12 +17,37 @@ Eigen::VectorXd Point(const google::protobuf::RepeatedField<double>& values, int
   return Eigen::Map<const Eigen::VectorXd>(values.data() + offset, m);
 }
 
+// An attempt's atlas must read back as an atlas over the m prepared variables.
+bool ValidAtlasText(const std::string& text, int m) {
+  try {
+    const atlas::AtlasFile file = atlas::ParseAtlasText(text, "plan attempt");
+    return static_cast<int>(file.variables.size()) == m;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
+
+// The margin of `--avoid-singularities`, checked at start and goal (as the local command does,
+// so that a query too close to the locus is refused as such) and then on every path point.
+void PlanJob::AddSingularMargin(const System& system) {
+  const v1::SingularMargin& margin = spec_.avoid_singularities();
+  const std::shared_ptr<const singular::ForwardSingularityMeasure> measure = MeasureOf(system, margin);
+  const int m = equations_->ambient_dim();
+  for (const auto* p : {&spec_.start(), &spec_.goal()}) {
+    const double sigma = measure->SmallestSingularValue(Point(*p, 0, m));
+    if (!(sigma >= margin.margin()))
+      throw std::invalid_argument("the " + std::string(p == &spec_.start() ? "start" : "goal") +
+                                  " configuration is within the singularity margin: sigma_min " + std::to_string(sigma) +
+                                  " < " + std::to_string(margin.margin()));
+  }
+  valid_ = WithMargin(std::move(valid_), measure, margin.margin());
+}
 
 PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed, atlas::PointFilter valid)
     : valid_(std::move(valid)), spec_(spec) {
-  const System& system = ready.prepared.system;
-  if (system.HasMatrixEquations()) throw std::invalid_argument("matrix (loop) equations are not supported by the planners yet");
+  const System& system = ready.prepared.system;  // scalar or matrix (JOINTS) equations alike
   if (!plan::MakePlanner(spec.planner())) {
     std::string names;
     for (const std::string& n : plan::PlannerNames()) names += (names.empty() ? "" : ", ") + n;
@@ -37,6 +64,7 @@ PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t s
     if (!(f.norm() <= epsilon_)) throw std::invalid_argument("start or goal is not on the solution set");
     if (valid_ && !valid_(Point(*p, 0, m))) throw std::invalid_argument("start or goal is in collision");
   }
+  if (spec.has_avoid_singularities()) AddSingularMargin(system);
   dimension_ = spec.dimension() > 0 ? spec.dimension()
                : ready.params.n_dof > 0 ? static_cast<uint32_t>(ready.params.n_dof)
                                         : static_cast<uint32_t>(atlas::ManifoldDimensionAt(*equations_, Point(spec.start(), 0, m), epsilon_));
@@ -60,17 +88,20 @@ void PlanJob::DescribeTask(uint64_t lease_id, v1::Task* task) const {
   *a->mutable_goal() = spec_.goal();
   a->set_seed(leases_.at(lease_id).seed);
   a->set_max_seconds(spec_.max_seconds());
+  if (spec_.has_avoid_singularities()) *a->mutable_avoid_singularities() = spec_.avoid_singularities();
   task->set_manifold_dimension(dimension_);
 }
 
 // A solved path must start at the start, end at the goal and stay on the manifold (checked to
 // the planners' tolerance, 10 EPSILON: they project with Newton to EPSILON), and each of its
-// points (the planner's DELTA steps) must be collision free. Its tree must be well formed.
+// points (the planner's DELTA steps) must be collision free (and keep the singularity margin).
+// Its tree and its atlas text must be well formed.
 bool PlanJob::ValidPath(const v1::PlanOutcome& o) const {
   const int m = equations_->ambient_dim();
   plan::SearchTree tree;
   if (o.has_tree() && !FromProto(o.tree(), m, &tree)) return false;
-  if (!o.solved()) return o.path_size() == 0;
+  if (!o.solved()) return o.path_size() == 0;  // its atlas is dropped unread
+  if (!o.atlas_text().empty() && !ValidAtlasText(o.atlas_text(), m)) return false;
   if (o.path_size() < 2 * m || o.path_size() % m != 0) return false;
   const int n = o.path_size() / m;
   const double tol = 1e-6 + 1e-6 * Point(spec_.start(), 0, m).norm();
@@ -100,7 +131,10 @@ PlanJob::Completion PlanJob::Complete(uint64_t lease_id, const v1::TaskResult& r
   }
   if (result.plan().seed() != it->second.seed || !ValidPath(result.plan())) return Completion::kMalformed;
   v1::PlanOutcome& stored = outcomes_[it->second.seed] = result.plan();
-  if (!stored.solved()) stored.clear_tree();  // only a solved attempt's tree can be the result
+  if (!stored.solved()) {  // only a solved attempt's tree and atlas can be the result
+    stored.clear_tree();
+    stored.clear_atlas_text();
+  }
   leases_.erase(it);
   return Completion::kAccepted;
 }

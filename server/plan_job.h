@@ -25,8 +25,10 @@ namespace cuik {
 class PlanJob {
  public:
   /// Checks the spec against the prepared problem (planner known, start and goal of the right
-  /// size and on the manifold, and collision free under valid); throws std::invalid_argument.
-  /// valid: the world's collision test (empty: none), applied to every point of a returned path.
+  /// size and on the manifold, collision free under valid and, with avoid_singularities, at
+  /// least the margin from the forward-singularity locus); throws std::invalid_argument.
+  /// valid: the world's collision test (empty: none), applied to every point of a returned path
+  /// together with the margin. Scalar and matrix (JOINTS) systems alike.
   /// Keeps no reference to ready.
   PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed, atlas::PointFilter valid = {});
 
@@ -37,8 +39,8 @@ class PlanJob {
   /// Result of Complete.
   enum class Completion { kDropped, kMalformed, kAccepted };
   /// Records an attempt's outcome. kDropped: not an active lease; kMalformed: the seed does not
-  /// match, a solved path is off the manifold, collides or does not join start and goal, or its
-  /// tree is malformed (the lease stays and expires). No outcome at all (an unset `plan`): returned unstarted by a draining
+  /// match, a solved path is off the manifold, collides, breaks the singularity margin or does
+  /// not join start and goal, or its tree or atlas text is malformed (the lease stays and expires). No outcome at all (an unset `plan`): returned unstarted by a draining
   /// worker, leased again.
   Completion Complete(uint64_t lease_id, const v1::TaskResult& result);
   /// Re-records a stored outcome (restart).
@@ -71,6 +73,7 @@ class PlanJob {
     LeaseClock::time_point deadline;
   };
   bool ValidPath(const v1::PlanOutcome& outcome) const;
+  void AddSingularMargin(const System& system);
 
   std::unique_ptr<atlas::ManifoldEquations> equations_;
   double epsilon_ = 1e-6;

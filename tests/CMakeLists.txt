@@ -61,3 +61,8 @@ add_subdirectory(browser)  # ViewerBrowserTest: cuik view in headless Chromium
 add_test(NAME PlanCollisionSmokeTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/plan_collision_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(PlanCollisionSmokeTest PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE)
+# JOINTS worlds and --avoid-singularities on real processes: every file written identical to the
+# local command's.
+add_test(NAME PlanJointsSmokeTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/plan_joints_smoke.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(PlanJointsSmokeTest PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE)

@@ -5,15 +5,23 @@
 #include <stdexcept>
 
 #include "atlas/atlas_builder.h"
+#include "atlas/atlas_format.h"
 #include "plan/objective_cost.h"
 #include "plan/planner_registry.h"
 #include "proto/plan_convert.h"
+#include "proto/singular_convert.h"
 
 namespace cuik {
 namespace {
 
 Eigen::VectorXd Vector(const google::protobuf::RepeatedField<double>& values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
+}
+
+std::vector<std::string> VariableNames(const System& system) {
+  std::vector<std::string> names;
+  for (const Variable& v : system.variables) names.push_back(v.name);
+  return names;
 }
 
 }  // namespace
@@ -28,6 +36,9 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
   space.delta = params.delta;
   space.sampling_radius = params.sr;
   space.valid = problem.valid;  // the world's collision test at every DELTA step, as `cuik plan`
+  if (a.has_avoid_singularities())  // and the margin of --avoid-singularities (built as the client's)
+    space.valid = WithMargin(space.valid, MeasureOf(problem.ready.prepared.system, a.avoid_singularities()),
+                             a.avoid_singularities().margin());
   const int m = space.ambient_dim();
   if (a.start_size() != m || a.goal_size() != m || space.chart.k <= 0 || space.chart.k >= m)
     throw std::runtime_error("malformed planning task");
@@ -57,6 +68,7 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
     out->set_seconds(r.stats.seconds);
     out->set_length(plan::PathLength(r.path));
     *out->mutable_tree() = ToProto(r.tree);
+    if (r.atlas) out->set_atlas_text(atlas::AtlasText(*r.atlas, VariableNames(problem.ready.prepared.system)));
   } catch (const std::exception& e) {
     spdlog::warn("planning attempt {} ({}) failed: {}", a.seed(), a.planner(), e.what());
     out->set_solved(false);

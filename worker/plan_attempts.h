@@ -8,7 +8,9 @@
 
 namespace cuik {
 
-/// Runs task's attempt on problem and sets result->plan. A planner that throws (a query it
+/// Runs task's attempt on problem and sets result->plan (path, trees and, for the atlas planners,
+/// the atlas text), with the world's collision test and, when the attempt asks, the
+/// forward-singularity margin as the validity test. A planner that throws (a query it
 /// cannot take) gives an unsolved outcome, so that the attempt is not retried forever. Throws
 /// std::runtime_error on a malformed task.
 void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, ManifoldCache& cache, v1::TaskResult* result);

@@ -20,7 +20,8 @@ std::shared_ptr<const CachedProblem> MakeCachedProblem(
     if (!bytes_of) throw std::runtime_error("the problem ships a world but this worker cannot fetch its files");
     const worldgeo::WorldFiles files = FilesOf(problem.world(), bytes_of);
     cached->collisions = std::make_shared<const worldgeo::WorldCollisionTest>(
-        problem.world().world_path(), files, ParamsFromTexts(TextsFromProto(problem)), problem.cuik_text());
+        problem.world().world_path(), files, ParamsFromTexts(TextsFromProto(problem)), problem.cuik_text(),
+        problem.world().keep_joints());
     cached->valid = cached->collisions->Filter(cached->ready.prepared.map);
   }
   return cached;
