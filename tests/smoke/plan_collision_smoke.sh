@@ -2,10 +2,10 @@
 # Planning with collisions on the real service: `cuik plan --server --attempts N` on welding_plan
 # (the beam checked) is submitted to a cuik-coordinator that has no worker yet; the coordinator is
 # killed with SIGKILL and restarted on its store (the world's geometry must survive), then two
-# cuik-worker processes join. The path and tree written must be identical, byte for byte, to
-# `cuik plan --seed S` run here for the lowest seed S that succeeds, and `cuik result JOB` on the
-# restarted coordinator writes them again. An atlas of the same world with collisions is built
-# on the service and compared with `cuik atlas`. Bounded: gives up after 100 s; cleans up
+# cuik-worker processes join. The path, tree and planner atlas written must be identical, byte for
+# byte, to `cuik plan --seed S` run here for the lowest seed S that succeeds, and `cuik result JOB`
+# on the restarted coordinator writes them again. An atlas of the same world with collisions is
+# built on the service and compared with `cuik atlas`. Bounded: gives up after 100 s; cleans up
 # every process it starts.
 #
 #   plan_collision_smoke.sh BUILD_DIR SOURCE_DIR
@@ -69,11 +69,11 @@ done
 wait "$client" || { echo "FAILED: cuik plan --server"; cat "$work/client.log" "$work/coordinator.log"; exit 1; }
 cat "$work/client.log"
 grep -q "^seed $seed:" "$work/client.log" || { echo "FAILED: the service's path is not seed $seed's"; exit 1; }
-for f in welding_plan_path.sol welding_plan.rrt; do
+for f in welding_plan_path.sol welding_plan.rrt welding_plan.atlas; do
   cmp "$work/local/$f" "$work/service/$f" || { echo "FAILED: $f differs from the local one"; exit 1; }
 done
 (cd "$work/result" && "$bin" result "$job" --server "127.0.0.1:$port") 2>&1
-for f in welding_plan_path.sol welding_plan.rrt; do
+for f in welding_plan_path.sol welding_plan.rrt welding_plan.atlas; do
   cmp "$work/local/$f" "$work/result/$f" || { echo "FAILED: cuik result's $f differs from the local one"; exit 1; }
 done
 "$bin" check "$work/local/welding_plan.world" "$work/service/welding_plan_path.sol" >"$work/check.log" 2>&1 ||
