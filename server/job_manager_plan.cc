@@ -77,11 +77,9 @@ bool JobManager::CompletePlanLocked(Job& job, const std::string& worker, const v
   }
   if (job.plan->done() > done_before) {
     const std::string stats = InfoOf(job, false).statistics().SerializeAsString();
-    v1::PlanOutcome outcome = result.plan();
-    if (!outcome.solved()) {  // as PlanJob keeps it
-      outcome.clear_tree();
-      outcome.clear_atlas_text();
-    }
+    // As PlanJob keeps it: the tree and atlas only while it is the lowest solved seed. (A better
+    // seed arriving later does not rewrite this record; Restore drops them again.)
+    const v1::PlanOutcome& outcome = *job.plan->Outcome(result.plan().seed());
     AppendOrDie([id = job.id, seq = job.plan->done(), data = kOutcomeRecord + outcome.SerializeAsString(),
                  stats](JobStore& store) { store.AppendRecord(id, seq, data, stats); });
   }

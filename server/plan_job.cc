@@ -130,11 +130,7 @@ PlanJob::Completion PlanJob::Complete(uint64_t lease_id, const v1::TaskResult& r
     return Completion::kAccepted;
   }
   if (result.plan().seed() != it->second.seed || !ValidPath(result.plan())) return Completion::kMalformed;
-  v1::PlanOutcome& stored = outcomes_[it->second.seed] = result.plan();
-  if (!stored.solved()) {  // only a solved attempt's tree and atlas can be the result
-    stored.clear_tree();
-    stored.clear_atlas_text();
-  }
+  Record(result.plan());
   leases_.erase(it);
   return Completion::kAccepted;
 }
@@ -143,7 +139,32 @@ void PlanJob::Restore(const v1::PlanOutcome& outcome) {
   auto q = std::find(queue_.begin(), queue_.end(), outcome.seed());
   if (q == queue_.end()) return;  // not an attempt of this job (or already restored)
   queue_.erase(q);
+  Record(outcome);
+}
+
+// Only the lowest solved seed's tree and atlas can be the result: they are dropped from every
+// other outcome (unsolved, or above a solved seed), so a job keeps one of each, not one per
+// attempt (an atlas planner's is tens of kilobytes).
+void PlanJob::Record(const v1::PlanOutcome& outcome) {
+  const auto solved = [](const auto& entry) { return entry.second.solved(); };
+  const auto strip = [](v1::PlanOutcome& o) {
+    o.clear_tree();
+    o.clear_atlas_text();
+  };
   outcomes_[outcome.seed()] = outcome;
+  const auto best = std::find_if(outcomes_.begin(), outcomes_.end(), solved);
+  if (best == outcomes_.end() || best->first != outcome.seed()) {
+    strip(outcomes_[outcome.seed()]);
+    return;
+  }
+  // The new best: the previous one (the next solved seed) keeps its path only.
+  const auto previous = std::find_if(std::next(best), outcomes_.end(), solved);
+  if (previous != outcomes_.end()) strip(previous->second);
+}
+
+const v1::PlanOutcome* PlanJob::Outcome(uint64_t seed) const {
+  auto it = outcomes_.find(seed);
+  return it == outcomes_.end() ? nullptr : &it->second;
 }
 
 bool PlanJob::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {

@@ -61,6 +61,9 @@ class PlanJob {
   /// Attempts with an outcome, and of those the solved ones.
   size_t done() const { return outcomes_.size(); }
   size_t solved() const;
+  /// The outcome recorded for seed (null: none), as kept: only the lowest solved seed's has
+  /// its tree and atlas text.
+  const v1::PlanOutcome* Outcome(uint64_t seed) const;
   /// The outcome of the lowest solved seed, when there is one.
   std::optional<v1::PlanOutcome> Best() const;
   /// Leases that expired, completions dropped.
@@ -73,6 +76,7 @@ class PlanJob {
     LeaseClock::time_point deadline;
   };
   bool ValidPath(const v1::PlanOutcome& outcome) const;
+  void Record(const v1::PlanOutcome& outcome);
   void AddSingularMargin(const System& system);
 
   std::unique_ptr<atlas::ManifoldEquations> equations_;

@@ -7,6 +7,7 @@
 // breaks the margin is refused by the coordinator.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -221,6 +222,37 @@ TEST(JointsServiceTest, PlanJobGivesTheLocalJointsPathTreeAndAtlas) {
     EXPECT_LE(f.norm(), 10 * c.space.chart.epsilon);
     EXPECT_TRUE(c.space.IsValid(x));
   }
+}
+
+TEST(JointsServiceTest, RestartKeepsTheChosenAttemptsAtlas) {
+  const Case c = JointsCase();
+  uint64_t seed = 0;
+  const plan::PlanResult local = LowestLocal(c, c.space, 1, 4, &seed);
+  ASSERT_TRUE(local.atlas);
+  const std::string dir = std::string(CUIK_BINARY_DIR) + "/joints_service_store";
+  std::filesystem::remove_all(dir);
+  ManagerOptions options;
+  options.data_dir = dir;
+  options.lease_seconds = 0.2;
+  std::string job;
+  {
+    // The higher seeds complete first (each the best so far when it arrives), the lowest never
+    // before the coordinator goes away.
+    JobManager manager(options);
+    job = manager.Submit(PlanRequest(c, 4, 1), "").job_id();
+    HandWorker worker(manager);
+    const std::vector<v1::Task> tasks = manager.Lease("hand", 4, 0);
+    ASSERT_EQ(tasks.size(), 4u);
+    for (size_t i = tasks.size(); i-- > 1;) EXPECT_TRUE(worker.Complete(worker.Run(tasks[i])));
+  }
+  JobManager manager(options);
+  HandWorker(manager).Finish(job, 2);
+  const v1::JobInfo info = manager.Get(job, false, true);
+  ASSERT_EQ(info.state(), v1::JOB_STATE_SUCCEEDED) << info.message();
+  EXPECT_EQ(info.plan_result().seed(), seed);
+  EXPECT_EQ(Flat(info.plan_result().path()), Flat(local.path));
+  EXPECT_EQ(info.plan_result().atlas_text(), atlas::AtlasText(*local.atlas, c.problem->VariableNames()));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(JointsServiceTest, EmbeddedServiceWithOneAndTwoThreads) {
