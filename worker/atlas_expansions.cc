@@ -5,6 +5,7 @@
 #include "atlas/atlas_builder.h"
 #include "atlas/chart_expansion.h"
 #include "proto/atlas_convert.h"
+#include "proto/singular_convert.h"
 
 namespace cuik {
 
@@ -14,6 +15,16 @@ const atlas::ManifoldEquations& ManifoldCache::Get(const std::string& hash, cons
   if (entries_.size() >= kCapacity) entries_.erase(entries_.begin());
   auto equations = std::make_unique<atlas::ManifoldEquations>(problem.ready.prepared.system);
   return *entries_.emplace(hash, std::move(equations)).first->second;
+}
+
+std::shared_ptr<const singular::ForwardSingularityMeasure> ManifoldCache::Measure(const std::string& hash,
+                                                                                const CachedProblem& problem,
+                                                                                const v1::SingularMargin& margin) {
+  const std::string key = hash + '\0' + margin.SerializeAsString();
+  auto it = measures_.find(key);
+  if (it != measures_.end()) return it->second;
+  if (measures_.size() >= kCapacity) measures_.erase(measures_.begin());
+  return measures_.emplace(key, MeasureOf(problem.ready.prepared.system, margin)).first->second;
 }
 
 void RunExpansions(const v1::Task& task, const CachedProblem& problem, ManifoldCache& cache,

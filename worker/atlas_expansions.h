@@ -9,22 +9,29 @@
 #include "atlas/chart.h"
 #include "atlas/manifold.h"
 #include "cuik/v1/work.pb.h"
+#include "singular/forward_measure.h"
 #include "worker/problem_cache.h"
 
 namespace cuik {
 
-/// Compiled equations of the problems a thread has expanded charts of, by problem hash, with the
-/// scratch space of the chart maps. One per thread.
+/// Compiled equations of the problems a thread has expanded charts of or planned on, by problem
+/// hash, their singularity measures, and the scratch space of the chart maps. One per thread.
 class ManifoldCache {
  public:
   /// The equations of problem (compiled on first use).
   const atlas::ManifoldEquations& Get(const std::string& hash, const CachedProblem& problem);
+  /// The forward-singularity measure of problem for margin's inputs (built on first use: its
+  /// Newton samples cost more than a short planning attempt). Throws as MeasureOf.
+  std::shared_ptr<const singular::ForwardSingularityMeasure> Measure(const std::string& hash, const CachedProblem& problem,
+                                                                     const v1::SingularMargin& margin);
   /// The thread's Newton scratch space.
   atlas::ChartWorkspace& workspace() { return ws_; }
 
  private:
   static constexpr size_t kCapacity = 4;
   std::map<std::string, std::unique_ptr<atlas::ManifoldEquations>> entries_;
+  // By problem hash and serialized SingularMargin.
+  std::map<std::string, std::shared_ptr<const singular::ForwardSingularityMeasure>> measures_;
   atlas::ChartWorkspace ws_;
 };
 

@@ -37,7 +37,7 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
   space.sampling_radius = params.sr;
   space.valid = problem.valid;  // the world's collision test at every DELTA step, as `cuik plan`
   if (a.has_avoid_singularities())  // and the margin of --avoid-singularities (built as the client's)
-    space.valid = WithMargin(space.valid, MeasureOf(problem.ready.prepared.system, a.avoid_singularities()),
+    space.valid = WithMargin(space.valid, cache.Measure(task.problem_hash(), problem, a.avoid_singularities()),
                              a.avoid_singularities().margin());
   const int m = space.ambient_dim();
   if (a.start_size() != m || a.goal_size() != m || space.chart.k <= 0 || space.chart.k >= m)

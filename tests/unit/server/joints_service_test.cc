@@ -7,7 +7,9 @@
 // breaks the margin is refused by the coordinator.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <string>
 #include <vector>
@@ -310,6 +312,12 @@ TEST(AvoidServiceTest, PathKeepsTheMarginAndIsTheLocalOne) {
   // A measure built independently of the client's: hip angles by their variables, other samples.
   const singular::ForwardSingularityMeasure independent(a.c.problem->prepared.system,
                                                         testing::HipAngleInputs(*a.c.problem), 1234);
+  // What a worker builds once per thread and problem (worker/atlas_expansions.h, Measure).
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto rebuilt = MeasureOf(a.c.problem->prepared.system, AvoidRequest(a, 1, 1).plan().avoid_singularities());
+  std::cerr << "measure built from the wire in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+  EXPECT_EQ(rebuilt->SmallestSingularValue(a.c.query.start), a.measure->SmallestSingularValue(a.c.query.start));
   uint64_t seed = 0;
   const plan::PlanResult local = LowestLocal(a.c, a.avoiding, 1, 3, &seed);
   for (uint32_t tasks_out : {1u, 3u}) {
