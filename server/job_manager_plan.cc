@@ -24,6 +24,8 @@ v1::JobInfo JobManager::SubmitPlan(const v1::SubmitJobRequest& request, const st
     job->plan = std::make_unique<PlanJob>(*job->ready, job->plan_spec, job->problem.seed(), job->CollisionFilter());
   } catch (const std::invalid_argument& e) {
     throw ServiceError(Code::kInvalidArgument, std::string("plan: ") + e.what());
+  } catch (const InputError& e) {  // matrix factors the manifold cannot evaluate
+    throw ServiceError(Code::kInvalidArgument, std::string("plan: ") + e.what());
   }
   const std::string record = kSpecRecord + job->plan_spec.SerializeAsString();
   return AdmitRecordedJob(std::move(job), record);
@@ -75,8 +77,9 @@ bool JobManager::CompletePlanLocked(Job& job, const std::string& worker, const v
   }
   if (job.plan->done() > done_before) {
     const std::string stats = InfoOf(job, false).statistics().SerializeAsString();
-    v1::PlanOutcome outcome = result.plan();
-    if (!outcome.solved()) outcome.clear_tree();  // as PlanJob keeps it
+    // As PlanJob keeps it: the tree and atlas only while it is the lowest solved seed. (A better
+    // seed arriving later does not rewrite this record; Restore drops them again.)
+    const v1::PlanOutcome& outcome = *job.plan->Outcome(result.plan().seed());
     AppendOrDie([id = job.id, seq = job.plan->done(), data = kOutcomeRecord + outcome.SerializeAsString(),
                  stats](JobStore& store) { store.AppendRecord(id, seq, data, stats); });
   }
