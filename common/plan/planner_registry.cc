@@ -10,6 +10,7 @@
 #include "plan/atlas_gbf.h"
 #include "plan/cbirrt.h"
 #include "plan/ccrrt.h"
+#include "plan/tangent_connect.h"
 
 namespace cuik::plan {
 namespace {
@@ -26,6 +27,7 @@ const std::vector<std::pair<std::string, Factory>>& Table() {
       {"gbf", [] { return std::make_unique<AtlasGbfPlanner>(); }},
       {"ccrrt", [] { return std::make_unique<CcRrtPlanner>(); }},
       {"cbirrt", [] { return std::make_unique<CbiRrtPlanner>(); }},
+      {"tbrrtconnect", [] { return std::make_unique<TangentRrtConnect>(); }},
   };
   return table;
 }

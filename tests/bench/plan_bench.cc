@@ -1,6 +1,7 @@
 // Planning benchmark: every planner of the registry on every example of the list below, over a
 // number of seeds (20 by default): success rate, median and worst planning time, median path
-// length before and after SHORTCUT smoothing, median charts and nodes. Each example is loaded as
+// length before and after SHORTCUT smoothing, median charts and nodes, median and worst CPU time
+// of the planning thread (ms; unlike wall time, not inflated by a loaded machine). Each example is loaded as
 // `cuik plan` loads it (its .param, collisions checked) with the query of its samples file.
 //
 //   cuik_plan_bench [--seeds N] [--planner NAME] [--example NAME] [--set KEY=VALUE ...]
@@ -11,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,14 @@ double Median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
+// CPU time of this thread, in ms: on the shared, loaded machine wall times include the time the
+// run waited for a core; this column does not.
+double ThreadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 double Worst(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
 
 }  // namespace
@@ -71,8 +81,8 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "Parameter override for every example")->allow_extra_args(false);
   CLI11_PARSE(app, argc, argv);
   const std::string root = std::string(CUIK_SOURCE_DIR) + "/examples/";
-  std::printf("%-14s %-13s %7s %10s %10s %9s %9s %7s %7s\n", "example", "planner", "solved", "median ms",
-              "worst ms", "length", "smoothed", "charts", "nodes");
+  std::printf("%-14s %-13s %7s %10s %10s %9s %9s %7s %7s %9s %9s\n", "example", "planner", "solved", "median ms",
+              "worst ms", "length", "smoothed", "charts", "nodes", "cpu med", "cpu worst");
   for (const Example& e : kExamples) {
     if (!only_example.empty() && e.name != only_example) continue;
     cuik::ProblemRequest request;
@@ -86,10 +96,12 @@ int main(int argc, char** argv) {
     for (const std::string& name : cuik::plan::PlannerNames()) {
       if (!only_planner.empty() && name != only_planner) continue;
       const auto planner = cuik::plan::MakePlanner(name);
-      std::vector<double> ms, length, smoothed, charts, nodes;
+      std::vector<double> ms, cpu, length, smoothed, charts, nodes;
       for (int seed = 1; seed <= seeds; ++seed) {
+        const double cpu0 = ThreadCpuMs();
         const cuik::plan::PlanResult r =
             planner->Plan(space, query, cuik::PlanningLimits(p->loaded.ready.params, seed), options);
+        cpu.push_back(ThreadCpuMs() - cpu0);
         ms.push_back(1e3 * r.stats.seconds);
         charts.push_back(r.stats.charts);
         nodes.push_back(r.stats.nodes);
@@ -102,9 +114,9 @@ int main(int argc, char** argv) {
         cuik::plan::SmoothingOptions so;
         smoothed.push_back(cuik::plan::PathLength(cuik::plan::SmoothPath(space, r.path, so)));
       }
-      std::printf("%-14s %-13s %3zu/%-3d %10.2f %10.2f %9.3f %9.3f %7.0f %7.0f\n", e.name.c_str(), name.c_str(),
-                  length.size(), seeds, Median(ms), Worst(ms), Median(length), Median(smoothed), Median(charts),
-                  Median(nodes));
+      std::printf("%-14s %-13s %3zu/%-3d %10.2f %10.2f %9.3f %9.3f %7.0f %7.0f %9.2f %9.2f\n", e.name.c_str(),
+                  name.c_str(), length.size(), seeds, Median(ms), Worst(ms), Median(length), Median(smoothed),
+                  Median(charts), Median(nodes), Median(cpu), Worst(cpu));
       std::fflush(stdout);
     }
   }
