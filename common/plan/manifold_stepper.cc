@@ -18,8 +18,9 @@ ManifoldStepper::ManifoldStepper(const ConstrainedSpace& space, const Eigen::Vec
 bool ManifoldStepper::Anchor(const Eigen::Ref<const Eigen::VectorXd>& x) {
   space_.equations->Evaluate(x, f_, j_);
   for (size_t i = 0; i < rows_.size(); ++i) jb_.row(static_cast<Eigen::Index>(i)) = j_.row(rows_[i]);
-  gram_.noalias() = jb_ * jb_.transpose();
-  llt_.compute(gram_);
+  gram_.setZero(jb_.rows(), jb_.rows());
+  gram_.selfadjointView<Eigen::Lower>().rankUpdate(jb_);
+  llt_.compute(gram_);  // reads the lower triangle only
   if (llt_.info() != Eigen::Success) return false;
   // A nearly singular J_B J_B^T (close to a singularity) gives useless huge steps.
   const auto diag = llt_.matrixLLT().diagonal();

@@ -26,7 +26,7 @@ class TangentRrtConnect : public Planner {
   /// Longest EXTEND toward a sample, in units of R (the chart radius).
   static constexpr double kExtendLength = 15.0;
   /// Every kIndexStride-th point of an extension (and its last) may start later extensions.
-  static constexpr int kIndexStride = 4;
+  static constexpr int kIndexStride = 8;
   /// Steps taken with one anchor before re-anchoring regardless of the projections' speed.
   static constexpr int kMaxAnchorSteps = 8;
 };
