@@ -71,8 +71,17 @@ double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& fra
   ws.Reserve(equations, k);
   if (x.size() != equations.ambient_dim()) x = frame.centre + frame.tangent * t;
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Chord Newton: the square system's factorisation is reused while the residual shrinks by
+  // kChordContraction per iteration (the Jacobian moves little over a step), then refreshed.
+  constexpr double kChordContraction = 0.5;
+  bool factored = false;
+  double previous = kInf;
   for (int it = 0;; ++it) {
-    equations.Evaluate(x, ws.f, ws.j);
+    if (factored) {
+      equations.Residuals(x, ws.f);
+    } else {
+      equations.Evaluate(x, ws.f, ws.j);
+    }
     const double residual = ws.f.norm();
     if (!std::isfinite(residual)) return kInf;
     for (int i = 0; i < b; ++i) ws.rhs(i) = ws.f(frame.rows[i]);
@@ -81,12 +90,20 @@ double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& fra
     ws.rhs.tail(k) -= t;
     if (residual < settings.epsilon && ws.rhs.tail(k).norm() < settings.epsilon) return residual;
     if (it >= settings.max_iterations) return kInf;
-    for (int i = 0; i < b; ++i) ws.square.row(i) = ws.j.row(frame.rows[i]);
-    ws.square.bottomRows(k) = frame.tangent.transpose();
-    ws.lu.compute(ws.square);
+    if (factored && !(residual < kChordContraction * previous)) {
+      equations.Evaluate(x, ws.f, ws.j);  // same x, same F: only the Jacobian is refreshed
+      factored = false;
+    }
+    if (!factored) {
+      for (int i = 0; i < b; ++i) ws.square.row(i) = ws.j.row(frame.rows[i]);
+      ws.square.bottomRows(k) = frame.tangent.transpose();
+      ws.lu.compute(ws.square);
+      factored = true;
+    }
     ws.step.noalias() = ws.lu.solve(ws.rhs);
     if (!ws.step.allFinite()) return kInf;
     x -= ws.step;
+    previous = residual;
   }
 }
 
