@@ -112,6 +112,7 @@ plan::PlannerOptions PlanningOptions(const AtlasProblem& p) {
   const Params& params = p.loaded.ready.params;
   plan::PlannerOptions o;
   o.bidirectional = params.bi_rrt;
+  o.ambient_sampling = params.sampling == Sampling::kAmbient;
   o.gamma = params.gamma;
   o.beta = params.beta;
   o.coef_temp = params.coef_temp;

@@ -40,6 +40,7 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
   limits.seed = a.seed();
   plan::PlannerOptions options;
   options.bidirectional = params.bi_rrt;
+  options.ambient_sampling = params.sampling == Sampling::kAmbient;
   options.gamma = params.gamma;
   options.beta = params.beta;
   options.coef_temp = params.coef_temp;

@@ -26,7 +26,11 @@ Growth GrowToward(AtlasPlannerRun& run, int tree, const Eigen::VectorXd& target,
   return g;
 }
 
-PlanResult OneTree(AtlasPlannerRun& run) {
+TangentSample Sample(AtlasPlannerRun& run, int tree, bool ambient) {
+  return ambient ? SampleAmbientBox(run.atlas, run.rng) : SampleTangent(run.atlas, tree, run.rng);
+}
+
+PlanResult OneTree(AtlasPlannerRun& run, bool ambient) {
   while (!run.OutOfBudget()) {
     const bool to_goal = run.iterations++ == 0 || run.rng.Uniform() < AtlasRrt::kGoalBias;
     if (to_goal) {
@@ -34,20 +38,20 @@ PlanResult OneTree(AtlasPlannerRun& run) {
       if (g.branch.reached()) return run.Finish(Path{run.FromRoot(g.last)});
       continue;
     }
-    const TangentSample s = SampleTangent(run.atlas, 0, run.rng);
+    const TangentSample s = Sample(run, 0, ambient);
     GrowToward(run, 0, s.x, !s.exploration);
   }
   return run.Finish(std::nullopt);
 }
 
-PlanResult TwoTrees(AtlasPlannerRun& run) {
+PlanResult TwoTrees(AtlasPlannerRun& run, bool ambient) {
   for (int a = 0; !run.OutOfBudget(); a = 1 - a) {
     const int b = 1 - a;
     Growth g;
     if (run.iterations++ == 0) {
       g = GrowToward(run, a, run.query.goal, true);  // the straight way, first
     } else {
-      const TangentSample s = SampleTangent(run.atlas, a, run.rng);
+      const TangentSample s = Sample(run, a, ambient);
       g = GrowToward(run, a, s.x, !s.exploration);
     }
     if (g.branch.points.empty() && run.iterations > 1) continue;
@@ -65,7 +69,8 @@ PlanResult TwoTrees(AtlasPlannerRun& run) {
 PlanResult AtlasRrt::Plan(const ConstrainedSpace& space, const PlanQuery& query,
                           const PlannerLimits& limits, const PlannerOptions& options) const {
   AtlasPlannerRun run(space, query, limits, options.bidirectional ? 2 : 1);
-  return options.bidirectional ? TwoTrees(run) : OneTree(run);
+  return options.bidirectional ? TwoTrees(run, options.ambient_sampling)
+                               : OneTree(run, options.ambient_sampling);
 }
 
 }  // namespace cuik::plan

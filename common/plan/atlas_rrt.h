@@ -12,7 +12,8 @@ namespace cuik::plan {
 /// The AtlasRRT planner. Stateless.
 class AtlasRrt : public Planner {
  public:
-  /// See Planner::Plan. Reads options.bidirectional.
+  /// See Planner::Plan. Reads options.bidirectional and options.ambient_sampling (samples
+  /// uniform in the variables' box instead of in the tree's charts).
   PlanResult Plan(const ConstrainedSpace& space, const PlanQuery& query, const PlannerLimits& limits,
                   const PlannerOptions& options) const override;
 

@@ -38,6 +38,7 @@ struct PlannerLimits {
 /// Options only some planners read (each ignores the others).
 struct PlannerOptions {
   bool bidirectional = true;  ///< BI_RRT (AtlasRRT, AtlasRRT*)
+  bool ambient_sampling = false;  ///< SAMPLING = AMBIENT_SAMPLING (AtlasRRT): uniform box samples
   double gamma = 4;           ///< GAMMA: RRT* neighbour radius constant (<= 0: stop at first path)
   double beta = 1.1;          ///< BETA: GBF penalty factor
   double coef_temp = 1.1;     ///< COEF_TEMP: T-RRT temperature factor

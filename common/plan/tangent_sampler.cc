@@ -1,5 +1,7 @@
 #include "plan/tangent_sampler.h"
 
+#include <cmath>
+
 namespace cuik::plan {
 
 TangentSample SampleTangent(PlannerAtlas& atlas, int tree, RandomStream& rng) {
@@ -26,6 +28,20 @@ TangentSample SampleTangent(PlannerAtlas& atlas, int tree, RandomStream& rng) {
       s.x = x;
       return s;
     }
+  }
+  s.exploration = true;
+  return s;
+}
+
+TangentSample SampleAmbientBox(const PlannerAtlas& atlas, RandomStream& rng) {
+  const atlas::ManifoldEquations& eq = *atlas.space().equations;
+  TangentSample s;
+  s.x.resize(eq.ambient_dim());
+  for (int i = 0; i < eq.ambient_dim(); ++i) {
+    auto [lo, hi] = eq.range(i);
+    lo = std::isfinite(lo) ? lo : -10;
+    hi = std::isfinite(hi) ? hi : 10;
+    s.x(i) = lo + (hi - lo) * rng.Uniform();
   }
   s.exploration = true;
   return s;

@@ -23,4 +23,11 @@ struct TangentSample {
 /// Draws a sample among the charts of tree (which must have at least one).
 TangentSample SampleTangent(PlannerAtlas& atlas, int tree, RandomStream& rng);
 
+/// AMBIENT_SAMPLING: a uniform point of the box of the variables' ranges (infinite ones clamped
+/// to [-10, 10]), an exploration sample (chart -1). Unlike tangent samples, which stay near the
+/// tree's own charts, these pull every part of the tree toward unexplored space (the Voronoi
+/// bias of a plain RRT): in high dimension (the planar loops, k = 8 and 18) the tangent-sampled
+/// trees kept retrying connections from the same few blocked nodes.
+TangentSample SampleAmbientBox(const PlannerAtlas& atlas, RandomStream& rng);
+
 }  // namespace cuik::plan

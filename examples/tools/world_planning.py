@@ -102,6 +102,8 @@ def loop_param(n):
         "N_DOF = %d" % (n - 2),
         "R = 0.4",
         "DELTA = 0.04",
+        "% AtlasRRT: samples uniform in the variables' box (tangent sampling stalls at k = 8, 18).",
+        "SAMPLING = AMBIENT_SAMPLING",
         "MAX_PLANNING_TIME = 10",
         "",
     ])

@@ -1,5 +1,5 @@
-// AtlasRRT in a high-dimensional C-space: the pinned planar loop of 10 links (k = 8, self
-// collisions checked), loaded as `cuik plan` loads it. With chart polytopes kept by their 2^k box
+// AtlasRRT in a high-dimensional C-space: the pinned planar loops of 10 and 20 links (k = 8 and
+// 18, self collisions checked), loaded as `cuik plan` loads them. With chart polytopes kept by their 2^k box
 // vertices the planner solved none of 20 seeds in 10 s; with the sampled polytopes it solves the
 // seeds tried here with a valid path.
 #include <gtest/gtest.h>
@@ -61,9 +61,20 @@ TEST(HighDimensionPlanTest, AtlasRrtSolvesThePlanarLoopOfTenLinks) {
   const auto q = LoadLoop("planar_loop10", 8);
   ASSERT_EQ(q->space.chart.k, 8);
   ASSERT_GT(q->space.chart.k, q->space.chart.max_vertex_dim);  // sampled polytopes
-  // Not every seed succeeds yet: 11 of seeds 1..20 did within 10 s at load 13-18 on 2 cores
-  // (cuik_plan_bench), seeds 1 and 2 among them (14,633 and 25,906 nodes, 1.3 and 2.0 s at load
-  // 3); the vertex polytopes solved none. The node bound leaves room above those.
+  // The example's SAMPLING = AMBIENT_SAMPLING: 20 of seeds 1..20 within 10 s (cuik_plan_bench),
+  // seeds 1 and 2 in 909 and 2,071 nodes. With tangent sampling 11 to 17 of 20 did (seeds 1
+  // and 2 in 14,633 and 25,906 nodes); the vertex polytopes solved none. The node bound leaves
+  // room above those.
+  ASSERT_TRUE(q->options.ambient_sampling);
+  ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 2, 60000);
+}
+
+TEST(HighDimensionPlanTest, AtlasRrtSolvesThePlanarLoopOfTwentyLinks) {
+  const auto q = LoadLoop("planar_loop20", 18);
+  ASSERT_TRUE(q->options.ambient_sampling);
+  // With tangent sampling none of 20 seeds succeeded within 10 s: every connection attempt hit
+  // a collision at its first step, from the same few nodes of the other tree. Ambient samples:
+  // 20 of 20 (median 7,934 nodes).
   ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 2, 60000);
 }
 
