@@ -147,7 +147,8 @@ Extension ExtendSteps(Run& run, ConnectTree& tree, int from, const Eigen::Vector
     distance = dnext;
     length += step;
     // Chord Newton slows down as the anchor's Jacobian drifts from the current one.
-    if (++anchored_steps >= TangentRrtConnect::kMaxAnchorSteps || iterations > 2) {
+    if (++anchored_steps >= TangentRrtConnect::kMaxAnchorSteps ||
+        iterations > TangentRrtConnect::kSlowProjection) {
       if (!run.stepper.Anchor(x)) return out;
       anchored_steps = 0;
     }

@@ -28,7 +28,9 @@ class TangentRrtConnect : public Planner {
   /// Every kIndexStride-th point of an extension (and its last) may start later extensions.
   static constexpr int kIndexStride = 8;
   /// Steps taken with one anchor before re-anchoring regardless of the projections' speed.
-  static constexpr int kMaxAnchorSteps = 8;
+  static constexpr int kMaxAnchorSteps = 16;
+  /// A projection needing more chord iterations than this re-anchors at the new point.
+  static constexpr int kSlowProjection = 3;
 };
 
 }  // namespace cuik::plan
