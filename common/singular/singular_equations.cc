@@ -124,7 +124,7 @@ void ReencodeAngle(int cos_var, SingularSystem& s) {
 void ReencodeLinear(int var, Interval range, SingularSystem& s) {
   if (!(range.Width() > 0.0) || !std::isfinite(range.Width())) return;
   System& sys = s.system();
-  const std::string& name = sys.variables[var].name;
+  const std::string name = sys.variables[var].name;  // a copy: AddVariable may reallocate
   const int sv = AddVariable(sys, name + "_sing_sin", Interval(-1.0, 1.0));
   const int cv = AddVariable(sys, name + "_sing_cos", Interval(0.0, 1.0));
   AddEquation(sys, Polynomial::Variable(var) - Polynomial::Variable(sv, range.Width() / 2) -
