@@ -54,6 +54,8 @@ LpRelaxationContractor::LpRelaxationContractor(const System& system, LpRelaxatio
   ar_.reserve(capacity);
   objective_.assign(num_structural_, 0.0);
   duals_.assign(rows, 0.0);
+  active_rows_.reserve(rows);
+  col_in_rows_.assign(num_structural_, 0);
   reduced_.reserve(num_structural_);
 }
 
@@ -67,7 +69,7 @@ LpRelaxationContractor::~LpRelaxationContractor() {
 // duals, and so the safe bounds, would depend on which boxes this thread saw before, and results
 // would differ between thread and worker counts. The LPs of one box warm-start from each other.
 void LpRelaxationContractor::ResetProblem() {
-  const int rows = relaxation_.num_rows();
+  const int rows = static_cast<int>(active_rows_.size());
   glp_erase_prob(lp_);
   glp_set_obj_dir(lp_, GLP_MIN);
   glp_add_cols(lp_, num_structural_ + 2 * rows);
@@ -77,27 +79,42 @@ void LpRelaxationContractor::ResetProblem() {
   objective_col_ = -1;
 }
 
+// Only the rows that constrain something on this box go to GLPK: a free row (entire bounds, or
+// no column left) would only enlarge the basis GLPK factorises and prices at every iteration,
+// and below LR2TM_Q / LR2TM_S most McCormick and secant rows are free (their auxiliary columns
+// are unused). The LP is the same, so its optimum is; the dropped rows get dual 0 in the safe
+// bound. The choice depends on this box alone (see ResetProblem).
 void LpRelaxationContractor::LoadRows() {
-  ResetProblem();
   const auto rows = relaxation_.rows();
+  active_rows_.clear();
+  std::fill(col_in_rows_.begin(), col_in_rows_.end(), 0);
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+    const SparseLpRow& row = rows[r];
+    if (row.cols.empty() || (std::isinf(row.bounds.lo) && std::isinf(row.bounds.hi) &&
+                             row.bounds.lo < 0 && row.bounds.hi > 0))
+      continue;
+    active_rows_.push_back(r);
+    for (int c : row.cols) col_in_rows_[c] = 1;
+  }
+  ResetProblem();
   ia_.assign(1, 0);  // GLPK arrays are 1-based
   ja_.assign(1, 0);
   ar_.assign(1, 0.0);
-  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
-    const SparseLpRow& row = rows[r];
+  for (int a = 0; a < static_cast<int>(active_rows_.size()); ++a) {
+    const SparseLpRow& row = rows[active_rows_[a]];
     auto add = [&](int col, double value) {
-      ia_.push_back(r + 1);
+      ia_.push_back(a + 1);
       ja_.push_back(col);
       ar_.push_back(value);
     };
     for (size_t k = 0; k < row.cols.size(); ++k) add(row.cols[k] + 1, row.coefs[k]);
     // The elastic pair of this row: + s_plus - s_minus.
-    add(num_structural_ + 2 * r + 1, 1.0);
-    add(num_structural_ + 2 * r + 2, -1.0);
+    add(num_structural_ + 2 * a + 1, 1.0);
+    add(num_structural_ + 2 * a + 2, -1.0);
     int type;
     double lo, hi;
     BoundsToGlpk(row.bounds, type, lo, hi);
-    glp_set_row_bnds(lp_, r + 1, type, lo, hi);
+    glp_set_row_bnds(lp_, a + 1, type, lo, hi);
   }
   glp_load_matrix(lp_, static_cast<int>(ia_.size()) - 1, ia_.data(), ja_.data(), ar_.data());
   glp_std_basis(lp_);
@@ -157,15 +174,22 @@ LpRelaxationContractor::LpOutcome LpRelaxationContractor::Optimise(int var, doub
   if (status == GLP_NOFEAS)
     return CertifyInfeasible() ? LpOutcome::kInfeasible : LpOutcome::kFailed;
   if (status != GLP_OPT) return LpOutcome::kFailed;
-  for (int r = 0; r < relaxation_.num_rows(); ++r) duals_[r] = glp_get_row_dual(lp_, r + 1);
+  ReadDuals();
   bound =
       SafeLowerBound(relaxation_.rows(), relaxation_.col_bounds(), objective_, duals_, reduced_);
   return LpOutcome::kBound;
 }
 
+// GLPK's row duals in the relaxation's row order; 0 for the rows not loaded.
+void LpRelaxationContractor::ReadDuals() {
+  std::fill(duals_.begin(), duals_.end(), 0.0);
+  for (size_t a = 0; a < active_rows_.size(); ++a)
+    duals_[active_rows_[a]] = glp_get_row_dual(lp_, static_cast<int>(a) + 1);
+}
+
 void LpRelaxationContractor::SetElastic(bool open) {
   const int first = num_structural_ + 1;
-  const int last = num_structural_ + 2 * relaxation_.num_rows();
+  const int last = num_structural_ + 2 * static_cast<int>(active_rows_.size());
   for (int c = first; c <= last; ++c) {
     glp_set_col_bnds(lp_, c, open ? GLP_LO : GLP_FX, 0.0, 0.0);
     glp_set_obj_coef(lp_, c, open ? 1.0 : 0.0);
@@ -179,7 +203,7 @@ bool LpRelaxationContractor::CertifyInfeasible() {
   SetElastic(true);
   bool proved = false;
   if (RunSimplex() && glp_get_status(lp_) == GLP_OPT) {
-    for (int r = 0; r < relaxation_.num_rows(); ++r) duals_[r] = glp_get_row_dual(lp_, r + 1);
+    ReadDuals();
     proved = ProvesInfeasible(relaxation_.rows(), relaxation_.col_bounds(), duals_, reduced_);
   }
   SetElastic(false);
@@ -223,6 +247,7 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
       if (!(sense > 0 ? need_min_[t] : need_max_[t])) continue;
       const Interval before = box[var];
       if (!(before.Width() >= options_.epsilon)) break;
+      if (!col_in_rows_[var]) break;  // no loaded row holds it: the LP optimum is its bound
       double bound = 0.0;
       const LpOutcome outcome = Optimise(var, sense, bound);
       if (outcome == LpOutcome::kFailed) {

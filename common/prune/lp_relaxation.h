@@ -46,6 +46,7 @@ class LpRelaxationContractor : public Contractor {
   void ResetProblem();
   void SkipBoundsAttained(const Box& box, size_t done);
   void LoadRows();
+  void ReadDuals();
   void SetColumn(int col, const Interval& bounds);
   void SetObjective(int col, double sense);
   bool RunSimplex();
@@ -71,6 +72,8 @@ class LpRelaxationContractor : public Contractor {
   std::vector<double> duals_;
   std::vector<Interval> reduced_;
   int objective_col_ = -1;  // structural column holding the current objective, or -1
+  std::vector<int> active_rows_;   // relaxation rows loaded into GLPK this box, in order
+  std::vector<char> col_in_rows_;  // per structural column: some loaded row holds it
 };
 
 }  // namespace cuik
