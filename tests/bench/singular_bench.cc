@@ -1,7 +1,8 @@
 // Singular-set benchmark: time and box counts, one thread, through the embedded service (as
 // `cuik workspace` / `cuik singularities` run them). Cases: the translational-workspace boundary
-// of the planar 3R arm's tip (examples/arm3r_ws) and the singularity sets of planar parallel
-// robots (examples/fivebar_sing, examples/rrr3_sing). The original CUIK suite documents about
+// of the planar 3R arm's tip (examples/arm3r_ws) and of the planar parallel platform of the
+// original's documented run (examples/planar_parallel_ws), and the singularity sets of planar
+// parallel robots (examples/fivebar_sing, examples/rrr3_sing). The original CUIK suite documents about
 // 200 s for a planar 3R workspace boundary (~4,800 boxes) and 350 s for a planar parallel robot
 // (~3,500 boxes).
 #include <fmt/format.h>
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> cases = {"arm3r", "fivebar"};
   double sigma = 0;
   bool forward_only = false;
-  app.add_option("cases", cases, "arm3r, fivebar, rrr3")->capture_default_str();
+  app.add_option("cases", cases, "arm3r, fivebar, planar_parallel, rrr3")->capture_default_str();
   app.add_option("--sigma", sigma, "SIGMA override (default: per case, chosen for the original's box counts)");
   app.add_flag("--forward-only", forward_only, "Singularity cases: only the forward set");
   CLI11_PARSE(app, argc, argv);
@@ -94,6 +95,9 @@ int main(int argc, char** argv) {
       c.world = "fivebar_sing/fivebar_sing.world", c.inputs = {"thigh1.rz", "thigh2.rz"};
       c.outputs = {"shin1@1.6:0:0.x", "shin1@1.6:0:0.y"};
       if (s == 0) s = 0.1;
+    } else if (name == "planar_parallel") {
+      c.world = "planar_parallel_ws/planar_parallel_ws.world", c.link = "end_effector";
+      if (s == 0) s = 0.1;  // the original's SIGMA for this robot
     } else if (name == "rrr3") {
       c.world = "rrr3_sing/rrr3_sing.world", c.inputs = {"prox1.rz", "prox2.rz", "prox3.rz"};
       c.outputs = {"platform.x", "platform.y", "platform.rz"};
