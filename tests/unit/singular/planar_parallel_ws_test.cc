@@ -21,7 +21,8 @@ namespace {
 
 namespace pp = planar_parallel;
 
-const std::string kWorld = std::string(CUIK_SOURCE_DIR) + "/examples/planar_parallel_ws/planar_parallel_ws.world";
+const std::string kWorld =
+    std::string(CUIK_SOURCE_DIR) + "/examples/planar_parallel_ws/planar_parallel_ws.world";
 constexpr double kSigma = 0.1;        // the example's SIGMA
 const Interval kStrip(1.0, 1.2);  // end-effector x solved over (the whole set takes minutes)
 constexpr double kGrid = 0.025;       // reachability grid spacing
@@ -53,14 +54,16 @@ class PlanarParallelWorkspaceTest : public ::testing::Test {
     const ProblemTexts texts = WorldParamTexts(request, &base);
     const Params params = ParamsFromTexts(texts);
     auto world = LoadWorldProblem(kWorld, params, Representation::kFlinks);
-    problem_ = new SingularProblem(WorkspaceProblem(*world->mechanism, params, "end_effector", Eigen::Vector3d::Zero()));
+    problem_ = new SingularProblem(
+        WorkspaceProblem(*world->mechanism, params, "end_effector", Eigen::Vector3d::Zero()));
     full_ = new System(problem_->extension.system);
     const int rx = problem_->extension.system.FindVariable("end_effector_r_x");
     ASSERT_GE(rx, 0);
     problem_->extension.system.variables[rx].range = kStrip;
     SingularSolveOptions options;
     options.threads = 1;
-    run_ = new SingularRun(SolveSingular(*problem_, texts, "planar_parallel_ws_test.cuik", "workspace", options));
+    run_ = new SingularRun(
+        SolveSingular(*problem_, texts, "planar_parallel_ws_test.cuik", "workspace", options));
     const auto names = run_->coordinates;
     x_ = static_cast<int>(std::find(names.begin(), names.end(), "end_effector_r_x") - names.begin());
     z_ = static_cast<int>(std::find(names.begin(), names.end(), "end_effector_r_z") - names.begin());
@@ -152,10 +155,11 @@ TEST_F(PlanarParallelWorkspaceTest, EveryBoxIsOnTheBoundaryOrABarrier) {
   std::nth_element(regular.begin(), regular.begin() + regular.size() / 2, regular.end());
   const double bound = kSigma / 5;
   EXPECT_GT(regular[regular.size() / 2], bound) << "the rank test does not separate singular configurations";
+  const int vx = ext.system.FindVariable("end_effector_r_x");
+  const int vz = ext.system.FindVariable("end_effector_r_z");
   int boundary = 0, barrier = 0;
   for (const SolutionBox& box : run_->result.solutions) {
     const std::vector<double> centre = CentreOf(box);
-    const int vx = ext.system.FindVariable("end_effector_r_x"), vz = ext.system.FindVariable("end_effector_r_z");
     const Eigen::Vector2d p(centre[vx], centre[vz]);
     EXPECT_LT(DistanceToPoints(p, *critical_), kSigma) << "box centre (" << p.x() << ", " << p.y() << ")";
     if (DistanceToPoints(p, *changes_) <= kSigma + kGrid) {
@@ -163,7 +167,8 @@ TEST_F(PlanarParallelWorkspaceTest, EveryBoxIsOnTheBoundaryOrABarrier) {
       continue;
     }
     ++barrier;
-    EXPECT_LT(SmallestSingularValue(ext, centre), bound) << "barrier box centre (" << p.x() << ", " << p.y() << ")";
+    EXPECT_LT(SmallestSingularValue(ext, centre), bound)
+        << "barrier box centre (" << p.x() << ", " << p.y() << ")";
   }
   std::cerr << boundary << " boxes at the boundary, " << barrier << " on interior barriers\n";
   EXPECT_GT(boundary, 0);
