@@ -35,11 +35,10 @@ Eigen::VectorXd SmallestRightSingularVector(const Eigen::MatrixXd& m, Eigen::Par
 
 }  // namespace
 
-// Next to the singular point the chart map is ill-conditioned and the located point is only good
-// to about sqrt(EPSILON) (design-notes.md), so the bracket is bisected to sqrt(EPSILON)·R rather
-// than to EPSILON: half the chart maps, with nothing lost. (False position was tried: its first
-// tries land next to the singular point, where Newton from the far bracket end can reach the
-// other branch, and the bracket is then wrong.)
+// Bisection, not false position: false position's first tries land next to the singular point,
+// where Newton from the far bracket end can reach the other branch and the bracket is then wrong.
+// (Stopping at sqrt(EPSILON)·R, the located point's real accuracy, also failed the figure-eight
+// test once the chart map reused its factorisation: the bracket is bisected to EPSILON.)
 std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
                                                  const ChartFrame& a,
                                                  const Eigen::VectorXd& b_centre,
@@ -52,8 +51,7 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
   Eigen::VectorXd x = b_centre;  // warm start of every projection: the last point mapped
   Eigen::VectorXd mid_point = b_centre;
   const double length = tb.norm();
-  const double tolerance = std::max(settings.epsilon, std::sqrt(settings.epsilon) * settings.radius);
-  for (int it = 0; it < 60 && (hi - lo) * length > tolerance; ++it) {
+  for (int it = 0; it < 60 && (hi - lo) * length > settings.epsilon; ++it) {
     const double mid = 0.5 * (lo + hi);
     const Eigen::VectorXd t = mid * tb;
     if (!(ChartToManifold(equations, a, t, x, settings, ws) < settings.epsilon)) return std::nullopt;

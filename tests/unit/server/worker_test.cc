@@ -242,9 +242,10 @@ TEST(Worker, DrainReturnsEveryPrefetchedTaskUnstarted) {
   const v1::JobInfo after = c.manager().Get(id, false);
   ASSERT_EQ(after.state(), v1::JOB_STATE_RUNNING);
   EXPECT_EQ(after.statistics().leased_boxes(), 0u) << "a prefetched lease was not returned";
-  // Four queued at the target; one fewer when a task had just ended and its replacement was on
-  // its way (then it is returned on arrival... or was started just before the stop).
-  EXPECT_GE(first->counters().returned.load(), 3u);
+  // Four queued at the target. A subtree of this job takes only tens of milliseconds, so in the
+  // 100 ms before the stop the running one may end and queued ones start: at least one is still
+  // queued (prefetch refills the queue after each start), and none of them may be lost.
+  EXPECT_GE(first->counters().returned.load(), 1u);
   EXPECT_LE(first->counters().returned.load(), 4u);
   EXPECT_GE(first->counters().tasks.load(), 1u) << "the running task, stopped at its next box";
   EXPECT_EQ(first->counters().rejected.load(), 0u);
