@@ -1,7 +1,7 @@
 // AtlasRRT in a high-dimensional C-space: the pinned planar loops of 10 and 20 links (k = 8 and
-// 18, self collisions checked), loaded as `cuik plan` loads them. With chart polytopes kept by their 2^k box
-// vertices the planner solved none of 20 seeds in 10 s; with the sampled polytopes it solves the
-// seeds tried here with a valid path.
+// 18, self collisions checked), loaded as `cuik plan` loads them. With chart polytopes kept by
+// their 2^k box vertices the planner solved none of 20 seeds in 10 s; with the sampled polytopes it
+// solves the seeds tried here with a valid path.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -15,22 +15,10 @@ namespace {
 using testing::ExpectValidPath;
 using testing::kExamples;
 
-struct LoopQuery {
-  std::unique_ptr<AtlasProblem> problem;
-  ConstrainedSpace space;
-  PlanQuery query;
-  PlannerOptions options;
-};
+using LoopQuery = testing::ExampleQuery;
 
 std::unique_ptr<LoopQuery> LoadLoop(const std::string& name, int k) {
-  auto q = std::make_unique<LoopQuery>();
-  ProblemRequest r;
-  r.problem = kExamples + name + "/" + name + ".world";
-  q->problem = LoadAtlasProblem(r);
-  q->space = PlanningSpace(*q->problem, k);
-  q->query = ReadPlanQuery(*q->problem, q->space, kExamples + name + "/" + name + ".joints");
-  q->options = PlanningOptions(*q->problem);
-  return q;
+  return testing::LoadExampleQuery(name, k);
 }
 
 // Solves with the given planner and bidirectionality for seeds 1..seeds, each within max_nodes

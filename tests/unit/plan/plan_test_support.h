@@ -16,6 +16,26 @@ namespace cuik::plan::testing {
 
 inline const std::string kExamples = std::string(CUIK_SOURCE_DIR) + "/examples/";
 
+/// An example's world with its start and goal (`NAME/NAME.world`, `NAME/NAME.joints`), loaded as
+/// `cuik plan` loads it, on a k-dimensional manifold.
+struct ExampleQuery {
+  std::unique_ptr<AtlasProblem> problem;
+  ConstrainedSpace space;
+  PlanQuery query;
+  PlannerOptions options;
+};
+
+inline std::unique_ptr<ExampleQuery> LoadExampleQuery(const std::string& name, int k) {
+  auto q = std::make_unique<ExampleQuery>();
+  ProblemRequest r;
+  r.problem = kExamples + name + "/" + name + ".world";
+  q->problem = LoadAtlasProblem(r);
+  q->space = PlanningSpace(*q->problem, k);
+  q->query = ReadPlanQuery(*q->problem, q->space, kExamples + name + "/" + name + ".joints");
+  q->options = PlanningOptions(*q->problem);
+  return q;
+}
+
 /// The welding_plan example with its query (collisions checked), as `cuik plan` sets it up.
 struct WeldingQuery {
   std::unique_ptr<AtlasProblem> problem;

@@ -16,20 +16,10 @@ namespace {
 using testing::ExpectValidPath;
 using testing::kExamples;
 
-struct LoopQuery {
-  std::unique_ptr<AtlasProblem> problem;
-  ConstrainedSpace space;
-  PlanQuery query;
-};
+using LoopQuery = testing::ExampleQuery;
 
 std::unique_ptr<LoopQuery> LoadLoop(const std::string& name, int k) {
-  auto q = std::make_unique<LoopQuery>();
-  ProblemRequest r;
-  r.problem = kExamples + name + "/" + name + ".world";
-  q->problem = LoadAtlasProblem(r);
-  q->space = PlanningSpace(*q->problem, k);
-  q->query = ReadPlanQuery(*q->problem, q->space, kExamples + name + "/" + name + ".joints");
-  return q;
+  return testing::LoadExampleQuery(name, k);
 }
 
 TEST(ManifoldStepperTest, TangentStepsAndChordProjectionsStayOnTheManifold) {
@@ -80,8 +70,8 @@ void ExpectSolvesEverySeed(const LoopQuery& q, int seeds, int max_nodes) {
     limits.max_seconds = 300;  // only a guard
     const PlanResult r = p->Plan(q.space, q.query, limits, PlannerOptions{});
     ASSERT_TRUE(r.solved) << "seed " << seed << ": " << r.stats.nodes << " nodes";
-    std::printf("seed %d: %.3f s, %d nodes, %zu path points\n", seed, r.stats.seconds, r.stats.nodes,
-                r.path.points.size());
+    std::printf("seed %d: %.3f s, %d nodes, %zu path points\n", seed, r.stats.seconds,
+                r.stats.nodes, r.path.points.size());
     ExpectValidPath(q.space, q.query, r.path);
     double longest = 0;
     for (size_t i = 1; i < r.path.points.size(); ++i)
