@@ -17,6 +17,10 @@ constexpr auto kCoalesceWindow = std::chrono::milliseconds(20);
 void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s,
                             std::vector<v1::JobEvent>* out) {
   constexpr size_t kMaxSolutionsPerCall = 2000;
+  // Events are appended: counts and tests below are of this call's events only, so a caller that
+  // keeps one vector across calls (as tests do) still gets every solution and the final event.
+  const size_t first = out->size();
+  auto added = [&] { return out->size() - first; };
   std::unique_lock lock(mutex_);
   const auto period =
       std::chrono::duration_cast<LeaseClock::duration>(std::chrono::duration<double>(timeout_s));
@@ -36,7 +40,7 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
     if (cursor.batch_solutions) {
       // Joins the batch collected just before (coalescing), if it is the last event.
       v1::SolutionBatch* batch =
-          !out->empty() && out->back().has_solutions() ? out->back().mutable_solutions() : nullptr;
+          added() > 0 && out->back().has_solutions() ? out->back().mutable_solutions() : nullptr;
       while (cursor.next_solution < visible &&
              (!batch || batch->solutions_size() < static_cast<int>(kMaxSolutionsPerCall))) {
         if (!batch) batch = out->emplace_back().mutable_solutions();
@@ -44,7 +48,7 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
         ++cursor.next_solution;
       }
     } else {
-      while (cursor.next_solution < visible && out->size() < kMaxSolutionsPerCall) {
+      while (cursor.next_solution < visible && added() < kMaxSolutionsPerCall) {
         *out->emplace_back().mutable_solution() =
             ToProto(sols[cursor.next_solution], cursor.next_solution);
         ++cursor.next_solution;
@@ -54,7 +58,7 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
         !cursor.finished_sent) {
       *out->emplace_back().mutable_finished() = InfoOf(job, false);
       cursor.finished_sent = true;
-    } else if (!out->empty() && now_due()) {
+    } else if (added() > 0 && now_due()) {
       // A job that keeps finding solutions still owes its watchers periodic progress.
       *out->emplace_back().mutable_progress() = InfoOf(job, false).statistics();
       cursor.last_progress = LeaseClock::now();
@@ -63,7 +67,7 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
   const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
                                                 std::chrono::duration<double>(timeout_s));
   collect();
-  while (out->empty() && !shutting_down_) {
+  while (added() == 0 && !shutting_down_) {
     if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) {
       *out->emplace_back().mutable_progress() = InfoOf(FindJob(id), false).statistics();
       cursor.last_progress = LeaseClock::now();
@@ -71,7 +75,7 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
     }
     collect();
   }
-  if (cursor.batch_solutions && !cursor.finished_sent && !out->empty() &&
+  if (cursor.batch_solutions && !cursor.finished_sent && added() > 0 &&
       out->back().has_solutions() && !shutting_down_) {
     // Without waking on each commit (a sleep, not the condition variable): more solutions join.
     lock.unlock();

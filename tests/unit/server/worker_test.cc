@@ -98,7 +98,13 @@ void WaitFor(Pred pred, const char* what) {
 std::vector<SolutionBox> FeedSolutions(JobManager& m, const std::string& id) {
   WatchCursor cursor;
   std::vector<v1::JobEvent> events;
-  while (!cursor.finished_sent) m.NextEvents(id, cursor, 0.05, &events);
+  for (int calls = 0; !cursor.finished_sent; ++calls) {
+    if (calls > 100000) {
+      ADD_FAILURE() << "the event feed never sent the final event";
+      break;
+    }
+    m.NextEvents(id, cursor, 0.05, &events);  // appended to one vector, as a watcher may
+  }
   std::vector<SolutionBox> out;
   for (const v1::JobEvent& e : events) {
     if (!e.has_solution()) continue;
@@ -255,6 +261,20 @@ TEST(Worker, DrainReturnsEveryPrefetchedTaskUnstarted) {
           "the job to finish");
   second.Stop();
   EXPECT_EQ(c.manager().Get(id, false).statistics().leases_expired(), 0u);
+  ExpectLocalBoxes(c.manager(), id, texts, 4);
+}
+
+// 2027 solutions: more than one NextEvents call carries (2000). The feed used to count the events
+// already in its output vector against that limit, so a caller keeping one vector stalled.
+TEST(Worker, AFeedLongerThanOneCallEndsWithEverySolution) {
+  Coordinator c(ManagerOptions{});
+  const ProblemTexts texts = Fourbar("0.008");
+  const std::string id = Submit(c.manager(), texts, 4);
+  RunningWorker worker(c.channel(), Options("w", 2));
+  WaitFor([&] { return c.manager().Get(id, false).state() == v1::JOB_STATE_SUCCEEDED; },
+          "the job to finish");
+  worker.Stop();
+  ASSERT_GT(c.manager().Get(id, false).statistics().solutions(), 2000u);
   ExpectLocalBoxes(c.manager(), id, texts, 4);
 }
 
