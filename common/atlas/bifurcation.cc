@@ -37,8 +37,9 @@ Eigen::VectorXd SmallestRightSingularVector(const Eigen::MatrixXd& m, Eigen::Par
 
 // Bisection, not false position: false position's first tries land next to the singular point,
 // where Newton from the far bracket end can reach the other branch and the bracket is then wrong.
-// (Stopping at sqrt(EPSILON)·R, the located point's real accuracy, also failed the figure-eight
-// test once the chart map reused its factorisation: the bracket is bisected to EPSILON.)
+// Bisection stops at sqrt(EPSILON)·R, the located point's real accuracy (design-notes.md), and at
+// a mapped point that jumped (Newton next to the singular point, reusing its factorisation, can
+// land on the other branch): the last point followed is kept.
 std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
                                                  const ChartFrame& a,
                                                  const Eigen::VectorXd& b_centre,
@@ -51,11 +52,17 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
   Eigen::VectorXd x = b_centre;  // warm start of every projection: the last point mapped
   Eigen::VectorXd mid_point = b_centre;
   const double length = tb.norm();
-  for (int it = 0; it < 60 && (hi - lo) * length > settings.epsilon; ++it) {
+  const double tolerance = std::max(settings.epsilon, std::sqrt(settings.epsilon) * settings.radius);
+  double last = 1.0;  // s of mid_point
+  for (int it = 0; it < 60 && (hi - lo) * length > tolerance; ++it) {
     const double mid = 0.5 * (lo + hi);
     const Eigen::VectorXd t = mid * tb;
     if (!(ChartToManifold(equations, a, t, x, settings, ws) < settings.epsilon)) return std::nullopt;
+    // Next to the singular point Newton may land on the other branch: a point much farther from
+    // the last one than the tangent step is not followed (the last point is as close as we get).
+    if ((x - mid_point).norm() > 4 * std::fabs(mid - last) * length + 1e-3 * settings.radius) break;
     mid_point = x;
+    last = mid;
     const int s = DegreeSign(equations, a, x, ws);
     if (s == 0) break;
     (s == s0 ? lo : hi) = mid;

@@ -26,7 +26,8 @@ bool DegreeChanges(const ManifoldEquations& equations, const ChartFrame& a,
                    const Eigen::VectorXd& b_centre, ChartWorkspace& ws);
 
 /// Bisects s in [0, 1] along t(s) = s T_a^T (b_centre - c_a), each point mapped to the manifold
-/// with a's chart map, for the sign change of the degree. nullopt when a projection fails.
+/// with a's chart map, for the sign change of the degree, until the bracket is sqrt(EPSILON)·R
+/// long or a mapped point jumps away from the last one. nullopt when a projection fails.
 std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
                                                  const ChartFrame& a,
                                                  const Eigen::VectorXd& b_centre,
