@@ -33,6 +33,24 @@ Eigen::VectorXd SmallestRightSingularVector(const Eigen::MatrixXd& m, Eigen::Par
   return v;
 }
 
+// J^+ f. With independent rows (the common case) J^T (J J^T)^-1 f by Cholesky, a few times cheaper
+// than the orthogonal decomposition, which remains for rank-deficient or ill-conditioned J
+// (redundant rows of matrix equations, points near a singularity).
+Eigen::VectorXd MinimumNormStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& f, double threshold) {
+  if (j.rows() > 0 && j.rows() <= j.cols()) {
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(j.rows(), j.rows());
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(j);
+    const Eigen::LLT<Eigen::MatrixXd> llt(gram);
+    if (llt.info() == Eigen::Success) {
+      const auto d = llt.matrixLLT().diagonal();
+      if (d.minCoeff() > 1e-6 * d.maxCoeff()) return j.transpose() * llt.solve(f);
+    }
+  }
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(j);
+  cod.setThreshold(threshold);
+  return cod.solve(f);
+}
+
 }  // namespace
 
 // Bisection, not false position: false position's first tries land next to the singular point,
@@ -77,28 +95,6 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
   p.null_vector = SmallestRightSingularVector(ws.square, ws.lu);
   return p;
 }
-
-namespace {
-
-// J^+ f. With independent rows (the common case) J^T (J J^T)^-1 f by Cholesky, a few times cheaper
-// than the orthogonal decomposition, which remains for rank-deficient or ill-conditioned J
-// (redundant rows of matrix equations, points near a singularity).
-Eigen::VectorXd MinimumNormStep(const Eigen::MatrixXd& j, const Eigen::VectorXd& f, double threshold) {
-  if (j.rows() > 0 && j.rows() <= j.cols()) {
-    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(j.rows(), j.rows());
-    gram.selfadjointView<Eigen::Lower>().rankUpdate(j);
-    const Eigen::LLT<Eigen::MatrixXd> llt(gram);
-    if (llt.info() == Eigen::Success) {
-      const auto d = llt.matrixLLT().diagonal();
-      if (d.minCoeff() > 1e-6 * d.maxCoeff()) return j.transpose() * llt.solve(f);
-    }
-  }
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(j);
-  cod.setThreshold(threshold);
-  return cod.solve(f);
-}
-
-}  // namespace
 
 bool ProjectToManifold(const ManifoldEquations& equations, Eigen::VectorXd& x,
                        const ChartSettings& settings, ChartWorkspace& ws) {

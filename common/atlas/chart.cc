@@ -131,8 +131,8 @@ bool AreNeighbours(const ChartFrame& a, const ChartFrame& b, const ChartSettings
   return std::fabs(det) >= 1 - settings.curvature;
 }
 
-double DegreeDeterminant(const ManifoldEquations& equations, const ChartFrame& frame,
-                         const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws) {
+int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
+               const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws) {
   const int b = static_cast<int>(frame.rows.size());
   const int k = static_cast<int>(frame.tangent.cols());
   ws.Reserve(equations, k);
@@ -140,12 +140,7 @@ double DegreeDeterminant(const ManifoldEquations& equations, const ChartFrame& f
   for (int i = 0; i < b; ++i) ws.square.row(i) = ws.j.row(frame.rows[i]);
   ws.square.bottomRows(k) = frame.tangent.transpose();
   ws.lu.compute(ws.square);
-  return ws.lu.determinant();
-}
-
-int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
-               const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws) {
-  const double det = DegreeDeterminant(equations, frame, x, ws);
+  const double det = ws.lu.determinant();
   return det > 0 ? 1 : (det < 0 ? -1 : 0);
 }
 

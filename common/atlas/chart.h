@@ -77,12 +77,8 @@ Eigen::VectorXd ManifoldToChart(const ChartFrame& frame, const Eigen::Ref<const 
 /// other's tangent space, and |det(T_a^T T_b)| >= 1 - CE.
 bool AreNeighbours(const ChartFrame& a, const ChartFrame& b, const ChartSettings& settings);
 
-/// det([J_B(x); T^T]) with B and T from frame: its sign is the chart "degree", whose change
-/// between neighbours reveals a bifurcation.
-double DegreeDeterminant(const ManifoldEquations& equations, const ChartFrame& frame,
-                         const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws);
-
-/// Sign (+1, -1, or 0 when singular) of DegreeDeterminant.
+/// Sign (+1, -1, or 0 when singular) of det([J_B(x); T^T]) with B and T from frame: the chart
+/// "degree" whose change between neighbours reveals a bifurcation.
 int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
                const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws);
 
