@@ -27,6 +27,7 @@
 #include "proto/convert.h"
 #include "proto/plan_convert.h"
 #include "proto/singular_convert.h"
+#include "hand_worker.h"
 #include "server/job_manager.h"
 #include "worker/atlas_expansions.h"
 #include "worker/plan_attempts.h"
@@ -110,43 +111,7 @@ plan::PlanResult LowestLocal(const Case& c, const plan::ConstrainedSpace& space,
   return {};
 }
 
-// The workers' part by hand, with the worker's problem cache (fetching from manager).
-class HandWorker {
- public:
-  explicit HandWorker(JobManager& manager)
-      : manager_(manager),
-        problems_([&manager](const std::string& h) { return manager.ProblemByHash(h); },
-                  [&manager](const std::string& h) { return manager.WorldFileByHash(h); }) {}
-  v1::TaskResult Run(const v1::Task& task) {
-    v1::TaskResult r;
-    r.set_lease_id(task.lease_id());
-    r.set_job_id(task.job_id());
-    const auto problem = problems_.Get(task.problem_hash());
-    if (task.has_attempt())
-      RunPlanAttempt(task, *problem, manifolds_, &r);
-    else
-      RunExpansions(task, *problem, manifolds_, &r);
-    return r;
-  }
-  bool Complete(const v1::TaskResult& r) {
-    google::protobuf::RepeatedPtrField<v1::TaskResult> one;
-    *one.Add() = r;
-    return manager_.Complete("hand", one)[0];
-  }
-  // Leases up to n tasks at a time and completes them in reverse order.
-  void Finish(const std::string& job, uint32_t n) {
-    for (int i = 0; i < 100000 && manager_.Get(job, false).state() < v1::JOB_STATE_SUCCEEDED; ++i) {
-      std::vector<v1::TaskResult> results;
-      for (const v1::Task& t : manager_.Lease("hand", n, 0)) results.push_back(Run(t));
-      for (auto it = results.rbegin(); it != results.rend(); ++it) EXPECT_TRUE(Complete(*it));
-    }
-  }
-
- private:
-  JobManager& manager_;
-  ProblemCache problems_;
-  ManifoldCache manifolds_;
-};
+using testing::HandWorker;
 
 TEST(JointsServiceTest, JointsWorldIsShippedAsJoints) {
   const Case c = JointsCase();
