@@ -12,34 +12,63 @@ size_t Atlas::CellHash::operator()(const Cell& c) const {
   return static_cast<size_t>(h);
 }
 
-void Atlas::Insert(int id) {
-  const Chart& chart = charts_[id];
-  if (grid_dims_.empty()) {
-    // The coordinates along which the first chart's tangent space moves most spread the charts.
-    std::vector<int> order(m_);
-    std::iota(order.begin(), order.end(), 0);
-    const Eigen::VectorXd w = chart.frame.tangent.rowwise().squaredNorm();
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return w(a) > w(b); });
-    grid_dims_.assign(order.begin(), order.begin() + std::min(m_, 3));
-  }
+Atlas::Cell Atlas::CellOf(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   Cell cell{0, 0, 0};
   const double side = 2 * settings_.radius;
-  for (size_t i = 0; i < grid_dims_.size(); ++i)
-    cell[i] = static_cast<int64_t>(std::floor(chart.frame.centre(grid_dims_[i]) / side));
-  grid_[cell].push_back(id);
+  for (int i = 0; i < grid_axes_.rows(); ++i)
+    cell[i] = static_cast<int64_t>(std::floor(grid_axes_.row(i).dot(x) / side));
+  return cell;
+}
+
+void Atlas::Insert(int id) {
+  if (grid_axes_.rows() == 0) {
+    // Until there are charts to spread, the coordinates along which the first chart's tangent
+    // space moves most.
+    std::vector<int> order(m_);
+    std::iota(order.begin(), order.end(), 0);
+    const Eigen::VectorXd w = charts_[id].frame.tangent.rowwise().squaredNorm();
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return w(a) > w(b); });
+    grid_axes_ = Eigen::MatrixXd::Zero(std::min(m_, 3), m_);
+    for (int i = 0; i < grid_axes_.rows(); ++i) grid_axes_(i, order[i]) = 1.0;
+  }
+  if (size() >= next_regrid_) {
+    next_regrid_ *= 4;
+    Regrid();  // files every chart, this one included
+    return;
+  }
+  grid_[CellOf(Centre(id))].push_back(id);
+}
+
+// Fixed coordinates spread a curved manifold badly (cyclooctane: about 880 candidates per query
+// for 8 within 2R); its principal directions spread it as well as any three can. The covariance
+// comes from at most 1024 evenly spaced centres, so a re-grid costs O(n·m) and, with the chart
+// count quadrupling between them, all of them together O(n·m) as well.
+void Atlas::Regrid() {
+  const int n = size();
+  const int stride = std::max(1, n / 1024);
+  const Eigen::Map<const Eigen::MatrixXd> all(centres_.data(), m_, n);
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(m_);
+  int used = 0;
+  for (int j = 0; j < n; j += stride, ++used) mean += all.col(j);
+  mean /= used;
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m_, m_);
+  for (int j = 0; j < n; j += stride) cov.selfadjointView<Eigen::Lower>().rankUpdate(all.col(j) - mean);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov.selfadjointView<Eigen::Lower>());
+  const int g = static_cast<int>(grid_axes_.rows());
+  grid_axes_ = eig.eigenvectors().rightCols(g).transpose();  // the g largest variances
+  grid_.clear();
+  for (int j = 0; j < n; ++j) grid_[CellOf(all.col(j))].push_back(j);
 }
 
 template <typename Visit>
 void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const {
-  if (grid_dims_.empty()) return;
-  const int g = static_cast<int>(grid_dims_.size());
-  const double side = 2 * settings_.radius;
-  int64_t base[3];
-  for (int i = 0; i < g; ++i) base[i] = static_cast<int64_t>(std::floor(x(grid_dims_[i]) / side));
+  if (grid_axes_.rows() == 0) return;
+  const int g = static_cast<int>(grid_axes_.rows());
+  const Cell base = CellOf(x);
   int count = 1;
   for (int i = 0; i < g; ++i) count *= 3;
-  // Cells in a fixed order, each listing its charts by increasing id: the visiting order does
-  // not depend on the hash table's layout.
+  const double reach2 = 4 * settings_.radius * settings_.radius;
+  std::vector<int> near;
   for (int code = 0; code < count; ++code) {
     Cell cell{0, 0, 0};
     int c = code;
@@ -47,8 +76,11 @@ void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit)
     const auto it = grid_.find(cell);
     if (it == grid_.end()) continue;
     for (int id : it->second)
-      if (!visit(id)) return;
+      if ((Centre(id) - x).squaredNorm() < reach2) near.push_back(id);
   }
+  std::sort(near.begin(), near.end());
+  for (int id : near)
+    if (!visit(id)) return;
 }
 
 Atlas::Atlas(int m, const ChartSettings& settings) : m_(m), settings_(settings) {}
@@ -62,12 +94,10 @@ int Atlas::AddChart(ChartFrame frame, int parent) {
   chart.parent = parent;
   chart.frame = std::move(frame);
   const Eigen::Map<const Eigen::VectorXd> c(chart.frame.centre.data(), m_);
-  const double reach2 = 4 * settings_.radius * settings_.radius;
   ForEachNear(c, [&](int j) {
     Chart& other = charts_[j];
     if (other.singular) return true;
-    const Eigen::Map<const Eigen::VectorXd> cj(centres_.data() + static_cast<size_t>(j) * m_, m_);
-    if ((cj - c).squaredNorm() >= reach2) return true;
+    const Eigen::Map<const Eigen::VectorXd> cj = Centre(j);
     if (!AreNeighbours(chart.frame, other.frame, settings_)) return true;
     // Equal radii: the bisecting plane of the two centres, seen from each chart.
     const Eigen::VectorXd tj = ManifoldToChart(chart.frame, cj);
@@ -137,8 +167,6 @@ int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
   ForEachNear(frame.centre, [&](int j) {
     const Chart& chart = charts_[j];
     if (chart.singular) return true;
-    // Neighbours are closer than 2R: this cheap test skips most of the grid's candidates.
-    if ((chart.frame.centre - frame.centre).squaredNorm() >= 4 * r * r) return true;
     if (ManifoldToChart(chart.frame, frame.centre).squaredNorm() > r * r) return true;
     if (!AreNeighbours(chart.frame, frame, settings_)) return true;
     found = j;

@@ -73,12 +73,21 @@ class Atlas {
   int CountSingular() const;
 
  private:
-  // Charts whose centres may lie within 2R of x: those in the 3^g grid cells (of side 2R, over g
-  // <= 3 coordinates) around x. A pre-filter only; callers test the real distance.
+  // Visits every chart whose centre lies within 2R of x, by increasing id (callers test their
+  // own, smaller distances), until visit returns false. The grid only gathers candidates, so the
+  // result does not depend on its layout.
   template <typename Visit>
   void ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const;
+  // Adds chart id to the grid; every so often re-chooses the grid's axes (Regrid).
   void Insert(int id);
+  // Takes as grid axes the principal directions of the centres so far and re-files every chart.
+  void Regrid();
+  // Chart id's centre in the contiguous copy.
+  Eigen::Map<const Eigen::VectorXd> Centre(int id) const {
+    return {centres_.data() + static_cast<size_t>(id) * m_, m_};
+  }
   using Cell = std::array<int64_t, 3>;  // grid cell (unused coordinates are 0)
+  Cell CellOf(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   struct CellHash {
     size_t operator()(const Cell& c) const;
   };
@@ -87,8 +96,10 @@ class Atlas {
   ChartSettings settings_;
   std::vector<Chart> charts_;
   std::vector<double> centres_;  // m values per chart, contiguous for the neighbour scan
-  // The grid coordinates: chosen at the first chart, where its tangent space moves most.
-  std::vector<int> grid_dims_;
+  // Cells of side 2R over the projections of the centres on g <= 3 orthonormal axes (rows),
+  // which shorten distances, so the 3^g cells around x hold every centre within 2R of x.
+  Eigen::MatrixXd grid_axes_;
+  int next_regrid_ = 64;  // chart count at which the axes are next re-chosen
   std::unordered_map<Cell, std::vector<int>, CellHash> grid_;
 };
 

@@ -142,17 +142,31 @@ void AtlasContinuation::GiveUpCorner(int id, const Eigen::VectorXd& corner) {
   mutable_atlas().mutable_chart(id).polytope.GiveUpAt(corner);
 }
 
+// Every neighbour's degree is measured at the child's centre from one evaluation of J there; a
+// sign change is located unless the singular point is already known (a singular chart within
+// R/2), which the search can tell before it ends.
 void AtlasContinuation::CheckBifurcations(int parent, int child) {
   if (options_.detect_bifurcations <= 0) return;
   std::vector<int> others{parent};
   if (options_.detect_bifurcations >= 2) others = mutable_atlas().chart(child).neighbours;
+  const Eigen::VectorXd b = mutable_atlas().chart(child).frame.centre;
+  ws_.Reserve(equations_, options_.chart.k);
+  child_f_.resize(ws_.f.size());
+  child_j_.resize(ws_.j.rows(), ws_.j.cols());
+  equations_.Evaluate(b, child_f_, child_j_);
+  const double near = options_.chart.radius / 2;
+  SingularSearch search;
+  search.known = [&](const Eigen::VectorXd& x, double u) {
+    return mutable_atlas().SingularChartNear(x, near - u) >= 0;
+  };
   for (int other : others) {
-    const ChartFrame a = mutable_atlas().chart(other).frame;
-    const Eigen::VectorXd b = mutable_atlas().chart(child).frame.centre;
-    if (mutable_atlas().chart(other).degree * DegreeSign(equations_, a, b, ws_) >= 0) continue;
-    std::optional<SingularPoint> p = LocateSingularPoint(equations_, a, b, options_.chart, ws_);
+    const Chart& o = mutable_atlas().chart(other);
+    if (o.degree * DegreeSignOfJacobian(o.frame, child_j_, ws_) >= 0) continue;
+    search.degree_at_a = o.degree;
+    const ChartFrame a = o.frame;  // a copy: adding charts below may move o
+    std::optional<SingularPoint> p = LocateSingularPoint(equations_, a, b, options_.chart, ws_, search);
     if (!p) continue;
-    if (mutable_atlas().SingularChartNear(p->x, options_.chart.radius / 2) >= 0) continue;
+    if (mutable_atlas().SingularChartNear(p->x, near) >= 0) continue;
     ++build_.stats.bifurcations;
     ChartFrame singular = a;
     singular.centre = p->x;

@@ -70,6 +70,8 @@ class AtlasContinuation {
   const AtlasOptions& options_;
   AtlasBuild build_;
   ChartWorkspace ws_;
+  Eigen::VectorXd child_f_;  // F and J at the chart whose neighbours' degrees are checked
+  Eigen::MatrixXd child_j_;
   // Min-heap on (priority, id): ties go to the older chart. May hold stale or repeated entries;
   // NextRound skips those.
   std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> heap_;

@@ -51,6 +51,10 @@ Eigen::VectorXd MinimumNormStep(const Eigen::MatrixXd& j, const Eigen::VectorXd&
   return cod.solve(f);
 }
 
+// A bound on |phi(t1) - phi(t2)| / |t1 - t2| for a chart map phi within its ball: the manifold
+// there is a graph over the tangent space tilted by less than 60 degrees (sqrt(1 + tan^2) = 2).
+constexpr double kMapStretch = 2.0;
+
 }  // namespace
 
 // Bisection, not false position: false position's first tries land next to the singular point,
@@ -61,10 +65,10 @@ Eigen::VectorXd MinimumNormStep(const Eigen::MatrixXd& j, const Eigen::VectorXd&
 std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
                                                  const ChartFrame& a,
                                                  const Eigen::VectorXd& b_centre,
-                                                 const ChartSettings& settings,
-                                                 ChartWorkspace& ws) {
+                                                 const ChartSettings& settings, ChartWorkspace& ws,
+                                                 const SingularSearch& search) {
   const Eigen::VectorXd tb = ManifoldToChart(a, b_centre);
-  const int s0 = DegreeSign(equations, a, a.centre, ws);
+  const int s0 = search.degree_at_a != 0 ? search.degree_at_a : DegreeSign(equations, a, a.centre, ws);
   double lo = 0.0;
   double hi = 1.0;
   Eigen::VectorXd x = b_centre;  // warm start of every projection: the last point mapped
@@ -84,6 +88,10 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
     const int s = DegreeSign(equations, a, x, ws);
     if (s == 0) break;
     (s == s0 ? lo : hi) = mid;
+    // x is an end of the bracket; whatever point is returned is the image of a bracket point, at
+    // most kMapStretch times farther from x than the bracket is long.
+    const double u = kMapStretch * (hi - lo) * length;
+    if (search.known && u <= settings.radius / 4 && search.known(x, u)) return std::nullopt;
   }
   SingularPoint p;
   p.x = mid_point;

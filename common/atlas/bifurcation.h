@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -25,13 +26,26 @@ struct SingularPoint {
 bool DegreeChanges(const ManifoldEquations& equations, const ChartFrame& a,
                    const Eigen::VectorXd& b_centre, ChartWorkspace& ws);
 
+/// What the caller already knows, to spare work in LocateSingularPoint.
+struct SingularSearch {
+  /// sign(det([J_B(c_a); T_a^T])) when known (the chart's stored degree); 0: computed.
+  int degree_at_a = 0;
+  /// known(x, u): true when the singular point is already recorded if it lies within u of x
+  /// (a singular chart closer than the caller's threshold minus u). Asked as the bracket shrinks,
+  /// with u bounding the distance from x to any point the bisection could still return, so the
+  /// search stops early exactly when its result would be discarded. Empty: never asked.
+  std::function<bool(const Eigen::VectorXd& x, double u)> known;
+};
+
 /// Bisects s in [0, 1] along t(s) = s T_a^T (b_centre - c_a), each point mapped to the manifold
 /// with a's chart map, for the sign change of the degree, until the bracket is sqrt(EPSILON)·R
-/// long or a mapped point jumps away from the last one. nullopt when a projection fails.
+/// long or a mapped point jumps away from the last one. nullopt when a projection fails or
+/// search.known says the point is already recorded.
 std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equations,
                                                  const ChartFrame& a,
                                                  const Eigen::VectorXd& b_centre,
-                                                 const ChartSettings& settings, ChartWorkspace& ws);
+                                                 const ChartSettings& settings, ChartWorkspace& ws,
+                                                 const SingularSearch& search = {});
 
 /// Minimum-norm Newton (x <- x - J^+ F) from x until ||F|| < epsilon; false when it diverges.
 bool ProjectToManifold(const ManifoldEquations& equations, Eigen::VectorXd& x,

@@ -133,11 +133,15 @@ bool AreNeighbours(const ChartFrame& a, const ChartFrame& b, const ChartSettings
 
 int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
                const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws) {
+  ws.Reserve(equations, static_cast<int>(frame.tangent.cols()));
+  equations.Evaluate(x, ws.f, ws.j);
+  return DegreeSignOfJacobian(frame, ws.j, ws);
+}
+
+int DegreeSignOfJacobian(const ChartFrame& frame, const Eigen::MatrixXd& jacobian, ChartWorkspace& ws) {
   const int b = static_cast<int>(frame.rows.size());
   const int k = static_cast<int>(frame.tangent.cols());
-  ws.Reserve(equations, k);
-  equations.Evaluate(x, ws.f, ws.j);
-  for (int i = 0; i < b; ++i) ws.square.row(i) = ws.j.row(frame.rows[i]);
+  for (int i = 0; i < b; ++i) ws.square.row(i) = jacobian.row(frame.rows[i]);
   ws.square.bottomRows(k) = frame.tangent.transpose();
   ws.lu.compute(ws.square);
   const double det = ws.lu.determinant();

@@ -82,6 +82,10 @@ bool AreNeighbours(const ChartFrame& a, const ChartFrame& b, const ChartSettings
 int DegreeSign(const ManifoldEquations& equations, const ChartFrame& frame,
                const Eigen::Ref<const Eigen::VectorXd>& x, ChartWorkspace& ws);
 
+/// The same sign from the Jacobian already evaluated at the point (all rows of the equations),
+/// so that one evaluation serves the degrees of several frames at one point.
+int DegreeSignOfJacobian(const ChartFrame& frame, const Eigen::MatrixXd& jacobian, ChartWorkspace& ws);
+
 /// Orients b's tangent basis like a's (flips its last column when det(T_a^T T_b) < 0), so that
 /// the degrees of neighbours are comparable.
 void OrientLike(const ChartFrame& a, ChartFrame& b);
