@@ -382,12 +382,41 @@ JobManager::Job* JobManager::PickJobForLease() {
   return best;
 }
 
+void JobManager::SeenLocked(const std::string& worker, uint32_t threads) {
+  WorkerStats& w = workers_[worker];
+  w.last_seen = LeaseClock::now();
+  if (threads > 0) w.threads = threads;
+}
+
+uint32_t JobManager::HungryThreadsLocked(const std::string& except) const {
+  // A live worker calls at least every lease_wait (1 s) or heartbeat (1 s); one silent for longer
+  // is gone or stuck, and keeping boxes back for it would only slow the others.
+  const auto recent = LeaseClock::now() - std::chrono::seconds(3);
+  uint32_t hungry = 0;
+  for (const auto& [id, w] : workers_) {
+    if (id == except || w.last_seen < recent) continue;
+    const uint32_t threads = std::max<uint32_t>(w.threads, 1);
+    if (w.held < threads) hungry += threads - w.held;
+  }
+  return hungry;
+}
+
 void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std::vector<v1::Task>* tasks) {
+  // A task ends after task_boxes boxes; only then do its unfinished boxes reach the frontier for
+  // others. While the frontier holds fewer boxes than there are threads waiting for one (at the
+  // start it holds the root alone), tasks get this share of the budget, so that they come back
+  // split soon instead of leaving the rest of the pool idle for a whole task.
+  constexpr uint32_t kShortFrontierShare = 16;
   const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
                                                 std::chrono::duration<double>(options_.lease_seconds));
+  WorkerStats& me = workers_[worker];
+  const uint32_t my_threads = std::max<uint32_t>(me.threads, 1);
+  const uint32_t hungry_others = HungryThreadsLocked(worker);
   for (uint32_t n = 0; n < max_tasks; ++n) {
     Job* job = PickJobForLease();
     if (!job) break;
+    if (job->search && me.held >= my_threads && job->search->pending() <= hungry_others)
+      break;  // a prefetch would take the last boxes from threads that have none
     const uint64_t lease_id = next_lease_id_++;
     if (job->atlas || job->plan) {
       if (!(job->atlas ? LeaseAtlasLocked(*job, worker, lease_id, deadline, tasks)
@@ -395,28 +424,36 @@ void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std:
         break;
       continue;
     }
-    std::optional<cuik::Lease> lease = job->search->LeaseNext(lease_id, worker, deadline);
+    // A worker with nothing while others explore the job (it starved) takes the largest subtree
+    // pending; one that keeps going takes the next in search order.
+    const bool steal = me.held == 0 && job->search->leased() > 0;
+    std::optional<cuik::Lease> lease = job->search->LeaseNext(lease_id, worker, deadline, steal);
     if (!lease) break;
     if (job->state == v1::JOB_STATE_QUEUED) job->state = v1::JOB_STATE_RUNNING;
     lease_owner_job_[lease_id] = job->id;
     lease_worker_[lease_id] = worker;
-    WorkerStats& w = workers_[worker];
-    ++w.tasks_leased;
-    w.last_seen = LeaseClock::now();
+    ++me.held;
+    ++me.tasks_leased;
+    me.last_seen = LeaseClock::now();
+    const uint32_t hungry = hungry_others + (my_threads > me.held ? my_threads - me.held : 0);
+    const bool short_frontier = job->search->pending() < hungry;
     v1::Task& t = tasks->emplace_back();
     t.set_lease_id(lease_id);
     t.set_job_id(job->id);
     t.set_problem_hash(job->hash);
     *t.mutable_root() = ToProto(lease->node);
-    t.set_budget_boxes(options_.task_boxes);
+    t.set_budget_boxes(short_frontier ? std::max<uint32_t>(1, options_.task_boxes / kShortFrontierShare)
+                                      : options_.task_boxes);
     t.set_budget_ms(options_.task_ms);
     t.set_lease_seconds(options_.lease_seconds);
     ++counters_.tasks_leased;
   }
 }
 
-std::vector<v1::Task> JobManager::Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms) {
+std::vector<v1::Task> JobManager::Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms,
+                                        uint32_t threads) {
   std::unique_lock lock(mutex_);
+  SeenLocked(worker, threads);
   std::vector<v1::Task> tasks;
   const auto give_up = LeaseClock::now() + std::chrono::milliseconds(wait_ms);
   while (!shutting_down_) {
@@ -429,8 +466,10 @@ std::vector<v1::Task> JobManager::Lease(const std::string& worker, uint32_t max_
 
 std::vector<bool> JobManager::Complete(const std::string& worker,
                                        const google::protobuf::RepeatedPtrField<v1::TaskResult>& results,
-                                       uint32_t lease_tasks, std::vector<v1::Task>* leased) {
+                                       uint32_t lease_tasks, std::vector<v1::Task>* leased,
+                                       uint32_t threads) {
   std::unique_lock lock(mutex_);
+  SeenLocked(worker, threads);
   const uint64_t first_ticket = log_.last_ticket() + 1;
   ++counters_.complete_calls;
   std::vector<bool> accepted;
@@ -480,12 +519,14 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     o.counters = FromProto(r.counters());
     const std::string root_path = lease->node.path;
     const uint64_t first_sequence = job->search->solutions().size();
-    // The store's copy of the boxes; the search takes the originals.
+    // The store's copy of the boxes; the search takes the originals. The solutions go encoded,
+    // one buffer for all of them instead of two allocations per box.
     StoredCompletion& stored = batch.emplace_back();
     stored.job_id = job->id;
     stored.root_path = root_path;
     stored.unfinished = o.unfinished;
-    stored.solutions = o.solutions;
+    for (const SolutionBox& s : o.solutions) AppendSolution(s, &stored.run);
+    stored.run_count = static_cast<uint32_t>(o.solutions.size());
     stored.first_sequence = first_sequence;
     job->search->Complete(r.lease_id(), std::move(o));
     ForgetLease(r.lease_id());
@@ -614,7 +655,11 @@ void JobManager::ExpiryLoop() {
 
 void JobManager::ForgetLease(uint64_t lease_id) {
   lease_owner_job_.erase(lease_id);
-  lease_worker_.erase(lease_id);
+  auto holder = lease_worker_.find(lease_id);
+  if (holder == lease_worker_.end()) return;
+  auto w = workers_.find(holder->second);
+  if (w != workers_.end() && w->second.held > 0) --w->second.held;
+  lease_worker_.erase(holder);
 }
 
 }  // namespace cuik

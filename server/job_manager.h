@@ -92,12 +92,15 @@ class JobManager {
   void Delete(const std::string& id, const std::string& caller, bool admin);
 
   /// Up to max_tasks leases, fairly across jobs; waits up to wait_ms for work when there is none.
-  std::vector<v1::Task> Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms);
+  /// threads: the worker's exploring threads (0: unknown, as last reported or 1).
+  std::vector<v1::Task> Lease(const std::string& worker, uint32_t max_tasks, uint32_t wait_ms,
+                              uint32_t threads = 0);
   /// Applies results and returns, per result, whether it was accepted, once they are durable
   /// (concurrent calls share one store transaction). With lease_tasks > 0, also leases up to that
   /// many new tasks into *leased, without waiting for work.
   std::vector<bool> Complete(const std::string& worker, const google::protobuf::RepeatedPtrField<v1::TaskResult>& results,
-                             uint32_t lease_tasks = 0, std::vector<v1::Task>* leased = nullptr);
+                             uint32_t lease_tasks = 0, std::vector<v1::Task>* leased = nullptr,
+                             uint32_t threads = 0);
   /// The linger (ms) to ask of workers so that the active ones (seen in the last 10 s) together
   /// call CompleteTasks at most max_complete_rate times a second; 0 while they are few.
   uint32_t LingerHintMs();
@@ -134,6 +137,11 @@ class JobManager {
   // Waits (without mutex_) until the writes up to ticket are durable; aborts when they cannot be.
   void WaitDurableOrDie(uint64_t ticket);
   void LeaseLocked(const std::string& worker, uint32_t max_tasks, std::vector<v1::Task>* tasks);
+  // Records that worker called now, with threads exploring threads (0: keep what is known).
+  void SeenLocked(const std::string& worker, uint32_t threads);
+  // Threads of the workers other than `except`, seen lately, that hold fewer leases than they
+  // have threads: those waiting (or about to wait) for a box.
+  uint32_t HungryThreadsLocked(const std::string& except) const;
   // Solutions of a job that are durable (the only ones watchers see).
   size_t VisibleSolutions(Job& job, uint64_t durable_ticket);
   void ForgetLease(uint64_t lease_id);
@@ -193,6 +201,7 @@ class JobManager {
   struct WorkerStats {
     uint64_t tasks_leased = 0, tasks_completed = 0, tasks_rejected = 0, leases_expired = 0, boxes = 0;
     uint32_t threads = 0, busy_threads = 0;
+    uint32_t held = 0;  // leases it holds now (granted, not yet completed, expired or dropped)
     LeaseClock::time_point first_seen = LeaseClock::now(), last_seen = LeaseClock::now();
   };
   std::map<std::string, WorkerStats> workers_;

@@ -70,6 +70,7 @@ v1::Task& JobManager::GrantLease(Job& job, const std::string& worker, uint64_t l
   lease_owner_job_[lease_id] = job.id;
   lease_worker_[lease_id] = worker;
   WorkerStats& w = workers_[worker];
+  ++w.held;
   ++w.tasks_leased;
   w.last_seen = LeaseClock::now();
   ++counters_.tasks_leased;

@@ -14,9 +14,9 @@ void JobSearch::AddPending(SearchNode node) { frontier_.Push(std::move(node)); }
 void JobSearch::RestoreSolution(SolutionBox solution) { solutions_.push_back(std::move(solution)); }
 
 std::optional<Lease> JobSearch::LeaseNext(uint64_t lease_id, const std::string& worker,
-                                          LeaseClock::time_point deadline) {
+                                          LeaseClock::time_point deadline, bool steal) {
   if (frontier_.empty() || Finished()) return std::nullopt;
-  Lease lease{lease_id, frontier_.Pop().node, deadline, worker};
+  Lease lease{lease_id, frontier_.Pop(steal), deadline, worker};
   leased_fraction_ += std::ldexp(1.0, -lease.node.depth());
   leases_.Add(lease_id, lease);
   return lease;
@@ -54,7 +54,7 @@ std::vector<uint64_t> JobSearch::ExpireLeases(LeaseClock::time_point now) {
 std::vector<uint64_t> JobSearch::Clear() {
   std::vector<uint64_t> dropped = leases_.Clear();
   leased_fraction_ = 0;
-  while (!frontier_.empty()) frontier_.Pop();
+  frontier_.Clear();
   return dropped;
 }
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "solve/frontier.h"
+#include "server/lease_frontier.h"
 #include "solve/solve_result.h"
 #include "server/lease_table.h"
 
@@ -48,8 +48,11 @@ class JobSearch {
     leases_expired_ = expired;
     duplicate_completions_ = duplicates;
   }
-  /// Leases the first pending box in search order to worker until deadline; nullopt if none.
-  std::optional<Lease> LeaseNext(uint64_t lease_id, const std::string& worker, LeaseClock::time_point deadline);
+  /// Leases the first pending box in search order to worker until deadline (with steal, for a
+  /// worker that holds nothing, the last in a depth-first search: see LeaseFrontier); nullopt if
+  /// none.
+  std::optional<Lease> LeaseNext(uint64_t lease_id, const std::string& worker, LeaseClock::time_point deadline,
+                                 bool steal = false);
   /// Applies a completion. False (and no change) when lease_id is not an active lease: a late or
   /// duplicate completion.
   bool Complete(uint64_t lease_id, TaskOutcome outcome);
@@ -81,7 +84,7 @@ class JobSearch {
  private:
   void Accumulate(const SolveStatistics& c);
 
-  Frontier frontier_;
+  LeaseFrontier frontier_;
   int n_solutions_;
   LeaseTable<Lease> leases_;
   double leased_fraction_ = 0;

@@ -18,6 +18,8 @@ CREATE TABLE IF NOT EXISTS nodes(
 CREATE TABLE IF NOT EXISTS solutions(
   job TEXT, seq INTEGER, path TEXT, bounds BLOB, verified INTEGER, lp_error INTEGER, seconds REAL,
   PRIMARY KEY(job, seq)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS solution_runs(
+  job TEXT, seq INTEGER, count INTEGER, data BLOB, PRIMARY KEY(job, seq)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS records(
   job TEXT, seq INTEGER, data BLOB, PRIMARY KEY(job, seq)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS files(
@@ -43,7 +45,60 @@ void BindBlob(sqlite3_stmt* s, int i, const std::string& v) {
   sqlite3_bind_blob(s, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
 }
 
+// A run: per solution, u32 path length, the path, u8 flags (1 verified, 2 LP error), f64 seconds,
+// u32 intervals, then (lo, hi) doubles; all little-endian as EncodeBox (this machine's order).
+template <typename T>
+void Put(std::string* out, T v) {
+  out->append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+template <typename T>
+T Take(const std::string& in, size_t* at) {
+  if (in.size() - *at < sizeof(T)) throw std::runtime_error("job store: truncated solution run");
+  T v;
+  std::memcpy(&v, in.data() + *at, sizeof v);
+  *at += sizeof v;
+  return v;
+}
+
 }  // namespace
+
+void AppendSolution(const SolutionBox& s, std::string* run) {
+  run->reserve(run->size() + 17 + s.path.size() + s.box.size() * 2 * sizeof(double));
+  Put<uint32_t>(run, static_cast<uint32_t>(s.path.size()));
+  run->append(s.path);
+  Put<uint8_t>(run, static_cast<uint8_t>((s.verified ? 1 : 0) | (s.lp_error ? 2 : 0)));
+  Put<double>(run, s.seconds);
+  Put<uint32_t>(run, static_cast<uint32_t>(s.box.size()));
+  for (const Interval& x : s.box) {
+    Put<double>(run, x.lo);
+    Put<double>(run, x.hi);
+  }
+}
+
+std::vector<SolutionBox> DecodeSolutions(const std::string& run, size_t count) {
+  std::vector<SolutionBox> out(count);
+  size_t at = 0;
+  for (SolutionBox& s : out) {
+    const uint32_t path = Take<uint32_t>(run, &at);
+    if (run.size() - at < path) throw std::runtime_error("job store: truncated solution run");
+    s.path.assign(run, at, path);
+    at += path;
+    const uint8_t flags = Take<uint8_t>(run, &at);
+    s.verified = (flags & 1) != 0;
+    s.lp_error = (flags & 2) != 0;
+    s.seconds = Take<double>(run, &at);
+    const uint32_t n = Take<uint32_t>(run, &at);
+    if ((run.size() - at) / (2 * sizeof(double)) < n) throw std::runtime_error("job store: truncated solution run");
+    s.box.resize(n);
+    for (Interval& x : s.box) {
+      x.lo = Take<double>(run, &at);
+      x.hi = Take<double>(run, &at);
+    }
+  }
+  if (at != run.size()) throw std::runtime_error("job store: solution run longer than its count");
+  return out;
+}
 
 std::string EncodeBox(const Box& box) {
   std::string blob(box.size() * 2 * sizeof(double), '\0');
@@ -82,9 +137,7 @@ JobStore::JobStore(const std::string& dir) {
   Exec(kSchema);
   insert_node_ = Prepare("INSERT OR REPLACE INTO nodes(job, path, bounds) VALUES(?1, ?2, ?3)");
   delete_node_ = Prepare("DELETE FROM nodes WHERE job = ?1 AND path = ?2");
-  insert_solution_ = Prepare(
-      "INSERT OR REPLACE INTO solutions(job, seq, path, bounds, verified, lp_error, seconds) "
-      "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  insert_run_ = Prepare("INSERT OR REPLACE INTO solution_runs(job, seq, count, data) VALUES(?1, ?2, ?3, ?4)");
   update_stats_ = Prepare("UPDATE jobs SET statistics = ?2 WHERE id = ?1");
   insert_record_ = Prepare("INSERT OR REPLACE INTO records(job, seq, data) VALUES(?1, ?2, ?3)");
   begin_ = Prepare("BEGIN");
@@ -96,7 +149,7 @@ JobStore::JobStore(const std::string& dir) {
 }
 
 JobStore::~JobStore() {
-  for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_solution_, update_stats_, insert_record_, begin_,
+  for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_run_, update_stats_, insert_record_, begin_,
                           commit_, savepoint_, release_, rollback_to_})
     sqlite3_finalize(s);
   sqlite3_close(db_);
@@ -156,16 +209,17 @@ void JobStore::InsertNode(const std::string& job, const SearchNode& node) {
   if (sqlite3_step(insert_node_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
 }
 
-void JobStore::InsertSolution(const std::string& job, uint64_t sequence, const SolutionBox& s) {
-  sqlite3_reset(insert_solution_);
-  BindText(insert_solution_, 1, job);
-  sqlite3_bind_int64(insert_solution_, 2, static_cast<sqlite3_int64>(sequence));
-  BindText(insert_solution_, 3, s.path);
-  BindBlob(insert_solution_, 4, EncodeBox(s.box));
-  sqlite3_bind_int(insert_solution_, 5, s.verified);
-  sqlite3_bind_int(insert_solution_, 6, s.lp_error);
-  sqlite3_bind_double(insert_solution_, 7, s.seconds);
-  if (sqlite3_step(insert_solution_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+void JobStore::InsertRun(const std::string& job, uint64_t first_sequence, uint32_t count, const std::string& run) {
+  sqlite3_reset(insert_run_);
+  BindText(insert_run_, 1, job);
+  sqlite3_bind_int64(insert_run_, 2, static_cast<sqlite3_int64>(first_sequence));
+  sqlite3_bind_int64(insert_run_, 3, count);
+  // Bound without a copy: the statement is reset (and the binding dropped) before run goes.
+  sqlite3_bind_blob(insert_run_, 4, run.data(), static_cast<int>(run.size()), SQLITE_STATIC);
+  const int rc = sqlite3_step(insert_run_);
+  sqlite3_reset(insert_run_);
+  sqlite3_clear_bindings(insert_run_);
+  if (rc != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
 }
 
 void JobStore::CreateJob(const StoredJob& job, const SearchNode& root) {
@@ -228,8 +282,13 @@ void JobStore::ApplyCompletions(const std::vector<StoredCompletion>& completions
       BindText(delete_node_, 2, c.root_path);
       if (sqlite3_step(delete_node_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
       for (const SearchNode& n : c.unfinished) InsertNode(c.job_id, n);
-      uint64_t seq = c.first_sequence;
-      for (const SolutionBox& s : c.solutions) InsertSolution(c.job_id, seq++, s);
+      if (c.run_count > 0) {
+        InsertRun(c.job_id, c.first_sequence, c.run_count, c.run);
+      } else if (!c.solutions.empty()) {
+        std::string run;
+        for (const SolutionBox& s : c.solutions) AppendSolution(s, &run);
+        InsertRun(c.job_id, c.first_sequence, static_cast<uint32_t>(c.solutions.size()), run);
+      }
       if (!c.statistics) continue;  // a later completion of the job in this call stores them
       sqlite3_reset(update_stats_);
       BindText(update_stats_, 1, c.job_id);
@@ -258,6 +317,7 @@ void JobStore::DropPending(const std::string& id) {
 void JobStore::DeleteJob(const std::string& id) {
   Atomically([&] {
     for (const char* sql : {"DELETE FROM nodes WHERE job = ?1", "DELETE FROM solutions WHERE job = ?1",
+                            "DELETE FROM solution_runs WHERE job = ?1",
                             "DELETE FROM records WHERE job = ?1", "DELETE FROM files WHERE job = ?1",
                             "DELETE FROM jobs WHERE id = ?1"}) {
       Statement s{Prepare(sql)};
@@ -291,18 +351,30 @@ std::vector<StoredJobContents> JobStore::LoadAll() {
     BindText(nodes.stmt, 1, c.job.id);
     while (sqlite3_step(nodes.stmt) == SQLITE_ROW)
       c.pending.push_back({DecodeBox(ColumnText(nodes.stmt, 1)), ColumnText(nodes.stmt, 0)});
+    // By sequence number: rows of stores written before runs, then runs.
+    std::map<uint64_t, SolutionBox> by_sequence;
     Statement sols{Prepare(
-        "SELECT path, bounds, verified, lp_error, seconds FROM solutions WHERE job = ?1 ORDER BY seq")};
+        "SELECT seq, path, bounds, verified, lp_error, seconds FROM solutions WHERE job = ?1 ORDER BY seq")};
     BindText(sols.stmt, 1, c.job.id);
     while (sqlite3_step(sols.stmt) == SQLITE_ROW) {
-      SolutionBox s;
-      s.path = ColumnText(sols.stmt, 0);
-      s.box = DecodeBox(ColumnText(sols.stmt, 1));
-      s.verified = sqlite3_column_int(sols.stmt, 2) != 0;
-      s.lp_error = sqlite3_column_int(sols.stmt, 3) != 0;
-      s.seconds = sqlite3_column_double(sols.stmt, 4);
-      c.solutions.push_back(std::move(s));
+      SolutionBox& s = by_sequence[static_cast<uint64_t>(sqlite3_column_int64(sols.stmt, 0))];
+      s.path = ColumnText(sols.stmt, 1);
+      s.box = DecodeBox(ColumnText(sols.stmt, 2));
+      s.verified = sqlite3_column_int(sols.stmt, 3) != 0;
+      s.lp_error = sqlite3_column_int(sols.stmt, 4) != 0;
+      s.seconds = sqlite3_column_double(sols.stmt, 5);
     }
+    Statement runs{Prepare("SELECT seq, count, data FROM solution_runs WHERE job = ?1 ORDER BY seq")};
+    BindText(runs.stmt, 1, c.job.id);
+    while (sqlite3_step(runs.stmt) == SQLITE_ROW) {
+      uint64_t seq = static_cast<uint64_t>(sqlite3_column_int64(runs.stmt, 0));
+      const int64_t count = sqlite3_column_int64(runs.stmt, 1);
+      if (count < 0) throw std::runtime_error("job store: negative solution run count");
+      for (SolutionBox& s : DecodeSolutions(ColumnText(runs.stmt, 2), static_cast<size_t>(count)))
+        by_sequence[seq++] = std::move(s);
+    }
+    c.solutions.reserve(by_sequence.size());
+    for (auto& [seq, s] : by_sequence) c.solutions.push_back(std::move(s));
     Statement records{Prepare("SELECT data FROM records WHERE job = ?1 ORDER BY seq")};
     BindText(records.stmt, 1, c.job.id);
     while (sqlite3_step(records.stmt) == SQLITE_ROW) c.records.push_back(ColumnText(records.stmt, 0));

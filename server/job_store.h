@@ -1,6 +1,10 @@
 // The coordinator's durable job store: SQLite in WAL mode under the data directory. Every change
 // of a job's search (boxes added and removed, solutions, counters) is written in a transaction
 // before the coordinator acknowledges it, so a restarted coordinator resumes every job exactly.
+// The solutions of one completion are one row of `solution_runs` (a run: their sequence numbers
+// follow the first), not a row each: a task of a curve-like problem finds hundreds, and a row per
+// solution made their B-tree inserts the largest part of the coordinator's CPU. Stores written
+// before runs keep their `solutions` rows, which are still read.
 #pragma once
 
 #include <cstdint>
@@ -48,7 +52,16 @@ struct StoredCompletion {
   std::vector<SolutionBox> solutions;       ///< solutions to add
   uint64_t first_sequence = 0;              ///< sequence number of solutions[0]
   std::optional<std::string> statistics;  ///< serialized counters after it (none: unchanged)
+  /// The solutions already encoded as a run (AppendSolution), stored instead of `solutions` when
+  /// run_count > 0: the coordinator encodes them once under its lock instead of copying each box.
+  std::string run;
+  uint32_t run_count = 0;  ///< solutions in run
 };
+
+/// Appends s to a run of solutions in the store's encoding.
+void AppendSolution(const SolutionBox& s, std::string* run);
+/// The count solutions of a run; throws std::runtime_error when it is malformed.
+std::vector<SolutionBox> DecodeSolutions(const std::string& run, size_t count);
 
 /// SQLite-backed store. Thread-compatible: callers serialise access (the coordinator writes only
 /// through a CommitLog). Each write is atomic: one that throws leaves no trace, also inside an
@@ -105,13 +118,13 @@ class JobStore {
   void InsertNode(const std::string& job, const SearchNode& node);
   void InsertJob(const StoredJob& job);
   void InsertRecord(const std::string& job, uint64_t seq, const std::string& data);
-  void InsertSolution(const std::string& job, uint64_t sequence, const SolutionBox& s);
+  void InsertRun(const std::string& job, uint64_t first_sequence, uint32_t count, const std::string& run);
 
   sqlite3* db_ = nullptr;
   bool durable_ = false;
   sqlite3_stmt* insert_node_ = nullptr;
   sqlite3_stmt* delete_node_ = nullptr;
-  sqlite3_stmt* insert_solution_ = nullptr;
+  sqlite3_stmt* insert_run_ = nullptr;
   sqlite3_stmt* update_stats_ = nullptr;
   sqlite3_stmt* insert_record_ = nullptr;
   sqlite3_stmt* begin_ = nullptr;

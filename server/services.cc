@@ -95,7 +95,7 @@ grpc::Status WorkServiceImpl::LeaseTasks(grpc::ServerContext* ctx, const v1::Lea
   const uint32_t max_tasks = std::min<uint32_t>(std::max<uint32_t>(req->max_tasks(), 1), 256);
   const uint32_t wait_ms = std::min<uint32_t>(req->wait_ms(), 30000);
   return Guarded("LeaseTasks", [&] {
-    for (v1::Task& t : manager_.Lease(req->worker_id(), max_tasks, wait_ms)) *resp->add_tasks() = std::move(t);
+    for (v1::Task& t : manager_.Lease(req->worker_id(), max_tasks, wait_ms, req->threads())) *resp->add_tasks() = std::move(t);
   });
 }
 
@@ -107,7 +107,7 @@ grpc::Status WorkServiceImpl::CompleteTasks(grpc::ServerContext* ctx, const v1::
   return Guarded("CompleteTasks", [&] {
     std::vector<v1::Task> tasks;
     const uint32_t more = std::min<uint32_t>(req->lease_tasks(), 256);
-    for (bool ok : manager_.Complete(req->worker_id(), req->results(), more, &tasks)) resp->add_accepted(ok);
+    for (bool ok : manager_.Complete(req->worker_id(), req->results(), more, &tasks, req->threads())) resp->add_accepted(ok);
     for (v1::Task& t : tasks) *resp->add_tasks() = std::move(t);
     resp->set_linger_ms(manager_.LingerHintMs());
   });

@@ -144,6 +144,9 @@ std::optional<v1::TaskResult> Worker::Explore(const StartedTask& started, const 
     for (const SearchNode& n : r.unfinished) *result.add_unfinished() = ToProto(n);
     *result.mutable_counters() = ToProto(r.counters);
     counters_.boxes += r.counters.boxes_processed;
+    spdlog::debug("worker {}: task {} (depth {}): {} boxes, {} unfinished, {} solutions in {:.1f} ms",
+                  options_.worker_id, task.lease_id(), task.root().path().size(), r.counters.boxes_processed,
+                  r.unfinished.size(), r.solutions.size(), 1e3 * r.counters.wall_seconds);
   } catch (const std::exception& e) {
     spdlog::warn("worker {}: task {} of job {} not completed: {}", options_.worker_id, task.lease_id(), task.job_id(),
                  e.what());
@@ -170,6 +173,7 @@ std::vector<v1::Task> Worker::Deliver(const std::vector<v1::TaskResult>& batch, 
   req.set_worker_id(options_.worker_id);
   for (const v1::TaskResult& r : batch) *req.add_results() = r;
   req.set_lease_tasks(want);
+  req.set_threads(static_cast<uint32_t>(std::max(1, options_.threads)));
   for (int attempt = 0; attempt < 20; ++attempt) {
     grpc::ClientContext ctx;
     Authorize(ctx);
@@ -211,6 +215,7 @@ void Worker::LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) {
     req.set_worker_id(options_.worker_id);
     req.set_max_tasks(want);
     req.set_wait_ms(options_.lease_wait_ms);
+    req.set_threads(static_cast<uint32_t>(std::max(1, options_.threads)));
     v1::LeaseTasksResponse resp;
     const grpc::Status s = stub_->LeaseTasks(&ctx, req, &resp);
     pipeline.Received(want, {resp.tasks().begin(), resp.tasks().end()});

@@ -328,6 +328,14 @@ void PartPairs(TaskSettings task, int rounds) {
   PrintSpread("1 worker / embedded (same round)", one_vs_embedded);
   PrintSpread("2 workers / 1 worker (same round)", two_vs_one);
   PrintSpread("embedded / local (same round)", embedded_vs_local);
+  // The targets: 1 worker within 10% of the local solve, N workers at least 0.9 N times.
+  std::vector<double> one_vs_local, speedup_two;
+  for (size_t r = 0; r < walls[0].size(); ++r) {
+    one_vs_local.push_back(walls[2][r] / walls[0][r]);
+    speedup_two.push_back(walls[0][r] / walls[3][r]);
+  }
+  PrintSpread("1 worker / local (same round; target <= 1.1)", one_vs_local);
+  PrintSpread("local / 2 workers (same round; target >= 1.8)", speedup_two);
   PrintSpread("1 worker: busy share of the wall time", busy[0]);
   PrintSpread("2 workers: busy share of the wall time", busy[1]);
 }

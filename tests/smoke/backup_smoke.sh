@@ -28,13 +28,13 @@ start() {  # start DATA_DIR THREADS: a coordinator and one worker; sets $port
 start "$work/data" 1
 job=$("$build/client/cuik" submit "$problem" --set SIGMA=0.1 --server "127.0.0.1:$port")
 for _ in $(seq 100); do  # wait for some committed solutions, so the copy is mid-job
-  n=$(sqlite3 "$work/data/jobs.sqlite" "select count(*) from solutions" 2>/dev/null || echo 0)
+  n=$(sqlite3 "$work/data/jobs.sqlite" "select (select count(*) from solutions) + (select coalesce(sum(count), 0) from solution_runs)" 2>/dev/null || echo 0)
   [ "${n:-0}" -gt 500 ] && break
   sleep 0.1
 done
 sqlite3 "$work/data/jobs.sqlite" "VACUUM INTO '$work/backup.sqlite'"
 check=$(sqlite3 "$work/backup.sqlite" "PRAGMA integrity_check")
-copied=$(sqlite3 "$work/backup.sqlite" "select count(*) from solutions")
+copied=$(sqlite3 "$work/backup.sqlite" "select (select count(*) from solutions) + (select coalesce(sum(count), 0) from solution_runs)")
 frontier=$(sqlite3 "$work/backup.sqlite" "select count(*) from nodes")
 echo "backup while running: integrity $check, $copied solutions, $frontier frontier boxes"
 [ "$check" = ok ] || { echo "FAILED: the backup is not consistent"; exit 1; }

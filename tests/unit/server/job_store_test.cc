@@ -1,9 +1,11 @@
 // JobStore: what is written survives closing and reopening the database (the coordinator's
 // restart), completions are applied as one transaction, deletes remove every row of one job only,
-// and boxes round-trip bit for bit (infinities and signed zeros included).
+// boxes round-trip bit for bit (infinities and signed zeros included), and solutions stored one
+// row each by earlier coordinators load together with the runs written now.
 #include "server/job_store.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -204,6 +206,75 @@ TEST(JobStore, InfiniteBoundsSurviveTheDatabase) {
   EXPECT_EQ(all[0].pending[0].box[0].lo, -inf);
   EXPECT_EQ(all[0].pending[0].box[0].hi, inf);
   EXPECT_TRUE(std::signbit(all[0].pending[0].box[1].lo));
+}
+
+TEST(JobStore, SolutionRunsRoundTripAndRefuseTruncation) {
+  std::vector<SolutionBox> sols = {Solution("0101", 0.25, true), Solution("", -3, false)};
+  sols[1].box.push_back(Interval(-std::numeric_limits<double>::infinity(), -0.0));
+  std::string run;
+  for (const SolutionBox& s : sols) AppendSolution(s, &run);
+  const std::vector<SolutionBox> back = DecodeSolutions(run, sols.size());
+  ASSERT_EQ(back.size(), sols.size());
+  for (size_t i = 0; i < sols.size(); ++i) {
+    EXPECT_EQ(back[i].path, sols[i].path);
+    ASSERT_EQ(back[i].box.size(), sols[i].box.size());
+    for (size_t k = 0; k < sols[i].box.size(); ++k) {
+      EXPECT_TRUE(SameBits(back[i].box[k].lo, sols[i].box[k].lo));
+      EXPECT_TRUE(SameBits(back[i].box[k].hi, sols[i].box[k].hi));
+    }
+    EXPECT_EQ(back[i].verified, sols[i].verified);
+    EXPECT_EQ(back[i].lp_error, sols[i].lp_error);
+    EXPECT_EQ(back[i].seconds, sols[i].seconds);
+  }
+  EXPECT_THROW(DecodeSolutions(run.substr(0, run.size() - 1), sols.size()), std::runtime_error);
+  EXPECT_THROW(DecodeSolutions(run, sols.size() + 1), std::runtime_error);
+  EXPECT_THROW(DecodeSolutions(run, sols.size() - 1), std::runtime_error);
+}
+
+TEST(JobStore, SolutionRowsOfEarlierStoresLoadWithRuns) {
+  TempDir dir;
+  const std::vector<SearchNode> none;
+  const std::vector<SolutionBox> later = {Solution("10", 0.7, true), Solution("11", 0.8, false)};
+  {
+    JobStore store(dir.path());
+    store.CreateJob(Job("j", 1), Node("", 0, 1));
+  }
+  {
+    // Solutions 0 and 1 as a coordinator before runs wrote them: one row each.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((fs::path(dir.path()) / "jobs.sqlite").c_str(), &db), SQLITE_OK);
+    for (int seq = 0; seq < 2; ++seq) {
+      const std::string bounds = EncodeBox(Solution("", 0.1 * seq, true).box);
+      sqlite3_stmt* s = nullptr;
+      ASSERT_EQ(sqlite3_prepare_v2(db,
+                                   "INSERT INTO solutions(job, seq, path, bounds, verified, lp_error, seconds) "
+                                   "VALUES('j', ?1, ?2, ?3, 1, 0, 2.5)",
+                                   -1, &s, nullptr),
+                SQLITE_OK);
+      sqlite3_bind_int(s, 1, seq);
+      const std::string path = "0" + std::to_string(seq);
+      sqlite3_bind_text(s, 2, path.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_blob(s, 3, bounds.data(), static_cast<int>(bounds.size()), SQLITE_TRANSIENT);
+      EXPECT_EQ(sqlite3_step(s), SQLITE_DONE);
+      sqlite3_finalize(s);
+    }
+    sqlite3_close(db);
+  }
+  {
+    JobStore store(dir.path());
+    store.ApplyCompletions({{"j", "", none, later, 2, "s"}});
+  }
+  JobStore reopened(dir.path());
+  const auto all = reopened.LoadAll();
+  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(all[0].solutions.size(), 4u);
+  const char* paths[] = {"00", "01", "10", "11"};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(all[0].solutions[i].path, paths[i]) << i;
+  EXPECT_EQ(all[0].solutions[1].box, Solution("", 0.1, true).box);
+  EXPECT_EQ(all[0].solutions[1].seconds, 2.5);
+  EXPECT_FALSE(all[0].solutions[3].verified);
+  reopened.DeleteJob("j");
+  EXPECT_TRUE(reopened.LoadAll().empty());
 }
 
 }  // namespace

@@ -36,7 +36,10 @@ class StoreWriteLock {
   /// Number of solution rows the store holds (read inside the lock's own transaction).
   int StoredSolutions() {
     sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db_, "SELECT COUNT(*) FROM solutions", -1, &s, nullptr);
+    sqlite3_prepare_v2(db_,
+                       "SELECT (SELECT COUNT(*) FROM solutions) + "
+                       "(SELECT COALESCE(SUM(count), 0) FROM solution_runs)",
+                       -1, &s, nullptr);
     const int n = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
     sqlite3_finalize(s);
     return n;
