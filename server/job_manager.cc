@@ -525,8 +525,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     stored.job_id = job->id;
     stored.root_path = root_path;
     stored.unfinished = o.unfinished;
-    for (const SolutionBox& s : o.solutions) AppendSolution(s, &stored.run);
-    stored.run_count = static_cast<uint32_t>(o.solutions.size());
+    for (const SolutionBox& s : o.solutions) stored.solutions.Append(s);
     stored.first_sequence = first_sequence;
     job->search->Complete(r.lease_id(), std::move(o));
     ForgetLease(r.lease_id());

@@ -63,7 +63,9 @@ T Take(const std::string& in, size_t* at) {
 
 }  // namespace
 
-void AppendSolution(const SolutionBox& s, std::string* run) {
+void SolutionRun::Append(const SolutionBox& s) {
+  std::string* run = &data_;
+  ++count_;
   run->reserve(run->size() + 17 + s.path.size() + s.box.size() * 2 * sizeof(double));
   Put<uint32_t>(run, static_cast<uint32_t>(s.path.size()));
   run->append(s.path);
@@ -76,7 +78,7 @@ void AppendSolution(const SolutionBox& s, std::string* run) {
   }
 }
 
-std::vector<SolutionBox> DecodeSolutions(const std::string& run, size_t count) {
+std::vector<SolutionBox> SolutionRun::Decode(const std::string& run, size_t count) {
   std::vector<SolutionBox> out(count);
   size_t at = 0;
   for (SolutionBox& s : out) {
@@ -282,13 +284,7 @@ void JobStore::ApplyCompletions(const std::vector<StoredCompletion>& completions
       BindText(delete_node_, 2, c.root_path);
       if (sqlite3_step(delete_node_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
       for (const SearchNode& n : c.unfinished) InsertNode(c.job_id, n);
-      if (c.run_count > 0) {
-        InsertRun(c.job_id, c.first_sequence, c.run_count, c.run);
-      } else if (!c.solutions.empty()) {
-        std::string run;
-        for (const SolutionBox& s : c.solutions) AppendSolution(s, &run);
-        InsertRun(c.job_id, c.first_sequence, static_cast<uint32_t>(c.solutions.size()), run);
-      }
+      if (!c.solutions.empty()) InsertRun(c.job_id, c.first_sequence, c.solutions.size(), c.solutions.data());
       if (!c.statistics) continue;  // a later completion of the job in this call stores them
       sqlite3_reset(update_stats_);
       BindText(update_stats_, 1, c.job_id);
@@ -370,7 +366,7 @@ std::vector<StoredJobContents> JobStore::LoadAll() {
       uint64_t seq = static_cast<uint64_t>(sqlite3_column_int64(runs.stmt, 0));
       const int64_t count = sqlite3_column_int64(runs.stmt, 1);
       if (count < 0) throw std::runtime_error("job store: negative solution run count");
-      for (SolutionBox& s : DecodeSolutions(ColumnText(runs.stmt, 2), static_cast<size_t>(count)))
+      for (SolutionBox& s : SolutionRun::Decode(ColumnText(runs.stmt, 2), static_cast<size_t>(count)))
         by_sequence[seq++] = std::move(s);
     }
     c.solutions.reserve(by_sequence.size());

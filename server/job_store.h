@@ -44,24 +44,40 @@ struct StoredJobContents {
   std::map<std::string, std::string> files;  ///< its world's files: SHA-256 -> bytes
 };
 
+/// Solutions with consecutive sequence numbers in the store's encoding: one buffer for all of
+/// them (the coordinator encodes a completion's solutions once, instead of copying every box).
+class SolutionRun {
+ public:
+  SolutionRun() = default;
+  /// The run of these solutions.
+  SolutionRun(const std::vector<SolutionBox>& solutions) {  // NOLINT: implicit, as a vector
+    for (const SolutionBox& s : solutions) Append(s);
+  }
+  /// Appends a solution.
+  void Append(const SolutionBox& s);
+  /// The solutions in order; throws std::runtime_error when data was not a run of count.
+  static std::vector<SolutionBox> Decode(const std::string& data, size_t count);
+  /// The encoded solutions.
+  const std::string& data() const { return data_; }
+  /// Number of solutions.
+  uint32_t size() const { return count_; }
+  /// True when it holds none.
+  bool empty() const { return count_ == 0; }
+
+ private:
+  std::string data_;
+  uint32_t count_ = 0;
+};
+
 /// One task completion to apply: remove root, add unfinished boxes and solutions, store counters.
 struct StoredCompletion {
   std::string job_id;                       ///< job
   std::string root_path;                    ///< the leased box, now done
   std::vector<SearchNode> unfinished;       ///< boxes to add
-  std::vector<SolutionBox> solutions;       ///< solutions to add
-  uint64_t first_sequence = 0;              ///< sequence number of solutions[0]
+  SolutionRun solutions;                    ///< solutions to add
+  uint64_t first_sequence = 0;              ///< sequence number of the first solution
   std::optional<std::string> statistics;  ///< serialized counters after it (none: unchanged)
-  /// The solutions already encoded as a run (AppendSolution), stored instead of `solutions` when
-  /// run_count > 0: the coordinator encodes them once under its lock instead of copying each box.
-  std::string run;
-  uint32_t run_count = 0;  ///< solutions in run
 };
-
-/// Appends s to a run of solutions in the store's encoding.
-void AppendSolution(const SolutionBox& s, std::string* run);
-/// The count solutions of a run; throws std::runtime_error when it is malformed.
-std::vector<SolutionBox> DecodeSolutions(const std::string& run, size_t count);
 
 /// SQLite-backed store. Thread-compatible: callers serialise access (the coordinator writes only
 /// through a CommitLog). Each write is atomic: one that throws leaves no trace, also inside an

@@ -202,14 +202,15 @@ TEST_F(JobManagerTest, FailedJobStopsItsLeases) {
   JobManager m(options_);
   const std::string id = m.Submit(Request(ExampleTexts("fourbar/fourbar")), "alice").job_id();
   HandWorker worker(m);
-  // Split the root into exactly two children (a one-box budget), then lease both.
-  const std::vector<v1::Task> root = m.Lease("w", 1, 0);
+  // Split the root into exactly two children (a one-box budget), then lease both (as the worker
+  // that completes them: another worker seen without a box would be left one of the two).
+  const std::vector<v1::Task> root = m.Lease("hand", 1, 0);
   ASSERT_EQ(root.size(), 1u);
   v1::Task one_box = root[0];
   one_box.set_budget_boxes(1);
   ASSERT_EQ(worker.Complete({worker.Explore(one_box)}), 1);
   ASSERT_EQ(m.Get(id, false).statistics().pending_boxes(), 2u);
-  const std::vector<v1::Task> tasks = m.Lease("w", 2, 0);
+  const std::vector<v1::Task> tasks = m.Lease("hand", 2, 0);
   ASSERT_EQ(tasks.size(), 2u);
   // The first child comes back with three unfinished boxes: more than the limit, the job fails.
   v1::TaskResult big;
@@ -225,10 +226,10 @@ TEST_F(JobManagerTest, FailedJobStopsItsLeases) {
   ASSERT_EQ(failed.state(), v1::JOB_STATE_FAILED);
   EXPECT_NE(failed.message().find("pending boxes"), std::string::npos) << failed.message();
   // The other lease is of no use any more: the worker is told to stop, its result is dropped.
-  EXPECT_EQ(m.Heartbeat("w", {tasks[1].lease_id()}), std::vector<uint64_t>{tasks[1].lease_id()});
+  EXPECT_EQ(m.Heartbeat("hand", {tasks[1].lease_id()}), std::vector<uint64_t>{tasks[1].lease_id()});
   EXPECT_EQ(worker.Complete({worker.Explore(tasks[1])}), 0);
   EXPECT_EQ(m.Get(id, false).statistics().leased_boxes(), 0u);
-  EXPECT_TRUE(m.Lease("w", 1, 0).empty());
+  EXPECT_TRUE(m.Lease("hand", 1, 0).empty());
   EXPECT_EQ(m.active_jobs(), 0);
 }
 
@@ -364,10 +365,10 @@ TEST_F(JobManagerTest, CompletionFromBeforeARestartIsStale) {
     JobManager first(options_);
     id = first.Submit(Request(texts), "alice").job_id();
     HandWorker worker(first);
-    v1::Task root = first.Lease("w", 1, 0).at(0);
+    v1::Task root = first.Lease("hand", 1, 0).at(0);
     root.set_budget_boxes(1);
     ASSERT_EQ(worker.Complete({worker.Explore(root)}), 1);
-    const std::vector<v1::Task> children = first.Lease("w", 2, 0);
+    const std::vector<v1::Task> children = first.Lease("hand", 2, 0);
     ASSERT_EQ(children.size(), 2u);
     for (const v1::Task& t : children) stale.push_back(worker.Explore(t));
   }

@@ -211,9 +211,9 @@ TEST(JobStore, InfiniteBoundsSurviveTheDatabase) {
 TEST(JobStore, SolutionRunsRoundTripAndRefuseTruncation) {
   std::vector<SolutionBox> sols = {Solution("0101", 0.25, true), Solution("", -3, false)};
   sols[1].box.push_back(Interval(-std::numeric_limits<double>::infinity(), -0.0));
-  std::string run;
-  for (const SolutionBox& s : sols) AppendSolution(s, &run);
-  const std::vector<SolutionBox> back = DecodeSolutions(run, sols.size());
+  const SolutionRun run(sols);
+  EXPECT_EQ(run.size(), sols.size());
+  const std::vector<SolutionBox> back = SolutionRun::Decode(run.data(), sols.size());
   ASSERT_EQ(back.size(), sols.size());
   for (size_t i = 0; i < sols.size(); ++i) {
     EXPECT_EQ(back[i].path, sols[i].path);
@@ -226,9 +226,10 @@ TEST(JobStore, SolutionRunsRoundTripAndRefuseTruncation) {
     EXPECT_EQ(back[i].lp_error, sols[i].lp_error);
     EXPECT_EQ(back[i].seconds, sols[i].seconds);
   }
-  EXPECT_THROW(DecodeSolutions(run.substr(0, run.size() - 1), sols.size()), std::runtime_error);
-  EXPECT_THROW(DecodeSolutions(run, sols.size() + 1), std::runtime_error);
-  EXPECT_THROW(DecodeSolutions(run, sols.size() - 1), std::runtime_error);
+  const std::string& data = run.data();
+  EXPECT_THROW(SolutionRun::Decode(data.substr(0, data.size() - 1), sols.size()), std::runtime_error);
+  EXPECT_THROW(SolutionRun::Decode(data, sols.size() + 1), std::runtime_error);
+  EXPECT_THROW(SolutionRun::Decode(data, sols.size() - 1), std::runtime_error);
 }
 
 TEST(JobStore, SolutionRowsOfEarlierStoresLoadWithRuns) {

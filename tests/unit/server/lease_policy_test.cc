@@ -80,8 +80,8 @@ TEST_F(LeasePolicyTest, PrefetchLeavesTheLastBoxToAWorkerWithNone) {
   options_.lease_seconds = 30;
   JobManager m(options_);
   HandWorker hand(m);
+  EXPECT_TRUE(m.Lease("b", 1, 0, 1).empty());  // b is there before the job
   m.Submit(Request(ExampleTexts("welding2D/welding2D")), "alice");
-  EXPECT_TRUE(m.Lease("b", 1, 0, 1).empty());
   // a takes the root and then asks for as many as it likes: while b has none, a keeps at most
   // all but one of the pending boxes beyond its own thread's task.
   std::vector<v1::Task> tasks = m.Lease("a", 8, 0, 1);
