@@ -12,6 +12,9 @@ namespace cuik {
 namespace {
 // How long a batched feed waits after the first new solution for others to join its message.
 constexpr auto kCoalesceWindow = std::chrono::milliseconds(20);
+// The window is slept in steps, ending early once the job is over: its final event (what a
+// client waits for) should not sit out the rest of the window, up to 2% of a one-second job.
+constexpr auto kCoalesceStep = std::chrono::milliseconds(2);
 }  // namespace
 
 void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s,
@@ -78,9 +81,12 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
   if (cursor.batch_solutions && !cursor.finished_sent && added() > 0 &&
       out->back().has_solutions() && !shutting_down_) {
     // Without waking on each commit (a sleep, not the condition variable): more solutions join.
-    lock.unlock();
-    std::this_thread::sleep_for(kCoalesceWindow);
-    lock.lock();
+    const auto until = LeaseClock::now() + kCoalesceWindow;
+    do {
+      lock.unlock();
+      std::this_thread::sleep_for(std::min<LeaseClock::duration>(kCoalesceStep, until - LeaseClock::now()));
+      lock.lock();
+    } while (LeaseClock::now() < until && !shutting_down_ && !FindJob(id).Done());
     collect();
   }
 }
