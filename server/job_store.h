@@ -1,6 +1,10 @@
 // The coordinator's durable job store: SQLite in WAL mode under the data directory. Every change
 // of a job's search (boxes added and removed, solutions, counters) is written in a transaction
 // before the coordinator acknowledges it, so a restarted coordinator resumes every job exactly.
+// The solutions of one completion are one row of `solution_runs` (a run: their sequence numbers
+// follow the first), not a row each: a task of a curve-like problem finds hundreds, and a row per
+// solution made their B-tree inserts the largest part of the coordinator's CPU. Stores written
+// before runs keep their `solutions` rows, which are still read.
 #pragma once
 
 #include <cstdint>
@@ -40,13 +44,38 @@ struct StoredJobContents {
   std::map<std::string, std::string> files;  ///< its world's files: SHA-256 -> bytes
 };
 
+/// Solutions with consecutive sequence numbers in the store's encoding: one buffer for all of
+/// them (the coordinator encodes a completion's solutions once, instead of copying every box).
+class SolutionRun {
+ public:
+  SolutionRun() = default;
+  /// The run of these solutions.
+  SolutionRun(const std::vector<SolutionBox>& solutions) {  // NOLINT: implicit, as a vector
+    for (const SolutionBox& s : solutions) Append(s);
+  }
+  /// Appends a solution.
+  void Append(const SolutionBox& s);
+  /// The solutions in order; throws std::runtime_error when data was not a run of count.
+  static std::vector<SolutionBox> Decode(const std::string& data, size_t count);
+  /// The encoded solutions.
+  const std::string& data() const { return data_; }
+  /// Number of solutions.
+  uint32_t size() const { return count_; }
+  /// True when it holds none.
+  bool empty() const { return count_ == 0; }
+
+ private:
+  std::string data_;
+  uint32_t count_ = 0;
+};
+
 /// One task completion to apply: remove root, add unfinished boxes and solutions, store counters.
 struct StoredCompletion {
   std::string job_id;                       ///< job
   std::string root_path;                    ///< the leased box, now done
   std::vector<SearchNode> unfinished;       ///< boxes to add
-  std::vector<SolutionBox> solutions;       ///< solutions to add
-  uint64_t first_sequence = 0;              ///< sequence number of solutions[0]
+  SolutionRun solutions;                    ///< solutions to add
+  uint64_t first_sequence = 0;              ///< sequence number of the first solution
   std::optional<std::string> statistics;  ///< serialized counters after it (none: unchanged)
 };
 
@@ -105,13 +134,13 @@ class JobStore {
   void InsertNode(const std::string& job, const SearchNode& node);
   void InsertJob(const StoredJob& job);
   void InsertRecord(const std::string& job, uint64_t seq, const std::string& data);
-  void InsertSolution(const std::string& job, uint64_t sequence, const SolutionBox& s);
+  void InsertRun(const std::string& job, uint64_t first_sequence, uint32_t count, const std::string& run);
 
   sqlite3* db_ = nullptr;
   bool durable_ = false;
   sqlite3_stmt* insert_node_ = nullptr;
   sqlite3_stmt* delete_node_ = nullptr;
-  sqlite3_stmt* insert_solution_ = nullptr;
+  sqlite3_stmt* insert_run_ = nullptr;
   sqlite3_stmt* update_stats_ = nullptr;
   sqlite3_stmt* insert_record_ = nullptr;
   sqlite3_stmt* begin_ = nullptr;
