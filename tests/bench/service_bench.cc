@@ -1,6 +1,7 @@
 // Service benchmark: what the distributed path costs against the plain threaded driver.
-//   throughput  welding2D (SIGMA=0.1): SolveLocally, the embedded service, and real
-//               cuik-coordinator + cuik-worker processes on 127.0.0.1 (1, 2, 4 workers)
+//   throughput  welding2D (SIGMA=0.1), or --problem with --set: SolveLocally, the embedded
+//               service, and real cuik-coordinator + cuik-worker processes on 127.0.0.1
+//               (1, 2, 4 workers)
 //   pairs       (only when asked) rounds of SolveLocally, embedded, 1 and 2 worker processes back
 //               to back, with the ratios taken within each round (a shared machine's load drifts)
 //   overhead    coordinator cost per task with synthetic completions (each task returns two
@@ -12,7 +13,7 @@
 // PR_SET_PDEATHSIG) when this program itself dies.
 //
 //   cuik_service_bench [--part all|throughput|pairs|overhead|scale] [--workers 1,2,4] [--rounds 5]
-//                      [--scale-n ...] [--bin-dir BUILD]
+//                      [--scale-n ...] [--bin-dir BUILD] [--problem STEM] [--set KEY=VALUE ...]
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <grpcpp/grpcpp.h>
@@ -211,16 +212,26 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   return row;
 }
 
+// The problem of parts 1 and 1b: a .cuik path without its extension (its .param beside it is
+// read too) and parameter overrides.
+std::string g_problem = CUIK_SOURCE_DIR "/examples/welding2D/welding2D";
+std::vector<std::string> g_overrides = {"SIGMA=0.1"};
+
+std::string ProblemLabel() {
+  std::string label = fs::path(g_problem).filename().string();
+  for (const std::string& o : g_overrides) label += " --set " + o;
+  return label;
+}
+
 void PartThroughput(const std::vector<int>& worker_counts, TaskSettings task, int repeat) {
-  const cuik::ProblemTexts texts =
-      LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
+  const cuik::ProblemTexts texts = LoadTexts(g_problem, g_overrides);
   const auto t0 = Clock::now();
   const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
   const double prepare_s = Since(t0);
   std::printf(
-      "\n== 1. Throughput: welding2D --set SIGMA=0.1, seed 1; tasks of %u boxes / %u ms; "
+      "\n== 1. Throughput: %s, seed 1; tasks of %u boxes / %u ms; "
       "wall from submit to finished; best of %d ==\n",
-      task.boxes, task.ms, repeat);
+      ProblemLabel().c_str(), task.boxes, task.ms, repeat);
   std::printf(
       "parse + prepare in this process: %.3f s (the coordinator and every worker do it once per "
       "job)\n",
@@ -287,13 +298,12 @@ void PrintSpread(const char* what, const std::vector<double>& v) {
 /// On a shared machine the load drifts between runs: each round runs every configuration back to
 /// back, and the ratios are taken within a round.
 void PartPairs(TaskSettings task, int rounds) {
-  const cuik::ProblemTexts texts =
-      LoadTexts(CUIK_SOURCE_DIR "/examples/welding2D/welding2D", {"SIGMA=0.1"});
+  const cuik::ProblemTexts texts = LoadTexts(g_problem, g_overrides);
   const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
   std::printf(
-      "\n== 1b. Paired rounds: welding2D --set SIGMA=0.1; tasks of %u boxes / %u ms; wall s of "
+      "\n== 1b. Paired rounds: %s; tasks of %u boxes / %u ms; wall s of "
       "SolveLocally 1 thread, EmbeddedService 1 thread, 1 and 2 worker processes x 1 thread ==\n",
-      task.boxes, task.ms);
+      ProblemLabel().c_str(), task.boxes, task.ms);
   std::printf(
       "busy: the share of the job's wall time the worker threads spent exploring (1 - idle)\n");
   std::printf("%5s %9s %9s %9s %9s %9s %9s %8s %8s  %s\n", "round", "local", "embedded", "1 worker",
@@ -698,6 +708,12 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat, "Part 1: runs per row (the fastest is shown)")
       ->capture_default_str();
   int rounds = 5;
+  app.add_option("--problem", g_problem,
+                 "Parts 1 and 1b: a .cuik file's path without .cuik (a .world needs `cuik "
+                 "equations` first; its .param is read when present)")
+      ->capture_default_str();
+  app.add_option("--set", g_overrides, "Parts 1 and 1b: KEY=VALUE parameter overrides (replace the default)")
+      ->capture_default_str();
   app.add_option("--rounds", rounds, "Part pairs: rounds of local, embedded, 1 and 2 workers")
       ->capture_default_str();
   app.add_option("--depth", depth, "Part 2: depth limit of the synthetic tree (2^(d+1)-1 tasks)")
