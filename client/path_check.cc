@@ -48,7 +48,7 @@ int CheckPathFile(const ProblemRequest& request, const std::string& file, double
     const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
     const bool in_domain = p->equations->InDomain(x, params.epsilon);
     const bool free = !p->options.valid || p->options.valid(x);
-    const double step = i == 0 ? 0.0 : (x - previous).norm();
+    const double step = i == 0 ? 0.0 : p->equations->topology().Distance(x, previous);
     longest = std::max(longest, step);
     previous = x;
     const double sigma = measure ? measure->SmallestSingularValue(x) : 0.0;

@@ -17,6 +17,7 @@
 
 #include "atlas/atlas_builder.h"
 #include "atlas/atlas_format.h"
+#include "atlas/topology.h"
 #include "client/atlas_problem.h"
 #include "client/commands.h"
 #include "client/connection.h"
@@ -129,7 +130,7 @@ int WriteRemotePath(const PlanCommandOptions& o, const AtlasProblem& p, const v1
   if (!best.atlas_text().empty()) WriteTextFileAtomically(p.loaded.base + ".atlas", best.atlas_text());
   std::cout << fmt::format("seed {}: solved in {:.4f} s, {} nodes, {} charts; path: {} points, length {:.6g} -> {}, {}.rrt{}\n",
                            best.seed(), best.seconds(), best.nodes(), best.charts(), path.points.size(),
-                           plan::PathLength(path), out, p.loaded.base,
+                           plan::PathLength(path, p.equations->topology()), out, p.loaded.base,
                            best.atlas_text().empty() ? "" : ", " + p.loaded.base + ".atlas");
   if (measure)
     std::cout << fmt::format("smallest sigma_min along the path: {:.6g} (inputs {})\n", SmallestSigma(*measure, path),
@@ -146,11 +147,21 @@ int ManifoldDimension(const AtlasProblem& p, const std::string& start_file) {
   return atlas::ManifoldDimensionAt(*p.equations, x, p.options.chart.epsilon);
 }
 
-double RowsLength(const std::vector<std::vector<double>>& rows) {
+// circular: the columns that are angles of period 2 pi (their steps go the short way round).
+double RowsLength(const std::vector<std::vector<double>>& rows, const std::vector<int>& circular = {}) {
   double length = 0;
+  std::vector<bool> wraps;
+  for (int c : circular) {
+    if (c >= static_cast<int>(wraps.size())) wraps.resize(c + 1, false);
+    wraps[c] = true;
+  }
   for (size_t i = 1; i < rows.size(); ++i) {
     double d2 = 0;
-    for (size_t j = 0; j < rows[i].size(); ++j) d2 += (rows[i][j] - rows[i - 1][j]) * (rows[i][j] - rows[i - 1][j]);
+    for (size_t j = 0; j < rows[i].size(); ++j) {
+      double d = rows[i][j] - rows[i - 1][j];
+      if (j < wraps.size() && wraps[j]) d = atlas::WrapAngle(d);
+      d2 += d * d;
+    }
     length += std::sqrt(d2);
   }
   return length;
@@ -205,7 +216,8 @@ int RunPlan(const PlanCommandOptions& o) {
   WriteTextFileAtomically(base + "_path.sol", plan::PathFileText(rows));
   std::cout << fmt::format("path: {} points, length {:.6g} (planner coordinates), {:.6g} (file variables) "
                            "-> {}_path.sol, {}.rrt{}\n",
-                           r.path.points.size(), plan::PathLength(r.path), RowsLength(rows), base, base,
+                           r.path.points.size(), plan::PathLength(r.path, p->equations->topology()),
+                           RowsLength(rows, CircularPathColumns(*p)), base, base,
                            r.atlas ? ", " + base + ".atlas" : "");
   if (measure)
     std::cout << fmt::format("smallest sigma_min along the path: {:.6g} (inputs {})\n", SmallestSigma(*measure, r.path),
@@ -239,14 +251,17 @@ int RunSmooth(const PlanCommandOptions& o) {
   WriteTextFileAtomically(out, plan::PathFileText(PathRows(*p, smooth)));
   std::cout << fmt::format("{} smoothing of {}: {} -> {} points, length {:.6g} -> {:.6g}; {} of {} "
                            "connections replaced a segment; {:.4f} s -> {}\n",
-                           o.method, in, path.points.size(), smooth.points.size(), plan::PathLength(path),
-                           plan::PathLength(smooth), stats.replaced, stats.attempts, stats.seconds, out);
+                           o.method, in, path.points.size(), smooth.points.size(), plan::PathLength(path, p->equations->topology()),
+                           plan::PathLength(smooth, p->equations->topology()), stats.replaced, stats.attempts, stats.seconds, out);
   return 0;
 }
 
-int RunPathLength(const std::string& file) {
+int RunPathLength(const std::string& file, const std::vector<int>& circular) {
   const auto rows = plan::ParsePathFile(ReadTextFile(file, uint64_t{256} << 20), file);
-  std::cout << fmt::format("{:.9g}\n", RowsLength(rows));
+  for (int c : circular)
+    if (c < 0 || (!rows.empty() && c >= static_cast<int>(rows[0].size())))
+      throw InputError({file, 1, 1}, fmt::format("--circular column {} is not a column of the file", c));
+  std::cout << fmt::format("{:.9g}\n", RowsLength(rows, circular));
   return 0;
 }
 
@@ -291,11 +306,15 @@ void RegisterPlanCommands(CLI::App& app, int* exit_code) {
   cmd->callback([smooth, exit_code] { *exit_code = RunSmooth(*smooth); });
 
   auto length = std::make_shared<std::string>();
+  auto circular = std::make_shared<std::vector<int>>();
   cmd = app.add_subcommand("path-length",
                            "Length of a path file: the sum of the Euclidean distances between "
                            "consecutive steps, in the file's variables");
   cmd->add_option("file", *length, "A _path.sol or _path_s.sol file")->required();
-  cmd->callback([length, exit_code] { *exit_code = RunPathLength(*length); });
+  cmd->add_option("--circular", *circular,
+                  "Columns (0-based) that are angles of period 2 pi: their steps go the short way round")
+      ->delimiter(',');
+  cmd->callback([length, circular, exit_code] { *exit_code = RunPathLength(*length, *circular); });
 }
 
 }  // namespace cuik

@@ -78,6 +78,7 @@ std::optional<Eigen::VectorXd> OnManifold(const AtlasProblem& p, const std::vect
   Eigen::VectorXd f(p.equations->rows());
   p.equations->Residuals(x, f);
   *residual = f.norm();
+  p.equations->topology().Normalise(x);  // sin and cos do not move: angles are kept in (-pi, pi]
   if (*residual <= p.options.chart.epsilon) return x;
   if (*residual > std::max(1e-4, 100 * p.options.chart.epsilon)) return std::nullopt;
   atlas::ChartWorkspace ws;
@@ -160,6 +161,15 @@ std::vector<double> PathRowOf(const PreparedSystem& prepared, const System& orig
 
 std::vector<double> PathRow(const AtlasProblem& p, const Eigen::VectorXd& x) {
   return PathRowOf(p.prepared, p.loaded.ready.original, x);
+}
+
+std::vector<int> CircularPathColumns(const AtlasProblem& p) {
+  const System& s = p.loaded.ready.original;
+  const std::vector<int> ids = SystemVariables(s);
+  std::vector<int> out;
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (s.variables[ids[i]].circular) out.push_back(static_cast<int>(i));
+  return out;
 }
 
 std::vector<std::vector<double>> PathRows(const AtlasProblem& p, const plan::Path& path) {

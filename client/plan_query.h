@@ -36,6 +36,8 @@ plan::PlanQuery ReadPlanQuery(const AtlasProblem& p, const plan::ConstrainedSpac
 std::vector<double> PathRowOf(const PreparedSystem& prepared, const System& original, const Eigen::VectorXd& x);
 /// A point of the simplified system as a path-file row.
 std::vector<double> PathRow(const AtlasProblem& p, const Eigen::VectorXd& x);
+/// The columns of a path-file row that are angles of period 2 pi (circular SYSTEM variables).
+std::vector<int> CircularPathColumns(const AtlasProblem& p);
 /// The rows of a path.
 std::vector<std::vector<double>> PathRows(const AtlasProblem& p, const plan::Path& path);
 /// The simplified point of a path-file row (scalar worlds: rebuilt from the link variables as a

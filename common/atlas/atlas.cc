@@ -24,8 +24,11 @@ void Atlas::Insert(int id) {
   }
   Cell cell{0, 0, 0};
   const double side = 2 * settings_.radius;
-  for (size_t i = 0; i < grid_dims_.size(); ++i)
-    cell[i] = static_cast<int64_t>(std::floor(chart.frame.centre(grid_dims_[i]) / side));
+  for (size_t i = 0; i < grid_dims_.size(); ++i) {
+    const int d = grid_dims_[i];
+    const double v = topology_.circular(d) ? WrapAngle(chart.frame.centre(d)) : chart.frame.centre(d);
+    cell[i] = static_cast<int64_t>(std::floor(v / side));
+  }
   grid_[cell].push_back(id);
 }
 
@@ -34,16 +37,43 @@ void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit)
   if (grid_dims_.empty()) return;
   const int g = static_cast<int>(grid_dims_.size());
   const double side = 2 * settings_.radius;
-  int64_t base[3];
-  for (int i = 0; i < g; ++i) base[i] = static_cast<int64_t>(std::floor(x(grid_dims_[i]) / side));
+  // The cells to visit along each grid coordinate, in increasing order.
+  std::array<std::array<int64_t, 6>, 3> cells;
+  std::array<int, 3> n{0, 0, 0};
   int count = 1;
-  for (int i = 0; i < g; ++i) count *= 3;
+  for (int i = 0; i < g; ++i) {
+    const int d = grid_dims_[i];
+    if (!topology_.circular(d)) {
+      const int64_t base = static_cast<int64_t>(std::floor(x(d) / side));
+      for (int o = -1; o <= 1; ++o) cells[i][n[i]++] = base + o;
+    } else {
+      // Centres are in (-pi, pi]: the cells of x's images one turn either side that hold such
+      // centres, merged with x's own.
+      const double w = WrapAngle(x(d));
+      const int64_t lowest = static_cast<int64_t>(std::floor(-M_PI / side));
+      const int64_t highest = static_cast<int64_t>(std::floor(M_PI / side));
+      for (double image : {w - 2 * M_PI, w, w + 2 * M_PI}) {
+        const int64_t base = static_cast<int64_t>(std::floor(image / side));
+        for (int o = -1; o <= 1; ++o) {
+          const int64_t c = base + o;
+          if (c < lowest || c > highest) continue;
+          if (std::find(cells[i].begin(), cells[i].begin() + n[i], c) != cells[i].begin() + n[i]) continue;
+          cells[i][n[i]++] = c;
+        }
+      }
+      std::sort(cells[i].begin(), cells[i].begin() + n[i]);
+    }
+    count *= n[i];
+  }
   // Cells in a fixed order, each listing its charts by increasing id: the visiting order does
   // not depend on the hash table's layout.
   for (int code = 0; code < count; ++code) {
     Cell cell{0, 0, 0};
     int c = code;
-    for (int i = 0; i < g; ++i, c /= 3) cell[i] = base[i] + (c % 3) - 1;
+    for (int i = 0; i < g; ++i) {
+      cell[i] = cells[i][c % n[i]];
+      c /= n[i];
+    }
     const auto it = grid_.find(cell);
     if (it == grid_.end()) continue;
     for (int id : it->second)
@@ -51,7 +81,8 @@ void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit)
   }
 }
 
-Atlas::Atlas(int m, const ChartSettings& settings) : m_(m), settings_(settings) {}
+Atlas::Atlas(int m, const ChartSettings& settings, Topology topology)
+    : m_(m), settings_(settings), topology_(std::move(topology)) {}
 
 int Atlas::AddChart(ChartFrame frame, int parent) {
   const int id = size();
@@ -67,11 +98,11 @@ int Atlas::AddChart(ChartFrame frame, int parent) {
     Chart& other = charts_[j];
     if (other.singular) return true;
     const Eigen::Map<const Eigen::VectorXd> cj(centres_.data() + static_cast<size_t>(j) * m_, m_);
-    if ((cj - c).squaredNorm() >= reach2) return true;
-    if (!AreNeighbours(chart.frame, other.frame, settings_)) return true;
+    if (topology_.SquaredDistance(cj, c) >= reach2) return true;
+    if (!AreNeighbours(topology_, chart.frame, other.frame, settings_)) return true;
     // Equal radii: the bisecting plane of the two centres, seen from each chart.
-    const Eigen::VectorXd tj = ManifoldToChart(chart.frame, cj);
-    const Eigen::VectorXd ti = ManifoldToChart(other.frame, c);
+    const Eigen::VectorXd tj = ManifoldToChart(topology_, chart.frame, cj);
+    const Eigen::VectorXd ti = ManifoldToChart(topology_, other.frame, c);
     chart.polytope.Cut(tj, tj.squaredNorm() / 2, j);
     other.polytope.Cut(ti, ti.squaredNorm() / 2, id);
     chart.neighbours.push_back(j);
@@ -112,7 +143,8 @@ int Atlas::FindChart(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   ForEachNear(x, [&](int j) {
     const Chart& chart = charts_[j];
     if (chart.singular) return true;
-    const Eigen::VectorXd d = x - chart.frame.centre;
+    const Eigen::VectorXd d = topology_.any() ? topology_.Difference(x, chart.frame.centre)
+                                              : Eigen::VectorXd(x - chart.frame.centre);
     if (d.squaredNorm() > 4 * r * r) return true;
     const Eigen::VectorXd t = chart.frame.tangent.transpose() * d;
     const double t2 = t.squaredNorm();
@@ -138,9 +170,9 @@ int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
     const Chart& chart = charts_[j];
     if (chart.singular) return true;
     // Neighbours are closer than 2R: this cheap test skips most of the grid's candidates.
-    if ((chart.frame.centre - frame.centre).squaredNorm() >= 4 * r * r) return true;
-    if (ManifoldToChart(chart.frame, frame.centre).squaredNorm() > r * r) return true;
-    if (!AreNeighbours(chart.frame, frame, settings_)) return true;
+    if (topology_.SquaredDistance(chart.frame.centre, frame.centre) >= 4 * r * r) return true;
+    if (ManifoldToChart(topology_, chart.frame, frame.centre).squaredNorm() > r * r) return true;
+    if (!AreNeighbours(topology_, chart.frame, frame, settings_)) return true;
     found = j;
     return false;
   });
@@ -150,10 +182,10 @@ int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
 int Atlas::SingularChartNear(const Eigen::Ref<const Eigen::VectorXd>& x, double d) const {
   if (d > 2 * settings_.radius)  // beyond the grid's reach: scan everything
     for (int j = 0; j < size(); ++j)
-      if (charts_[j].singular && (charts_[j].frame.centre - x).norm() < d) return j;
+      if (charts_[j].singular && topology_.Distance(charts_[j].frame.centre, x) < d) return j;
   int found = -1;
   ForEachNear(x, [&](int j) {
-    if (!charts_[j].singular || (charts_[j].frame.centre - x).norm() >= d) return true;
+    if (!charts_[j].singular || topology_.Distance(charts_[j].frame.centre, x) >= d) return true;
     found = j;
     return false;
   });

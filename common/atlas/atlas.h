@@ -29,8 +29,9 @@ struct Chart {
 /// Charts of one manifold. Owns them; ids are indices in insertion order.
 class Atlas {
  public:
-  /// An empty atlas of k-dimensional charts in an m-dimensional ambient space.
-  Atlas(int m, const ChartSettings& settings);
+  /// An empty atlas of k-dimensional charts in an m-dimensional ambient space whose circular
+  /// coordinates topology gives.
+  Atlas(int m, const ChartSettings& settings, Topology topology);
 
   /// Adds a regular chart and cuts it and every neighbour with their bisecting half-spaces.
   /// Returns its id.
@@ -55,6 +56,8 @@ class Atlas {
   int ambient_dim() const { return m_; }
   /// Manifold dimension k.
   int dim() const { return settings_.k; }
+  /// The ambient space's circular coordinates.
+  const Topology& topology() const { return topology_; }
 
   /// A regular chart covering x: x within E of its tangent space and its tangent coordinates in
   /// the ball of radius R. Charts whose polytope also contains them are preferred (the
@@ -74,7 +77,8 @@ class Atlas {
 
  private:
   // Charts whose centres may lie within 2R of x: those in the 3^g grid cells (of side 2R, over g
-  // <= 3 coordinates) around x. A pre-filter only; callers test the real distance.
+  // <= 3 coordinates) around x, and on a circular coordinate near +-pi also those around x's
+  // image one turn away. A pre-filter only; callers test the real distance.
   template <typename Visit>
   void ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const;
   void Insert(int id);
@@ -85,6 +89,7 @@ class Atlas {
 
   int m_;
   ChartSettings settings_;
+  Topology topology_;
   std::vector<Chart> charts_;
   std::vector<double> centres_;  // m values per chart, contiguous for the neighbour scan
   // The grid coordinates: chosen at the first chart, where its tangent space moves most.

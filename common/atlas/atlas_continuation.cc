@@ -24,7 +24,7 @@ double Draw(uint64_t seed, uint64_t a, uint64_t b) {
 AtlasContinuation::AtlasContinuation(const ManifoldEquations& equations, const Eigen::VectorXd& start,
                                      const AtlasOptions& options)
     : equations_(equations), start_(start), options_(options),
-      build_{Atlas(equations.ambient_dim(), options.chart), {}} {
+      build_{Atlas(equations.ambient_dim(), options.chart, equations.topology()), {}} {
   if (options.chart.k <= 0) throw std::invalid_argument("the manifold dimension k must be set");
   if (start.size() != equations.ambient_dim())
     throw std::invalid_argument("the start point has " + std::to_string(start.size()) + " values, the system " +
@@ -41,7 +41,7 @@ AtlasContinuation::AtlasContinuation(const ManifoldEquations& equations, const E
 
 double AtlasContinuation::Priority(int id) const {
   if (options_.chart.k == 1) return 1.0 / (id + 1.0);  // curves: follow the newest chart
-  return (build_.atlas.chart(id).frame.centre - start_).norm();
+  return equations_.topology().Distance(build_.atlas.chart(id).frame.centre, start_);
 }
 
 bool AtlasContinuation::Done() const {

@@ -141,6 +141,11 @@ std::string AtlasText(const Atlas& atlas, const std::vector<std::string>& variab
                      s.error, s.curvature, s.epsilon);
   out += fmt::format("variables {}", variables.size());
   for (const std::string& v : variables) out += " " + v;
+  // Only atlases with angles of period 2 pi have the line: the others are written as before.
+  if (atlas.topology().any()) {
+    out += fmt::format("\ncircular {}", atlas.topology().indices().size());
+    for (int i : atlas.topology().indices()) out += fmt::format(" {}", i);
+  }
   out += fmt::format("\ncharts {}\n", atlas.size());
   for (int id = 0; id < atlas.size(); ++id) {
     const Chart& c = atlas.chart(id);
@@ -205,9 +210,23 @@ AtlasFile ParseAtlasText(const std::string& text, const std::string& file) {
   in.Expect("variables");
   const int nv = in.Integer(0, kMaxCount);
   if (nv != m && nv != 0) in.Fail(fmt::format("{} variable names for {} coordinates", nv, m));
-  AtlasFile result{{}, Atlas(m, s), std::nullopt};
-  for (int i = 0; i < nv; ++i) result.variables.push_back(in.Word());
-  in.Expect("charts");
+  std::vector<std::string> variables;
+  for (int i = 0; i < nv; ++i) variables.push_back(in.Word());
+  std::vector<bool> circular(m, false);
+  std::string word = in.Word();
+  if (word == "circular") {
+    const int nc = in.Integer(0, m);
+    int previous = -1;
+    for (int i = 0; i < nc; ++i) {
+      const int c = in.Integer(0, m - 1);
+      if (c <= previous) in.Fail("circular coordinates must increase");
+      circular[c] = true;
+      previous = c;
+    }
+    word = in.Word();
+  }
+  if (word != "charts") in.Fail("expected 'charts', found '" + word + "'");
+  AtlasFile result{std::move(variables), Atlas(m, s, Topology(circular)), std::nullopt};
   const int n = in.Integer(0, kMaxCount);
   const int k = s.k;
   for (int id = 0; id < n; ++id) {
@@ -265,7 +284,7 @@ AtlasFile ParseAtlasText(const std::string& text, const std::string& file) {
     if (!c.singular) c.polytope = ChartPolytope(k, s.radius, std::move(faces), std::move(vertices));
     result.atlas.RestoreChart(std::move(c));
   }
-  std::string word = in.Word();
+  word = in.Word();
   if (word == "near_singular") {
     NearSingularFlags near;
     in.Expect("margin");

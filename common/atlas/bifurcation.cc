@@ -63,7 +63,8 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
                                                  const Eigen::VectorXd& b_centre,
                                                  const ChartSettings& settings,
                                                  ChartWorkspace& ws) {
-  const Eigen::VectorXd tb = ManifoldToChart(a, b_centre);
+  const Topology& topology = equations.topology();
+  const Eigen::VectorXd tb = ManifoldToChart(topology, a, b_centre);
   const int s0 = DegreeSign(equations, a, a.centre, ws);
   double lo = 0.0;
   double hi = 1.0;
@@ -78,7 +79,7 @@ std::optional<SingularPoint> LocateSingularPoint(const ManifoldEquations& equati
     if (!(ChartToManifold(equations, a, t, x, settings, ws) < settings.epsilon)) return std::nullopt;
     // Next to the singular point Newton may land on the other branch: a point much farther from
     // the last one than the tangent step is not followed (the last point is as close as we get).
-    if ((x - mid_point).norm() > 4 * std::fabs(mid - last) * length + 1e-3 * settings.radius) break;
+    if (topology.Distance(x, mid_point) > 4 * std::fabs(mid - last) * length + 1e-3 * settings.radius) break;
     mid_point = x;
     last = mid;
     const int s = DegreeSign(equations, a, x, ws);
@@ -103,7 +104,10 @@ bool ProjectToManifold(const ManifoldEquations& equations, Eigen::VectorXd& x,
     equations.Evaluate(x, ws.f, ws.j);
     const double residual = ws.f.norm();
     if (!std::isfinite(residual)) return false;
-    if (residual < settings.epsilon) return true;
+    if (residual < settings.epsilon) {
+      equations.topology().Normalise(x);
+      return true;
+    }
     if (it >= settings.max_iterations) return false;
     x -= MinimumNormStep(ws.j, ws.f, settings.epsilon / 100);
   }
@@ -116,7 +120,7 @@ std::vector<ChartFrame> BranchCharts(const ManifoldEquations& equations, const S
     for (double h = settings.radius / 2; h > settings.radius / 10; h /= 2) {
       Eigen::VectorXd x = p.x + side * h * p.null_vector;
       if (!ProjectToManifold(equations, x, settings, ws)) continue;
-      if ((x - p.x).norm() < h / 4) continue;  // fell back onto the singular point
+      if (equations.topology().Distance(x, p.x) < h / 4) continue;  // fell back onto the singular point
       std::optional<ChartFrame> frame = MakeChartFrame(equations, x, settings, ws);
       if (!frame) continue;
       out.push_back(std::move(*frame));

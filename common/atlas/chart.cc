@@ -58,6 +58,7 @@ std::optional<ChartFrame> MakeChartFrame(const ManifoldEquations& equations,
   }
   ChartFrame frame;
   frame.centre = x;
+  equations.topology().Normalise(frame.centre);
   frame.tangent = std::move(info.kernel);
   frame.rows = std::move(info.rows);
   return frame;
@@ -69,7 +70,12 @@ double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& fra
   const int b = static_cast<int>(frame.rows.size());
   const int k = static_cast<int>(frame.tangent.cols());
   ws.Reserve(equations, k);
-  if (x.size() != equations.ambient_dim()) x = frame.centre + frame.tangent * t;
+  const Topology& topology = equations.topology();
+  if (x.size() != equations.ambient_dim()) {
+    x = frame.centre + frame.tangent * t;
+  } else {
+    topology.Unwrap(x, frame.centre);  // the iterates stay near c: x - c needs no wrapping
+  }
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Chord Newton: the square system's factorisation is reused while the residual shrinks by
   // kChordContraction per iteration (the Jacobian moves little over a step), then refreshed.
@@ -88,7 +94,10 @@ double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& fra
     ws.step = x - frame.centre;  // scratch until the Newton step is solved
     ws.rhs.tail(k).noalias() = frame.tangent.transpose() * ws.step;
     ws.rhs.tail(k) -= t;
-    if (residual < settings.epsilon && ws.rhs.tail(k).norm() < settings.epsilon) return residual;
+    if (residual < settings.epsilon && ws.rhs.tail(k).norm() < settings.epsilon) {
+      topology.Normalise(x);
+      return residual;
+    }
     if (it >= settings.max_iterations) return kInf;
     if (factored && !(residual < kChordContraction * previous)) {
       equations.Evaluate(x, ws.f, ws.j);  // same x, same F: only the Jacobian is refreshed
@@ -107,26 +116,40 @@ double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& fra
   }
 }
 
-Eigen::VectorXd ManifoldToChart(const ChartFrame& frame, const Eigen::Ref<const Eigen::VectorXd>& x) {
-  return frame.tangent.transpose() * (x - frame.centre);
+Eigen::VectorXd ManifoldToChart(const Topology& topology, const ChartFrame& frame,
+                                const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (!topology.any()) return frame.tangent.transpose() * (x - frame.centre);
+  return frame.tangent.transpose() * topology.Difference(x, frame.centre);
+}
+
+double ProjectionError(const Topology& topology, const ChartFrame& frame,
+                       const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& t) {
+  if (!topology.any()) return (x - frame.centre - frame.tangent * t).norm();
+  return (topology.Difference(x, frame.centre) - frame.tangent * t).norm();
 }
 
 namespace {
 
 // Distance from p to the tangent space of frame (the affine plane c + span T): with T
 // orthonormal, |d|^2 - |T^T d|^2 (no temporaries but the k-vector).
-double TangentDistance(const ChartFrame& frame, const Eigen::VectorXd& p) {
-  const double d2 = (p - frame.centre).squaredNorm();
-  const double t2 = (frame.tangent.transpose() * (p - frame.centre)).squaredNorm();
-  return std::sqrt(std::max(0.0, d2 - t2));
+double TangentDistance(const Topology& topology, const ChartFrame& frame, const Eigen::VectorXd& p) {
+  if (!topology.any()) {
+    const double d2 = (p - frame.centre).squaredNorm();
+    const double t2 = (frame.tangent.transpose() * (p - frame.centre)).squaredNorm();
+    return std::sqrt(std::max(0.0, d2 - t2));
+  }
+  const Eigen::VectorXd d = topology.Difference(p, frame.centre);
+  const double t2 = (frame.tangent.transpose() * d).squaredNorm();
+  return std::sqrt(std::max(0.0, d.squaredNorm() - t2));
 }
 
 }  // namespace
 
-bool AreNeighbours(const ChartFrame& a, const ChartFrame& b, const ChartSettings& settings) {
-  if ((a.centre - b.centre).squaredNorm() >= 4 * settings.radius * settings.radius) return false;
-  if (TangentDistance(a, b.centre) > settings.error) return false;
-  if (TangentDistance(b, a.centre) > settings.error) return false;
+bool AreNeighbours(const Topology& topology, const ChartFrame& a, const ChartFrame& b,
+                   const ChartSettings& settings) {
+  if (topology.SquaredDistance(a.centre, b.centre) >= 4 * settings.radius * settings.radius) return false;
+  if (TangentDistance(topology, a, b.centre) > settings.error) return false;
+  if (TangentDistance(topology, b, a.centre) > settings.error) return false;
   const double det = (a.tangent.transpose() * b.tangent).determinant();
   return std::fabs(det) >= 1 - settings.curvature;
 }

@@ -2,7 +2,8 @@
 // orthonormal basis T of the tangent space there (the kernel of the Jacobian) and the rows of
 // the Jacobian that are independent at the centre. The map chart -> manifold solves
 // [F_B(x); T^T (x - c - T t)] = 0 with Newton (a square system: B are the independent rows);
-// the map manifold -> chart is t = T^T (x - c).
+// the map manifold -> chart is t = T^T (x - c). On circular coordinates (atlas/topology.h)
+// x - c is taken the short way round and centres and mapped points are kept in (-pi, pi].
 #pragma once
 
 #include <Eigen/Dense>
@@ -57,25 +58,32 @@ struct KernelInfo {
 /// Rank, kernel and independent rows of the Jacobian j (rank threshold: |R_ii| > tol).
 KernelInfo KernelOf(const Eigen::MatrixXd& j, double tol);
 
-/// Builds the frame of a chart at x: fails (nullopt, reason in *why) when x is off the manifold
+/// Builds the frame of a chart at x (its centre: x with circular entries normalised): fails (nullopt, reason in *why) when x is off the manifold
 /// (||F|| > epsilon), or the kernel's dimension is not settings.k (singular point or wrong k).
 std::optional<ChartFrame> MakeChartFrame(const ManifoldEquations& equations,
                                          const Eigen::VectorXd& x, const ChartSettings& settings,
                                          ChartWorkspace& ws, std::string* why = nullptr);
 
-/// Chart -> manifold: solves [F_B(x); T^T (x - c - T t)] = 0 from x (its initial value; c + T t
-/// when x is empty). Returns ||F(x)|| at the end (infinity when Newton diverged or the square
-/// system became singular); x holds the last iterate.
+/// Chart -> manifold: solves [F_B(x); T^T (x - c - T t)] = 0 from x (its initial value, taken
+/// the short way round from c; c + T t when x is empty). Returns ||F(x)|| at the end (infinity
+/// when Newton diverged or the square system became singular); x holds the last iterate
+/// (normalised when it converged).
 double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& frame,
                        const Eigen::Ref<const Eigen::VectorXd>& t, Eigen::VectorXd& x,
                        const ChartSettings& settings, ChartWorkspace& ws);
 
-/// Manifold -> chart: t = T^T (x - c).
-Eigen::VectorXd ManifoldToChart(const ChartFrame& frame, const Eigen::Ref<const Eigen::VectorXd>& x);
+/// Manifold -> chart: t = T^T (x - c), x - c as topology takes it.
+Eigen::VectorXd ManifoldToChart(const Topology& topology, const ChartFrame& frame,
+                                const Eigen::Ref<const Eigen::VectorXd>& x);
+
+/// |x - c - T t|: how far x is from the tangent point t of frame (the projection error).
+double ProjectionError(const Topology& topology, const ChartFrame& frame,
+                       const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& t);
 
 /// The neighbour test of the original: centres closer than 2R, each centre within E of the
 /// other's tangent space, and |det(T_a^T T_b)| >= 1 - CE.
-bool AreNeighbours(const ChartFrame& a, const ChartFrame& b, const ChartSettings& settings);
+bool AreNeighbours(const Topology& topology, const ChartFrame& a, const ChartFrame& b,
+                   const ChartSettings& settings);
 
 /// Sign (+1, -1, or 0 when singular) of det([J_B(x); T^T]) with B and T from frame: the chart
 /// "degree" whose change between neighbours reveals a bifurcation.

@@ -15,7 +15,7 @@ ExpansionResult ExpandChart(const ManifoldEquations& equations, const ChartFrame
     x.resize(0);  // start every projection from the tangent point itself
     const double residual = ChartToManifold(equations, parent, result.t, x, settings, ws);
     if (!(residual < settings.epsilon)) continue;
-    if ((x - parent.centre - parent.tangent * result.t).norm() > settings.error) continue;
+    if (ProjectionError(equations.topology(), parent, x, result.t) > settings.error) continue;
     if (!equations.InDomain(x, settings.epsilon) || (valid && !valid(x))) {
       result.status = ExpansionStatus::kOutOfDomain;
       return result;
@@ -23,7 +23,7 @@ ExpansionResult ExpandChart(const ManifoldEquations& equations, const ChartFrame
     std::optional<ChartFrame> frame = MakeChartFrame(equations, x, settings, ws);
     if (!frame) continue;
     OrientLike(parent, *frame);
-    if (!AreNeighbours(parent, *frame, settings)) continue;
+    if (!AreNeighbours(equations.topology(), parent, *frame, settings)) continue;
     result.frame = std::move(*frame);
     result.status = ExpansionStatus::kNewChart;
     return result;

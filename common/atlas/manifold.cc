@@ -46,7 +46,12 @@ constexpr int kMaxInlineFactors = 16;
 }  // namespace
 
 ManifoldEquations::ManifoldEquations(const System& system) : matrix_(system) {
-  for (const Variable& v : system.variables) ranges_.emplace_back(v.range.lo, v.range.hi);
+  std::vector<bool> circular;
+  for (const Variable& v : system.variables) {
+    ranges_.emplace_back(v.range.lo, v.range.hi);
+    circular.push_back(v.circular);
+  }
+  topology_ = Topology(circular);
   for (const Equation& eq : system.equations) {
     const bool role_ok = eq.role == EquationRole::kSystem || eq.role == EquationRole::kCoord ||
                          eq.role == EquationRole::kDummy;
@@ -148,7 +153,9 @@ void ManifoldEquations::Jacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
 
 bool ManifoldEquations::InDomain(const Eigen::Ref<const Eigen::VectorXd>& x, double epsilon) const {
   for (int i = 0; i < ambient_dim(); ++i)
-    if (!(x(i) >= ranges_[i].first - epsilon && x(i) <= ranges_[i].second + epsilon)) return false;
+    if (!(x(i) >= ranges_[i].first - epsilon && x(i) <= ranges_[i].second + epsilon) &&
+        !(std::isfinite(x(i)) && topology_.circular(i)))
+      return false;
   const Rows& q = inequalities_;
   for (int r = 0; r + 1 < static_cast<int>(q.row_start.size()); ++r) {
     const double lhs = Lhs(q, r, x);

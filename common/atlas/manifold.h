@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "atlas/matrix_rows.h"
+#include "atlas/topology.h"
 #include "system/system.h"
 
 namespace cuik::atlas {
@@ -39,11 +40,13 @@ class ManifoldEquations {
   /// Both at once (shares the factor evaluations).
   void Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f,
                 Eigen::Ref<Eigen::MatrixXd> j) const;
-  /// True when x lies in every variable's range (widened by epsilon) and violates no inequality
-  /// by more than epsilon.
+  /// True when x lies in every non-circular variable's range (widened by epsilon) and violates
+  /// no inequality by more than epsilon (a circular variable is in range at any value).
   bool InDomain(const Eigen::Ref<const Eigen::VectorXd>& x, double epsilon) const;
   /// Range of variable i (lower, upper).
   std::pair<double, double> range(int i) const { return ranges_[i]; }
+  /// The variables declared circular (period 2 pi): the ambient space's topology.
+  const Topology& topology() const { return topology_; }
 
  private:
   // A set of rows, each a sum of monomials: row r owns terms [row_start[r], row_start[r + 1]),
@@ -63,6 +66,7 @@ class ManifoldEquations {
   Rows inequalities_;
   MatrixRows matrix_;
   std::vector<std::pair<double, double>> ranges_;
+  Topology topology_;
 };
 
 }  // namespace cuik::atlas

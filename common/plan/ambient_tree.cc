@@ -18,7 +18,7 @@ int AmbientTree::Nearest(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   int best = 0;
   double best_d2 = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
-    const double d2 = (point(i) - q).squaredNorm();
+    const double d2 = topology_.SquaredDistance(point(i), q);
     if (d2 < best_d2) {
       best_d2 = d2;
       best = i;
@@ -41,7 +41,7 @@ void AmbientTree::AppendTo(SearchTree& out) const {
     n.x = point(i);
     n.parent = parents_[i] < 0 ? -1 : parents_[i] + offset;
     n.tree = tree_;
-    n.cost = parents_[i] < 0 ? 0 : out.nodes[n.parent].cost + (n.x - out.nodes[n.parent].x).norm();
+    n.cost = parents_[i] < 0 ? 0 : out.nodes[n.parent].cost + topology_.Distance(n.x, out.nodes[n.parent].x);
     out.nodes.push_back(std::move(n));
   }
 }
@@ -53,10 +53,11 @@ AmbientExtension ExtendAmbient(const ConstrainedSpace& space, AmbientTree& tree,
   const double delta = space.delta;
   AmbientExtension out;
   out.last = from;
+  const atlas::Topology& topology = space.topology();
   const Eigen::VectorXd origin = tree.point(from);
-  const double span = (target - origin).norm();
-  const Eigen::VectorXd v =
-      span > 0 ? Eigen::VectorXd((target - origin) / span) : Eigen::VectorXd::Zero(origin.size());
+  const double span = topology.Distance(target, origin);
+  const Eigen::VectorXd v = span > 0 ? Eigen::VectorXd(topology.Difference(target, origin) / span)
+                                     : Eigen::VectorXd::Zero(origin.size());
   Eigen::VectorXd previous = origin;
   double distance = span;
   // Each accepted step reduces the distance by a positive amount; the cap guards slow creep.
@@ -71,13 +72,13 @@ AmbientExtension ExtendAmbient(const ConstrainedSpace& space, AmbientTree& tree,
     if (rule == AmbientStepRule::kFixedDirection) {
       x = origin + std::min(i * delta, span) * v;
     } else {
-      x = previous + (target - previous) * (std::min(delta, distance) / distance);
+      x = previous + topology.Difference(target, previous) * (std::min(delta, distance) / distance);
     }
     if (!atlas::ProjectToManifold(*space.equations, x, space.chart, ws)) return out;
-    const double step = (x - previous).norm();
+    const double step = topology.Distance(x, previous);
     if (step > 2 * delta) return out;
     if (rule == AmbientStepRule::kRecomputed && step < delta / 50) return out;
-    const double d = (target - x).norm();
+    const double d = topology.Distance(target, x);
     if (!(d < distance)) return out;
     if (!valid(x)) return out;
     out.last = tree.Add(x, out.last);

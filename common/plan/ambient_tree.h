@@ -19,8 +19,9 @@ namespace cuik::plan {
 class AmbientTree {
  public:
   /// An empty tree in dimension m; tree is its index in the SearchTree output.
-  AmbientTree(int m, int tree) : m_(m), tree_(tree) {}
-  /// Adds x with parent (-1: root); returns its index.
+  AmbientTree(int m, int tree, const atlas::Topology& topology) : m_(m), tree_(tree), topology_(topology) {}
+  /// Adds x with parent (-1: root); returns its index. Distances are the short way round on
+  /// topology's circular coordinates.
   int Add(const Eigen::VectorXd& x, int parent);
   /// Index of the node nearest to q (the tree must not be empty).
   int Nearest(const Eigen::Ref<const Eigen::VectorXd>& q) const;
@@ -40,6 +41,7 @@ class AmbientTree {
  private:
   int m_;
   int tree_;
+  const atlas::Topology& topology_;  // the space's (outlives the tree)
   std::vector<double> points_;
   std::vector<int> parents_;
 };

@@ -51,7 +51,7 @@ class AStarSearch {
         valid_(space, result.stats),
         filter_(valid_.Filter()),
         random_(limits.seed),
-        atlas_(space.ambient_dim(), space.chart),
+        atlas_(space.ambient_dim(), space.chart, space.topology()),
         deadline_(limits.max_seconds) {}
 
   void Run() {
@@ -83,7 +83,7 @@ class AStarSearch {
   }
 
  private:
-  double Heuristic(int id) const { return (atlas_.chart(id).frame.centre - query_.goal).norm(); }
+  double Heuristic(int id) const { return space_.Distance(atlas_.chart(id).frame.centre, query_.goal); }
 
   bool TryGoal(int id) {
     const atlas::ChartFrame& frame = atlas_.chart(id).frame;
@@ -112,7 +112,7 @@ class AStarSearch {
     // In many dimensions random border points seldom head for the goal: a sampled chart expands
     // toward it first, when that part of its border is uncovered.
     if (sampled) {
-      const Eigen::VectorXd toward = atlas::ManifoldToChart(atlas_.chart(id).frame, query_.goal);
+      const Eigen::VectorXd toward = atlas::ManifoldToChart(space_.topology(), atlas_.chart(id).frame, query_.goal);
       const double n = toward.norm();
       if (n > 0 && atlas_.chart(id).polytope.Contains(toward * (space_.chart.radius / n)))
         ExpandFrom(id, toward * (space_.chart.radius / n));
@@ -147,7 +147,7 @@ class AStarSearch {
     const Eigen::VectorXd& c = atlas_.chart(id).frame.centre;
     for (int j : atlas_.chart(id).neighbours) {
       if (nodes_[j].closed || atlas_.chart(j).singular) continue;
-      const double g = nodes_[id].g + (atlas_.chart(j).frame.centre - c).norm();
+      const double g = nodes_[id].g + space_.Distance(atlas_.chart(j).frame.centre, c);
       if (g < nodes_[j].g) heap_.push({g + Heuristic(j), g, j, id, false});
     }
   }

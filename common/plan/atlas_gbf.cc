@@ -62,7 +62,7 @@ class GbfSearch {
  private:
   void Push(int id) {
     const GbfChart& c = charts_[id];
-    const double key = (c.frame.centre - query_.goal).norm() * std::pow(beta_, c.penalties);
+    const double key = space_.Distance(c.frame.centre, query_.goal) * std::pow(beta_, c.penalties);
     heap_.emplace(key, c.penalties, id);
   }
   void Penalise(int id) {
@@ -100,7 +100,7 @@ class GbfSearch {
     charts_[id].aimed = true;
     for (int draw = toward_goal ? -1 : 0; draw < kBoundaryDraws; ++draw) {
       if (draw < 0) {
-        t = atlas::ManifoldToChart(frame, query_.goal);
+        t = atlas::ManifoldToChart(space_.topology(), frame, query_.goal);
         if (!(t.norm() > 0)) continue;
         t *= r / t.norm();
       } else {
@@ -109,7 +109,7 @@ class GbfSearch {
       const Eigen::VectorXd y = frame.centre + frame.tangent * t;
       bool covered = false;
       for (size_t j = 0; j < charts_.size() && !covered; ++j)
-        covered = static_cast<int>(j) != id && (charts_[j].frame.centre - y).norm() < 0.9 * r;
+        covered = static_cast<int>(j) != id && space_.Distance(charts_[j].frame.centre, y) < 0.9 * r;
       if (!covered) return true;
     }
     return false;
@@ -136,7 +136,7 @@ class GbfSearch {
   }
 
   void Finish() {
-    atlas::Atlas atlas(space_.ambient_dim(), space_.chart);
+    atlas::Atlas atlas(space_.ambient_dim(), space_.chart, space_.topology());
     for (size_t id = 0; id < charts_.size(); ++id) {
       TreeNode n;
       n.x = charts_[id].frame.centre;

@@ -78,7 +78,7 @@ class RrtStar {
     double best = Cost(prev) + p.step;
     std::vector<Eigen::VectorXd> best_via, via;
     for (int n : run_.trees.WithinRadius(0, p.x, r)) {
-      if (n == prev || Cost(n) + (run_.trees.node(n).x - p.x).norm() >= best) continue;
+      if (n == prev || Cost(n) + run_.atlas.space().Distance(run_.trees.node(n).x, p.x) >= best) continue;
       const double length = Connect(n, p.x, &via);
       if (length >= 0 && Cost(n) + length < best) {
         best = Cost(n) + length;
@@ -98,7 +98,7 @@ class RrtStar {
     std::vector<Eigen::VectorXd> via;
     for (int n : run_.trees.WithinRadius(0, x, r)) {
       if (n == id || n == run_.trees.node(id).parent || n == run_.root[0]) continue;
-      if (Cost(id) + (run_.trees.node(n).x - x).norm() >= Cost(n)) continue;
+      if (Cost(id) + run_.atlas.space().Distance(run_.trees.node(n).x, x) >= Cost(n)) continue;
       // The connection is grown from n toward the new node: reversed, it leads id to n.
       const double length = Connect(n, x, &via);
       if (length < 0 || Cost(id) + length >= Cost(n)) continue;

@@ -22,7 +22,7 @@ class BranchGrower {
     if (c < 0) return End(BranchEnd::kNoChart);
     out_.start_chart = c;
     Enter(c);
-    d_ = (x_ - rq_.target).norm();
+    d_ = s_.Distance(x_, rq_.target);
     if (rq_.target_on_manifold && d_ <= Reach()) return End(BranchEnd::kReached);
     for (int steps = 0; steps < kMaxSteps; ++steps) {
       const Eigen::VectorXd dir = tr_ - t_;
@@ -39,17 +39,17 @@ class BranchGrower {
         fresh_ = true;
         continue;
       }
-      const double dn = (xn_ - rq_.target).norm();
+      const double dn = s_.Distance(xn_, rq_.target);
       if (!(dn < d_)) return End(BranchEnd::kNoProgress);
       if (!atlas_.Valid(xn_)) return End(BranchEnd::kInvalid);
-      const double step = (xn_ - x_).norm();
+      const double step = s_.Distance(xn_, x_);
       if (rq_.transition && !rq_.transition(x_, xn_, step)) return End(BranchEnd::kTransition);
       Accept(step, dn);
       if (rq_.target_on_manifold && d_ <= Reach()) {
         BranchPoint& last = out_.points.back();
         const Eigen::VectorXd& prev = out_.points.size() > 1 ? out_.points[out_.points.size() - 2].x : rq_.from;
-        out_.length += (rq_.target - prev).norm() - last.step;
-        last.step = (rq_.target - prev).norm();
+        out_.length += s_.Distance(rq_.target, prev) - last.step;
+        last.step = s_.Distance(rq_.target, prev);
         last.x = rq_.target;
         return End(BranchEnd::kReached);
       }
@@ -65,8 +65,8 @@ class BranchGrower {
   void Enter(int chart) {
     c_ = chart;
     const atlas::ChartFrame& f = atlas_.frame(c_);
-    t_ = atlas::ManifoldToChart(f, x_);
-    tr_ = atlas::ManifoldToChart(f, rq_.target);
+    t_ = atlas::ManifoldToChart(s_.topology(), f, x_);
+    tr_ = atlas::ManifoldToChart(s_.topology(), f, rq_.target);
   }
 
   // Maps tn_ to the manifold from x_ (warm start: stays on x_'s sheet) and applies the chart
@@ -78,8 +78,8 @@ class BranchGrower {
     xn_ = x_;
     const double residual = atlas::ChartToManifold(*s_.equations, f, tn_, xn_, cs, atlas_.workspace());
     if (!(residual < cs.epsilon)) return false;
-    if ((xn_ - f.centre - f.tangent * tn_).norm() > cs.error) return false;
-    return h >= (1 - cs.curvature) * (xn_ - x_).norm();
+    if (atlas::ProjectionError(s_.topology(), f, xn_, tn_) > cs.error) return false;
+    return h >= (1 - cs.curvature) * s_.Distance(xn_, x_);
   }
 
   void Accept(double step, double dn) {

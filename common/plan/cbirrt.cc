@@ -17,12 +17,13 @@ PlanResult CbiRrtPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& q
   const CountedValidity valid(space, result.stats);
   PlanRandom random(limits.seed);
   atlas::ChartWorkspace ws;
-  AmbientTree trees[2] = {AmbientTree(space.ambient_dim(), 0), AmbientTree(space.ambient_dim(), 1)};
+  AmbientTree trees[2] = {AmbientTree(space.ambient_dim(), 0, space.topology()),
+                          AmbientTree(space.ambient_dim(), 1, space.topology())};
   trees[0].Add(query.start, -1);
   trees[1].Add(query.goal, -1);
   int a = 0;  // the tree extended toward the sample this iteration
   int meet[2] = {-1, -1};
-  if ((query.start - query.goal).norm() <= space.delta) meet[0] = meet[1] = 0;
+  if (space.Distance(query.start, query.goal) <= space.delta) meet[0] = meet[1] = 0;
   const auto nodes = [&] { return trees[0].size() + trees[1].size(); };
   while (meet[0] < 0 && !deadline.Expired() && nodes() < limits.max_nodes) {
     ++result.stats.iterations;

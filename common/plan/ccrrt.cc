@@ -14,9 +14,9 @@ PlanResult CcRrtPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& qu
   const CountedValidity valid(space, result.stats);
   PlanRandom random(limits.seed);
   atlas::ChartWorkspace ws;
-  AmbientTree tree(space.ambient_dim(), 0);
+  AmbientTree tree(space.ambient_dim(), 0, space.topology());
   tree.Add(query.start, -1);
-  int reached = (query.start - query.goal).norm() <= space.delta ? 0 : -1;
+  int reached = space.Distance(query.start, query.goal) <= space.delta ? 0 : -1;
   while (reached < 0 && !deadline.Expired() && tree.size() < limits.max_nodes) {
     ++result.stats.iterations;
     const bool to_goal = random.Uniform() < kCcRrtGoalBias;
@@ -26,7 +26,7 @@ PlanResult CcRrtPlanner::Plan(const ConstrainedSpace& space, const PlanQuery& qu
         ExtendAmbient(space, tree, near, target, AmbientStepRule::kFixedDirection, valid,
                       limits.max_nodes, deadline, ws);
     // A node near the goal counts whatever the sample was.
-    if ((tree.point(e.last) - query.goal).norm() <= space.delta) reached = e.last;
+    if (space.Distance(tree.point(e.last), query.goal) <= space.delta) reached = e.last;
   }
   if (reached >= 0) {
     result.solved = true;

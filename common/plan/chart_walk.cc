@@ -9,7 +9,8 @@ ChartWalk WalkInChart(const ConstrainedSpace& space, const atlas::ChartFrame& fr
                       const Eigen::VectorXd& x0, const Eigen::VectorXd& t1,
                       const CountedValidity& valid, atlas::ChartWorkspace& ws) {
   ChartWalk walk;
-  const Eigen::VectorXd t0 = atlas::ManifoldToChart(frame, x0);
+  const atlas::Topology& topology = space.topology();
+  const Eigen::VectorXd t0 = atlas::ManifoldToChart(topology, frame, x0);
   const double span = (t1 - t0).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(span / space.delta)));
   Eigen::VectorXd previous = x0;
@@ -20,8 +21,8 @@ ChartWalk WalkInChart(const ConstrainedSpace& space, const atlas::ChartFrame& fr
     Eigen::VectorXd x = previous + frame.tangent * (t - t_previous);
     const double residual = atlas::ChartToManifold(*space.equations, frame, t, x, space.chart, ws);
     if (!(residual <= space.chart.epsilon)) return walk;
-    if ((x - frame.centre - frame.tangent * t).norm() > space.chart.error) return walk;
-    const double step = (x - previous).norm();
+    if (atlas::ProjectionError(topology, frame, x, t) > space.chart.error) return walk;
+    const double step = topology.Distance(x, previous);
     if (step > 2 * space.delta) return walk;
     if (!valid(x)) return walk;
     walk.length += step;
@@ -36,7 +37,7 @@ ChartWalk WalkInChart(const ConstrainedSpace& space, const atlas::ChartFrame& fr
 ChartWalk ConnectCentres(const ConstrainedSpace& space, const atlas::ChartFrame& a,
                          const atlas::ChartFrame& b, const CountedValidity& valid,
                          atlas::ChartWorkspace& ws) {
-  const Eigen::VectorXd half = atlas::ManifoldToChart(a, b.centre) / 2;
+  const Eigen::VectorXd half = atlas::ManifoldToChart(space.topology(), a, b.centre) / 2;
   ChartWalk first = WalkInChart(space, a, a.centre, half, valid, ws);
   if (!first.complete) return {};
   const Eigen::VectorXd middle = first.points.empty() ? a.centre : first.points.back();
@@ -53,7 +54,8 @@ ChartWalk ConnectCentres(const ConstrainedSpace& space, const atlas::ChartFrame&
 
 bool ChartCovers(const ConstrainedSpace& space, const atlas::ChartFrame& frame,
                  const Eigen::Ref<const Eigen::VectorXd>& x) {
-  const Eigen::VectorXd d = x - frame.centre;
+  const atlas::Topology& topology = space.topology();
+  const Eigen::VectorXd d = topology.any() ? topology.Difference(x, frame.centre) : Eigen::VectorXd(x - frame.centre);
   if (d.norm() > 2 * space.chart.radius + space.chart.error) return false;
   const Eigen::VectorXd t = frame.tangent.transpose() * d;
   return t.norm() <= space.chart.radius && (d - frame.tangent * t).norm() <= space.chart.error;
@@ -62,16 +64,17 @@ bool ChartCovers(const ConstrainedSpace& space, const atlas::ChartFrame& frame,
 ChartWalk WalkToPoint(const ConstrainedSpace& space, const atlas::ChartFrame& frame,
                       const Eigen::VectorXd& x, const CountedValidity& valid,
                       atlas::ChartWorkspace& ws) {
+  const atlas::Topology& topology = space.topology();
   ChartWalk walk =
-      WalkInChart(space, frame, frame.centre, atlas::ManifoldToChart(frame, x), valid, ws);
+      WalkInChart(space, frame, frame.centre, atlas::ManifoldToChart(topology, frame, x), valid, ws);
   if (!walk.complete) return walk;
-  if (walk.points.empty() || (walk.points.back() - x).norm() > space.delta) {
+  if (walk.points.empty() || topology.Distance(walk.points.back(), x) > space.delta) {
     walk.complete = false;
     return walk;
   }
   const Eigen::VectorXd before =
       walk.points.size() > 1 ? walk.points[walk.points.size() - 2] : frame.centre;
-  walk.length += (x - before).norm() - (walk.points.back() - before).norm();
+  walk.length += topology.Distance(x, before) - topology.Distance(walk.points.back(), before);
   walk.points.back() = x;
   return walk;
 }

@@ -24,6 +24,12 @@ struct ConstrainedSpace {
 
   /// Ambient dimension m.
   int ambient_dim() const { return equations->ambient_dim(); }
+  /// The circular coordinates (angles of period 2 pi) of the space.
+  const atlas::Topology& topology() const { return equations->topology(); }
+  /// Distance from a to b, the short way round on circular coordinates.
+  double Distance(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b) const {
+    return equations->topology().Distance(a, b);
+  }
   /// True when x is in the domain (ranges, inequalities) and passes valid.
   bool IsValid(const Eigen::Ref<const Eigen::VectorXd>& x) const {
     return equations->InDomain(x, chart.epsilon) && (!valid || valid(x));

@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "atlas/topology.h"
+
 namespace cuik::plan {
 
 /// An ordered list of manifold points, start first. Value type.
@@ -13,7 +15,8 @@ struct Path {
   std::vector<Eigen::VectorXd> points;  ///< configurations, start first, goal last
 };
 
-/// Sum of the Euclidean lengths of the segments (0 for fewer than two points).
-double PathLength(const Path& path);
+/// Sum of the lengths of the segments, the short way round on topology's circular coordinates
+/// (0 for fewer than two points).
+double PathLength(const Path& path, const atlas::Topology& topology = {});
 
 }  // namespace cuik::plan

@@ -3,11 +3,11 @@
 namespace cuik::plan {
 
 PlannerAtlas::PlannerAtlas(const ConstrainedSpace& space)
-    : space_(space), atlas_(space.ambient_dim(), space.chart) {}
+    : space_(space), atlas_(space.ambient_dim(), space.chart, space.topology()) {}
 
 int PlannerAtlas::ChartAt(const Eigen::VectorXd& x, int parent, int tree) {
   const int near = atlas_.FindChart(x);
-  if (near >= 0 && (atlas_.chart(near).frame.centre - x).norm() <= kReuse * space_.delta) return near;
+  if (near >= 0 && space_.Distance(atlas_.chart(near).frame.centre, x) <= kReuse * space_.delta) return near;
   std::optional<atlas::ChartFrame> frame = atlas::MakeChartFrame(*space_.equations, x, space_.chart, ws_);
   if (!frame) return -1;
   if (parent >= 0) atlas::OrientLike(atlas_.chart(parent).frame, *frame);

@@ -25,9 +25,10 @@ class Smoother {
     if (j - i < 2) return false;
     ++stats_.attempts;
     double old_length = 0;
-    for (int p = i; p < j; ++p) old_length += (points_[p + 1] - points_[p]).norm();
+    const ConstrainedSpace& space = atlas_.space();
+    for (int p = i; p < j; ++p) old_length += space.Distance(points_[p + 1], points_[p]);
     // A connection cannot be shorter than the straight segment: skip hopeless pairs.
-    if ((points_[j] - points_[i]).norm() >= old_length * (1 - kMinGain)) return false;
+    if (space.Distance(points_[j], points_[i]) >= old_length * (1 - kMinGain)) return false;
     BranchRequest rq;
     rq.from = points_[i];
     rq.target = points_[j];

@@ -18,7 +18,7 @@ namespace {
 // several times cheaper.
 class ConnectTree {
  public:
-  ConnectTree(int m, int tree) : m_(m), tree_(tree) {}
+  ConnectTree(int m, int tree, const atlas::Topology& topology) : m_(m), tree_(tree), topology_(topology) {}
 
   // Adds x; indexed = false keeps it out of the nearest-node scan.
   int Add(const Eigen::VectorXd& x, int parent, double step, bool indexed) {
@@ -43,7 +43,11 @@ class ConnectTree {
     const double* p = scan_.data();
     for (int i = 0; i < n; ++i, p += m_) {
       double d2 = 0;
-      for (int k = 0; k < m_ && d2 < best_d2; ++k) d2 += (p[k] - q(k)) * (p[k] - q(k));
+      if (!topology_.any()) {
+        for (int k = 0; k < m_ && d2 < best_d2; ++k) d2 += (p[k] - q(k)) * (p[k] - q(k));
+      } else {
+        d2 = topology_.SquaredDistance(Eigen::Map<const Eigen::VectorXd>(p, m_), q);
+      }
       if (d2 < best_d2) {
         best_d2 = d2;
         best = i;
@@ -75,6 +79,7 @@ class ConnectTree {
  private:
   int m_;
   int tree_;
+  const atlas::Topology& topology_;  // the space's (outlives the tree)
   std::vector<Eigen::VectorXd> points_;
   std::vector<int> parents_;
   std::vector<double> costs_;
@@ -106,8 +111,9 @@ Extension ExtendSteps(Run& run, ConnectTree& tree, int from, const Eigen::Vector
   const double delta = run.space.delta;
   Extension out;
   out.last = from;
+  const atlas::Topology& topology = run.space.topology();
   Eigen::VectorXd x = tree.point(from);  // a copy: Add may reallocate
-  double distance = (target - x).norm();
+  double distance = topology.Distance(target, x);
   double length = 0;
   if (!run.stepper.Anchor(x)) return out;
   int anchored_steps = 0;
@@ -119,7 +125,7 @@ Extension ExtendSteps(Run& run, ConnectTree& tree, int from, const Eigen::Vector
       return out;
     }
     if (length >= max_length || run.OutOfBudget()) return out;
-    d = target - x;
+    d = topology.Difference(target, x);
     run.stepper.ToTangent(d);
     const double dn = d.norm();
     if (!(dn > 1e-12)) return out;
@@ -129,7 +135,7 @@ Extension ExtendSteps(Run& run, ConnectTree& tree, int from, const Eigen::Vector
     if (!ok && anchored_steps > 0) {  // a stale anchor: retry from a fresh one at x
       if (!run.stepper.Anchor(x)) return out;
       anchored_steps = 0;
-      d = target - x;
+      d = topology.Difference(target, x);
       run.stepper.ToTangent(d);
       const double dr = d.norm();
       if (!(dr > 1e-12)) return out;
@@ -137,9 +143,10 @@ Extension ExtendSteps(Run& run, ConnectTree& tree, int from, const Eigen::Vector
       ok = run.stepper.Project(xn, &iterations);
     }
     if (!ok) return out;
-    const double step = (xn - x).norm();
+    topology.Normalise(xn);
+    const double step = topology.Distance(xn, x);
     if (step > 2 * delta || step < delta / 50) return out;
-    const double dnext = (target - xn).norm();
+    const double dnext = topology.Distance(target, xn);
     if (!(dnext < distance)) return out;
     if (!run.valid(xn)) return out;
     out.last = tree.Add(xn, out.last, step, ++added % TangentRrtConnect::kIndexStride == 0);
@@ -182,14 +189,14 @@ PlanResult TangentRrtConnect::Plan(const ConstrainedSpace& space, const PlanQuer
   PlanRandom random(limits.seed);
   ManifoldStepper stepper(space, query.start);
   const int m = space.ambient_dim();
-  ConnectTree trees[2] = {ConnectTree(m, 0), ConnectTree(m, 1)};
+  ConnectTree trees[2] = {ConnectTree(m, 0, space.topology()), ConnectTree(m, 1, space.topology())};
   trees[0].Add(query.start, -1, 0, true);
   trees[1].Add(query.goal, -1, 0, true);
   Run run{space, limits, deadline, valid, stepper, trees};
   const double extend_length = kExtendLength * space.chart.radius;
   const double inf = std::numeric_limits<double>::infinity();
   int meet[2] = {-1, -1};
-  if ((query.start - query.goal).norm() <= space.delta) meet[0] = meet[1] = 0;
+  if (space.Distance(query.start, query.goal) <= space.delta) meet[0] = meet[1] = 0;
   for (int a = 0; meet[0] < 0 && !run.OutOfBudget(); a = 1 - a) {
     const int b = 1 - a;
     Extension ea;

@@ -24,11 +24,12 @@ TangentSample SampleTangent(PlannerAtlas& atlas, int tree, RandomStream& rng) {
   if (t.norm() <= cs.radius) {
     Eigen::VectorXd x = s.x;
     const double residual = atlas::ChartToManifold(*atlas.space().equations, f, t, x, cs, atlas.workspace());
-    if (residual < cs.epsilon && (x - s.x).norm() <= cs.error) {
+    if (residual < cs.epsilon && atlas.space().Distance(x, s.x) <= cs.error) {
       s.x = x;
       return s;
     }
   }
+  atlas.space().topology().Normalise(s.x);
   s.exploration = true;
   return s;
 }

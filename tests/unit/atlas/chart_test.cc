@@ -49,10 +49,10 @@ TEST(ChartTest, MapsAreInverse) {
       const Eigen::Vector2d t(u(rng), u(rng));
       Eigen::VectorXd x;
       ASSERT_LT(ChartToManifold(eq, *frame, t, x, s, ws), s.epsilon);
-      EXPECT_LT((ManifoldToChart(*frame, x) - t).norm(), 1e-9);
+      EXPECT_LT((ManifoldToChart(eq.topology(), *frame, x) - t).norm(), 1e-9);
       // And back: a manifold point maps to t and t maps to the same point.
       Eigen::VectorXd y;
-      ASSERT_LT(ChartToManifold(eq, *frame, ManifoldToChart(*frame, x), y, s, ws), s.epsilon);
+      ASSERT_LT(ChartToManifold(eq, *frame, ManifoldToChart(eq.topology(), *frame, x), y, s, ws), s.epsilon);
       EXPECT_LT((y - x).norm(), 1e-9);
     }
   }
@@ -78,12 +78,12 @@ TEST(ChartTest, NeighbourTestRejectsFarAndTiltedCharts) {
   s.radius = 0.4;
   ChartFrame a{Eigen::Vector2d(0, 0), Eigen::MatrixXd(Eigen::Vector2d(1, 0)), {0}};
   ChartFrame b{Eigen::Vector2d(0.5, 0), Eigen::MatrixXd(Eigen::Vector2d(1, 0)), {0}};
-  EXPECT_TRUE(AreNeighbours(a, b, s));
+  EXPECT_TRUE(AreNeighbours(Topology(), a, b, s));
   b.centre = Eigen::Vector2d(0.81, 0);  // centres 2R apart or more
-  EXPECT_FALSE(AreNeighbours(a, b, s));
+  EXPECT_FALSE(AreNeighbours(Topology(), a, b, s));
   b.centre = Eigen::Vector2d(0.3, 0);
   b.tangent = Eigen::Vector2d(std::cos(1.0), std::sin(1.0));  // |det| = 0.54 < 1 - CE
-  EXPECT_FALSE(AreNeighbours(a, b, s));
+  EXPECT_FALSE(AreNeighbours(Topology(), a, b, s));
 }
 
 TEST(ChartPolytopeTest, BoxIsCutByHalfSpaces) {

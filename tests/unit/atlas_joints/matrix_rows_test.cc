@@ -155,7 +155,7 @@ TEST(MatrixRowsTest, ChartMapsOnALoopAreInverse) {
     Eigen::VectorXd x;
     const Eigen::VectorXd tv = Eigen::VectorXd::Constant(1, t);
     EXPECT_LE(ChartToManifold(eq, *frame, tv, x, s, ws), s.epsilon);
-    EXPECT_NEAR(ManifoldToChart(*frame, x)(0), t, s.epsilon);
+    EXPECT_NEAR(ManifoldToChart(eq.topology(), *frame, x)(0), t, s.epsilon);
   }
 }
 

@@ -249,7 +249,7 @@ atlas::Atlas SmallAtlas() {
   atlas::ChartSettings settings;
   settings.k = 2;
   settings.radius = 0.4;
-  atlas::Atlas a(3, settings);
+  atlas::Atlas a(3, settings, atlas::Topology());
   for (int c = 0; c < 3; ++c) {
     atlas::Chart chart;
     chart.frame.centre = Eigen::Vector3d(0.5 * c, 0, 0.1 * c);
