@@ -6,7 +6,7 @@
 namespace cuik::plan {
 AtlasPlannerRun::AtlasPlannerRun(const ConstrainedSpace& space, const PlanQuery& q,
                                  const PlannerLimits& l, int tree_count)
-    : atlas(space), trees(space.ambient_dim()), rng(l.seed), query(q), limits(l),
+    : atlas(space), trees(space.ambient_dim(), space.topology()), rng(l.seed), query(q), limits(l),
       begin_(std::chrono::steady_clock::now()) {
   CheckQuery(space, q);
   root[0] = trees.Add(q.start, -1, 0, atlas.ChartAt(q.start, -1, 0), 0);

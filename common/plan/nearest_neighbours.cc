@@ -1,6 +1,7 @@
 #include "plan/nearest_neighbours.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace cuik::plan {
@@ -8,8 +9,21 @@ namespace cuik::plan {
 double NearestNeighbours::Distance2(int id, const Eigen::Ref<const Eigen::VectorXd>& q) const {
   const double* p = Point(id);
   double d2 = 0;
-  for (int i = 0; i < m_; ++i) d2 += (p[i] - q(i)) * (p[i] - q(i));
+  if (circular_.empty()) {
+    for (int i = 0; i < m_; ++i) d2 += (p[i] - q(i)) * (p[i] - q(i));
+    return d2;
+  }
+  for (int i = 0; i < m_; ++i) {
+    const double d = circular_[i] ? atlas::WrapAngle(p[i] - q(i)) : p[i] - q(i);
+    d2 += d * d;
+  }
   return d2;
+}
+
+double NearestNeighbours::FarBound(int dim, double diff, const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  const double plain = std::fabs(diff);
+  if (circular_.empty() || !circular_[dim]) return plain;
+  return std::min(plain, std::max(0.0, M_PI - std::fabs(q(dim))));
 }
 
 void NearestNeighbours::Consider(int id, double d2, int& best, double& best_d2) {
@@ -22,6 +36,13 @@ void NearestNeighbours::Consider(int id, double d2, int& best, double& best_d2) 
 void NearestNeighbours::Add(const Eigen::Ref<const Eigen::VectorXd>& x) {
   const int id = size();
   points_.insert(points_.end(), x.data(), x.data() + m_);
+  if (topology_.any()) {
+    if (circular_.empty()) {
+      circular_.assign(m_, false);
+      for (int i : topology_.indices()) circular_[i] = true;
+    }
+    for (int i : topology_.indices()) points_[static_cast<size_t>(id) * m_ + i] = atlas::WrapAngle(x(i));
+  }
   buffer_.push_back(id);
   if (static_cast<int>(buffer_.size()) < kLeaf) return;
   Block b;
@@ -84,10 +105,17 @@ void NearestNeighbours::Nearest(const Block& b, int node, const Eigen::Ref<const
   const int near = diff < 0 ? n.left : n.right;
   const int far = diff < 0 ? n.right : n.left;
   Nearest(b, near, q, best, best_d2);
-  if (diff * diff <= best_d2) Nearest(b, far, q, best, best_d2);
+  const double bound = FarBound(n.dim, diff, q);
+  if (bound * bound <= best_d2) Nearest(b, far, q, best, best_d2);
 }
 
-int NearestNeighbours::Nearest(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+int NearestNeighbours::Nearest(const Eigen::Ref<const Eigen::VectorXd>& query) const {
+  Eigen::VectorXd normalised;
+  if (topology_.any()) {
+    normalised = query;
+    topology_.Normalise(normalised);
+  }
+  const Eigen::Ref<const Eigen::VectorXd> q = topology_.any() ? Eigen::Ref<const Eigen::VectorXd>(normalised) : query;
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
   for (int id : buffer_) Consider(id, Distance2(id, q), best, best_d2);
@@ -104,12 +132,19 @@ void NearestNeighbours::Radius(const Block& b, int node, const Eigen::Ref<const 
     return;
   }
   const double diff = q(n.dim) - n.split;
-  if (diff < 0 || diff * diff <= r2) Radius(b, n.left, q, r2, out);
-  if (diff >= 0 || diff * diff <= r2) Radius(b, n.right, q, r2, out);
+  const double bound = FarBound(n.dim, diff, q);
+  if (diff < 0 || bound * bound <= r2) Radius(b, n.left, q, r2, out);
+  if (diff >= 0 || bound * bound <= r2) Radius(b, n.right, q, r2, out);
 }
 
-std::vector<int> NearestNeighbours::WithinRadius(const Eigen::Ref<const Eigen::VectorXd>& q,
+std::vector<int> NearestNeighbours::WithinRadius(const Eigen::Ref<const Eigen::VectorXd>& query,
                                                  double r) const {
+  Eigen::VectorXd normalised;
+  if (topology_.any()) {
+    normalised = query;
+    topology_.Normalise(normalised);
+  }
+  const Eigen::Ref<const Eigen::VectorXd> q = topology_.any() ? Eigen::Ref<const Eigen::VectorXd>(normalised) : query;
   std::vector<int> out;
   const double r2 = r * r;
   for (int id : buffer_)

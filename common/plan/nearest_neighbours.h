@@ -10,19 +10,24 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "atlas/topology.h"
+
 namespace cuik::plan {
 
 /// Points of dimension m, identified by the order they were added in (0, 1, ...). Value type.
+/// On the circular coordinates of its topology distances go the short way round (points are
+/// indexed normalised into (-pi, pi], where the kd-tree's pruning bound min(|q - split|,
+/// pi - |q|) holds).
 class NearestNeighbours {
  public:
-  /// An empty index of m-dimensional points.
-  explicit NearestNeighbours(int m) : m_(m) {}
+  /// An empty index of m-dimensional points (Euclidean, or with topology's circular coordinates).
+  explicit NearestNeighbours(int m, atlas::Topology topology = {}) : m_(m), topology_(std::move(topology)) {}
 
   /// Adds x; its id is the previous size().
   void Add(const Eigen::Ref<const Eigen::VectorXd>& x);
   /// Number of points.
   int size() const { return static_cast<int>(points_.size()) / m_; }
-  /// Id of the point nearest to q (Euclidean), -1 when empty.
+  /// Id of the point nearest to q (Euclidean, or the short way round), -1 when empty.
   int Nearest(const Eigen::Ref<const Eigen::VectorXd>& q) const;
   /// Ids of the points within distance r of q, increasing.
   std::vector<int> WithinRadius(const Eigen::Ref<const Eigen::VectorXd>& q, double r) const;
@@ -48,8 +53,12 @@ class NearestNeighbours {
   void Radius(const Block& b, int node, const Eigen::Ref<const Eigen::VectorXd>& q, double r2,
               std::vector<int>& out) const;
   static void Consider(int id, double d2, int& best, double& best_d2);
+  // A lower bound of the distance along dimension dim from q to the far side of a split.
+  double FarBound(int dim, double diff, const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
   int m_;
+  atlas::Topology topology_;
+  std::vector<bool> circular_;  // per dimension (empty: none)
   std::vector<double> points_;  // m values per point, in id order
   std::vector<int> buffer_;     // ids not yet in a block
   std::vector<Block> blocks_;   // decreasing sizes

@@ -14,8 +14,9 @@ namespace cuik::plan {
 /// One or two trees (0: rooted at the start, 1: at the goal) over m-dimensional points.
 class PlannerTrees {
  public:
-  /// No nodes yet.
-  explicit PlannerTrees(int m) : index_{NearestNeighbours(m), NearestNeighbours(m)} {}
+  /// No nodes yet; distances the short way round on topology's circular coordinates.
+  PlannerTrees(int m, const atlas::Topology& topology)
+      : index_{NearestNeighbours(m, topology), NearestNeighbours(m, topology)} {}
 
   /// Adds a node and returns its id.
   int Add(const Eigen::VectorXd& x, int parent, int tree, int chart, double cost);
