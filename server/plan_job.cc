@@ -105,8 +105,9 @@ bool PlanJob::ValidPath(const v1::PlanOutcome& o) const {
   if (o.path_size() < 2 * m || o.path_size() % m != 0) return false;
   const int n = o.path_size() / m;
   const double tol = 1e-6 + 1e-6 * Point(spec_.start(), 0, m).norm();
-  if ((Point(o.path(), 0, m) - Point(spec_.start(), 0, m)).norm() > tol) return false;
-  if ((Point(o.path(), (n - 1) * m, m) - Point(spec_.goal(), 0, m)).norm() > tol) return false;
+  const atlas::Topology& topology = equations_->topology();  // angles may differ by whole turns
+  if (topology.Distance(Point(o.path(), 0, m), Point(spec_.start(), 0, m)) > tol) return false;
+  if (topology.Distance(Point(o.path(), (n - 1) * m, m), Point(spec_.goal(), 0, m)) > tol) return false;
   Eigen::VectorXd f(equations_->rows());
   for (int i = 0; i < n; ++i) {
     const Eigen::VectorXd x = Point(o.path(), i * m, m);

@@ -67,7 +67,7 @@ void RunPlanAttempt(const v1::Task& task, const CachedProblem& problem, Manifold
     out->set_nodes(static_cast<uint32_t>(r.stats.nodes));
     out->set_charts(static_cast<uint32_t>(r.stats.charts));
     out->set_seconds(r.stats.seconds);
-    out->set_length(plan::PathLength(r.path));
+    out->set_length(plan::PathLength(r.path, space.equations->topology()));
     *out->mutable_tree() = ToProto(r.tree);
     if (r.atlas) out->set_atlas_text(atlas::AtlasText(*r.atlas, VariableNames(problem.ready.prepared.system)));
   } catch (const std::exception& e) {

@@ -37,13 +37,25 @@ Eigen::VectorXd Topology::Difference(const Eigen::Ref<const Eigen::VectorXd>& a,
 double Topology::Distance(const Eigen::Ref<const Eigen::VectorXd>& a,
                           const Eigen::Ref<const Eigen::VectorXd>& b) const {
   if (indices_.empty()) return (a - b).norm();
-  return Difference(a, b).norm();
+  return std::sqrt(SquaredDistance(a, b));
 }
 
 double Topology::SquaredDistance(const Eigen::Ref<const Eigen::VectorXd>& a,
                                  const Eigen::Ref<const Eigen::VectorXd>& b) const {
   if (indices_.empty()) return (a - b).squaredNorm();
-  return Difference(a, b).squaredNorm();
+  // No temporary: the neighbour scans call this for every candidate chart.
+  const int n = static_cast<int>(a.size());
+  size_t next = 0;  // indices_ is increasing: the next circular coordinate
+  double s = 0;
+  for (int i = 0; i < n; ++i) {
+    double d = a(i) - b(i);
+    if (next < indices_.size() && indices_[next] == i) {
+      d = WrapAngle(d);
+      ++next;
+    }
+    s += d * d;
+  }
+  return s;
 }
 
 void Topology::Normalise(Eigen::Ref<Eigen::VectorXd> x) const {

@@ -8,7 +8,11 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
+#include <unistd.h>
+
+#include "io/file_text.h"
 
 #include "atlas/atlas_format.h"
 #include "circular_support.h"
@@ -99,6 +103,39 @@ TEST(CircularAtlasTest, FourBarCrankTurnsFullyAndIsCoveredAcrossTheCut) {
   }
   EXPECT_GT(below, 0);
   EXPECT_GT(above, 0);
+}
+
+TEST(CircularAtlasTest, LimitedRevoluteJointKeepsItsRangeAndIsNotCircular) {
+  // The four-bar with its crank limited to [-2, 2]: that angle is a real coordinate, the atlas
+  // stops at the limits (frontier charts) and every centre respects them.
+  const auto dir = std::filesystem::temp_directory_path() / ("cuik_limited_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::string world = ReadTextFile(kExamples + "fourbar/fourbar.world", uint64_t{1} << 20);
+  const std::string crank = "crank (0,0,0) (0,0,1) reference +(1,0,0) +(1,0,0)";
+  ASSERT_NE(world.find(crank), std::string::npos);
+  world.replace(world.find(crank), crank.size(), "crank (0,0,0) (0,0,1) range [-2,2] +(1,0,0) +(1,0,0)");
+  WriteTextFileAtomically((dir / "fourbar.world").string(), world);
+  std::filesystem::copy_file(kExamples + "fourbar/fourbar.param", dir / "fourbar.param");
+  ProblemRequest r;
+  r.problem = (dir / "fourbar.world").string();
+  r.overrides = {"REPRESENTATION=JOINTS"};
+  const Built j = BuildFrom(LoadAtlasProblem(r, /*with_collisions=*/false), FourBarJoints(0.3, 1));
+  std::filesystem::remove_all(dir);
+  const Atlas& a = j.build.atlas;
+  EXPECT_EQ(a.topology().indices().size(), 3u) << "coupler, rocker and ground joints only";
+  EXPECT_EQ(a.CountOpen(), 0);
+  EXPECT_GT(a.CountFrontier(), 0);
+  const double eps = j.p->options.chart.epsilon;
+  double lowest = 0, highest = 0;
+  for (const Chart& c : a.charts()) {
+    const double q = JointsOf(*j.p, c.frame.centre)[0];
+    lowest = std::min(lowest, q);
+    highest = std::max(highest, q);
+  }
+  EXPECT_GE(lowest, -2 - eps);
+  EXPECT_LE(highest, 2 + eps);
+  EXPECT_LT(lowest, -1.5);  // it does reach both limits
+  EXPECT_GT(highest, 1.5);
 }
 
 TEST(CircularAtlasTest, AtlasFileKeepsTheCircularCoordinates) {

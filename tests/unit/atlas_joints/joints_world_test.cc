@@ -2,9 +2,9 @@
 // (unit-vector link frames) and as the JOINTS system (joint angles, one loop equation). The two
 // atlases must describe the same manifold: same dimension, every chart centre of one maps (by
 // forward kinematics or by measuring joint angles) onto the other's equations and into one of
-// its charts, and the chart counts are of the same order. The JOINTS coordinates are angles in
-// [-pi, pi] (the atlas does not wrap them), so scalar charts whose angles lie near +-pi are left
-// out of the coverage test; everything else must be covered.
+// its charts, and the chart counts are of the same order. The JOINTS coordinates are circular
+// angles (the atlas wraps them at +-pi), so every chart of either atlas must be covered, those
+// whose angles lie near +-pi included.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -66,12 +66,12 @@ Eigen::VectorXd PointOf(const AtlasProblem& p, const std::vector<double>& q, dou
   return x;
 }
 
-// Angles at least margin away from +-pi in every circular variable of the JOINTS system.
-bool AwayFromTheCut(const AtlasProblem& joints, const std::vector<double>& q, double margin) {
+// Angles within margin of +-pi in some circular variable of the JOINTS system.
+bool NearTheCut(const AtlasProblem& joints, const std::vector<double>& q, double margin) {
   const System& s = joints.loaded.ready.original;
   for (size_t v = 0; v < q.size(); ++v)
-    if (s.variables[v].circular && M_PI - std::fabs(q[v]) < margin) return false;
-  return true;
+    if (s.variables[v].circular && M_PI - std::fabs(q[v]) < margin) return true;
+  return false;
 }
 
 TEST(JointsWorldTest, WeldingAtlasesOfBothFormulationsCoverTheSameManifold) {
@@ -96,6 +96,7 @@ TEST(JointsWorldTest, WeldingAtlasesOfBothFormulationsCoverTheSameManifold) {
   const Atlas& ja = j.build.atlas;
   EXPECT_EQ(sa.CountOpen(), 0);
   EXPECT_EQ(ja.CountOpen(), 0);
+  EXPECT_EQ(ja.CountFrontier(), 0) << "the JOINTS atlas stops at the angle cut";
   const double eps = j.p->options.chart.epsilon;
   std::cout << fmt::format("welding2D: FLINKS {} charts in {:.3f} s (m = {}), JOINTS {} charts in {:.3f} s (m = {}, "
                            "{} frontier)\n",
@@ -116,20 +117,21 @@ TEST(JointsWorldTest, WeldingAtlasesOfBothFormulationsCoverTheSameManifold) {
   }
   EXPECT_EQ(joints_uncovered, 0) << "JOINTS centres outside the FLINKS atlas, of " << ja.size();
 
-  // Scalar chart centres: their measured joint angles satisfy the loop equations and, away from
-  // the angle cut, lie in a chart of the JOINTS atlas.
-  int scalar_checked = 0, scalar_uncovered = 0;
+  // Scalar chart centres: their measured joint angles satisfy the loop equations and lie in a
+  // chart of the JOINTS atlas, near the angle cut too.
+  int scalar_checked = 0, scalar_uncovered = 0, near_cut = 0;
   const double margin = 2 * j.p->options.chart.radius;
   for (const Chart& c : sa.charts()) {
     const std::vector<double> q = JointsOf(*s.p, c.frame.centre);
     double residual = 0;
     const Eigen::VectorXd x = PointOf(*j.p, q, &residual);
     EXPECT_LE(residual, 10 * eps);
-    if (!AwayFromTheCut(*j.p, q, margin)) continue;
+    near_cut += NearTheCut(*j.p, q, margin);
     ++scalar_checked;
     scalar_uncovered += ja.FindChart(x) < 0;
   }
-  EXPECT_GE(scalar_checked, sa.size() / 2);
+  EXPECT_EQ(scalar_checked, sa.size());
+  EXPECT_GT(near_cut, 0) << "no FLINKS chart near the cut: the test would not cross it";
   EXPECT_EQ(scalar_uncovered, 0) << "FLINKS centres outside the JOINTS atlas, of " << scalar_checked;
   // Same surface, different coordinates (angles vs. unit-vector components): counts of one order.
   EXPECT_GT(ja.size(), sa.size() / 4);
