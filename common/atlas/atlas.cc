@@ -15,8 +15,16 @@ size_t Atlas::CellHash::operator()(const Cell& c) const {
 Atlas::Cell Atlas::CellOf(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   Cell cell{0, 0, 0};
   const double side = 2 * settings_.radius;
-  for (int i = 0; i < grid_axes_.rows(); ++i)
-    cell[i] = static_cast<int64_t>(std::floor(grid_axes_.row(i).dot(x) / side));
+  for (int i = 0; i < grid_axes_.rows(); ++i) {
+    double v;
+    if (topology_.any()) {  // axis-aligned: circular coordinates are filed by their wrapped value
+      const int d = grid_dims_[i];
+      v = topology_.circular(d) ? WrapAngle(x(d)) : x(d);
+    } else {
+      v = grid_axes_.row(i).dot(x);
+    }
+    cell[i] = static_cast<int64_t>(std::floor(v / side));
+  }
   return cell;
 }
 
@@ -28,10 +36,12 @@ void Atlas::Insert(int id) {
     std::iota(order.begin(), order.end(), 0);
     const Eigen::VectorXd w = charts_[id].frame.tangent.rowwise().squaredNorm();
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return w(a) > w(b); });
-    grid_axes_ = Eigen::MatrixXd::Zero(std::min(m_, 3), m_);
-    for (int i = 0; i < grid_axes_.rows(); ++i) grid_axes_(i, order[i]) = 1.0;
+    grid_dims_.assign(order.begin(), order.begin() + std::min(m_, 3));
+    grid_axes_ = Eigen::MatrixXd::Zero(static_cast<int>(grid_dims_.size()), m_);
+    for (int i = 0; i < grid_axes_.rows(); ++i) grid_axes_(i, grid_dims_[i]) = 1.0;
   }
-  if (size() >= next_regrid_) {
+  // A projection mixes coordinates, which a circular one cannot be: those grids stay on axes.
+  if (!topology_.any() && size() >= next_regrid_) {
     next_regrid_ *= 4;
     Regrid();  // files every chart, this one included
     return;
@@ -60,30 +70,58 @@ void Atlas::Regrid() {
   for (int j = 0; j < n; ++j) grid_[CellOf(all.col(j))].push_back(j);
 }
 
+int Atlas::GridCellsAround(const Eigen::Ref<const Eigen::VectorXd>& x, int i, int64_t base,
+                           std::array<int64_t, 9>& cells) const {
+  if (!topology_.any() || !topology_.circular(grid_dims_[i])) {
+    for (int o = 0; o < 3; ++o) cells[o] = base + o - 1;
+    return 3;
+  }
+  // Centres are in (-pi, pi]: the cells of x's images one turn either side that hold such
+  // centres, merged with x's own.
+  const double side = 2 * settings_.radius;
+  const double w = WrapAngle(x(grid_dims_[i]));
+  const int64_t lowest = static_cast<int64_t>(std::floor(-M_PI / side));
+  const int64_t highest = static_cast<int64_t>(std::floor(M_PI / side));
+  int n = 0;
+  for (double image : {w - 2 * M_PI, w, w + 2 * M_PI}) {
+    const int64_t at = static_cast<int64_t>(std::floor(image / side));
+    for (int64_t c = at - 1; c <= at + 1; ++c)
+      if (c >= lowest && c <= highest && std::find(cells.begin(), cells.begin() + n, c) == cells.begin() + n)
+        cells[n++] = c;
+  }
+  return n;
+}
+
 template <typename Visit>
 void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const {
   if (grid_axes_.rows() == 0) return;
   const int g = static_cast<int>(grid_axes_.rows());
   const Cell base = CellOf(x);
+  std::array<std::array<int64_t, 9>, 3> cells;
+  std::array<int, 3> n{1, 1, 1};
   int count = 1;
-  for (int i = 0; i < g; ++i) count *= 3;
+  for (int i = 0; i < g; ++i) count *= (n[i] = GridCellsAround(x, i, base[i], cells[i]));
   const double reach2 = 4 * settings_.radius * settings_.radius;
   std::vector<int> near;
   for (int code = 0; code < count; ++code) {
     Cell cell{0, 0, 0};
     int c = code;
-    for (int i = 0; i < g; ++i, c /= 3) cell[i] = base[i] + (c % 3) - 1;
+    for (int i = 0; i < g; ++i) {
+      cell[i] = cells[i][c % n[i]];
+      c /= n[i];
+    }
     const auto it = grid_.find(cell);
     if (it == grid_.end()) continue;
     for (int id : it->second)
-      if ((Centre(id) - x).squaredNorm() < reach2) near.push_back(id);
+      if (topology_.SquaredDistance(Centre(id), x) < reach2) near.push_back(id);
   }
   std::sort(near.begin(), near.end());
   for (int id : near)
     if (!visit(id)) return;
 }
 
-Atlas::Atlas(int m, const ChartSettings& settings) : m_(m), settings_(settings) {}
+Atlas::Atlas(int m, const ChartSettings& settings, Topology topology)
+    : m_(m), settings_(settings), topology_(std::move(topology)) {}
 
 int Atlas::AddChart(ChartFrame frame, int parent) {
   const int id = size();
@@ -98,10 +136,10 @@ int Atlas::AddChart(ChartFrame frame, int parent) {
     Chart& other = charts_[j];
     if (other.singular) return true;
     const Eigen::Map<const Eigen::VectorXd> cj = Centre(j);
-    if (!AreNeighbours(chart.frame, other.frame, settings_)) return true;
+    if (!AreNeighbours(topology_, chart.frame, other.frame, settings_)) return true;
     // Equal radii: the bisecting plane of the two centres, seen from each chart.
-    const Eigen::VectorXd tj = ManifoldToChart(chart.frame, cj);
-    const Eigen::VectorXd ti = ManifoldToChart(other.frame, c);
+    const Eigen::VectorXd tj = ManifoldToChart(topology_, chart.frame, cj);
+    const Eigen::VectorXd ti = ManifoldToChart(topology_, other.frame, c);
     chart.polytope.Cut(tj, tj.squaredNorm() / 2, j);
     other.polytope.Cut(ti, ti.squaredNorm() / 2, id);
     chart.neighbours.push_back(j);
@@ -142,7 +180,8 @@ int Atlas::FindChart(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   ForEachNear(x, [&](int j) {
     const Chart& chart = charts_[j];
     if (chart.singular) return true;
-    const Eigen::VectorXd d = x - chart.frame.centre;
+    const Eigen::VectorXd d = topology_.any() ? topology_.Difference(x, chart.frame.centre)
+                                              : Eigen::VectorXd(x - chart.frame.centre);
     if (d.squaredNorm() > 4 * r * r) return true;
     const Eigen::VectorXd t = chart.frame.tangent.transpose() * d;
     const double t2 = t.squaredNorm();
@@ -167,8 +206,8 @@ int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
   ForEachNear(frame.centre, [&](int j) {
     const Chart& chart = charts_[j];
     if (chart.singular) return true;
-    if (ManifoldToChart(chart.frame, frame.centre).squaredNorm() > r * r) return true;
-    if (!AreNeighbours(chart.frame, frame, settings_)) return true;
+    if (ManifoldToChart(topology_, chart.frame, frame.centre).squaredNorm() > r * r) return true;
+    if (!AreNeighbours(topology_, chart.frame, frame, settings_)) return true;
     found = j;
     return false;
   });
@@ -178,10 +217,10 @@ int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
 int Atlas::SingularChartNear(const Eigen::Ref<const Eigen::VectorXd>& x, double d) const {
   if (d > 2 * settings_.radius)  // beyond the grid's reach: scan everything
     for (int j = 0; j < size(); ++j)
-      if (charts_[j].singular && (charts_[j].frame.centre - x).norm() < d) return j;
+      if (charts_[j].singular && topology_.Distance(charts_[j].frame.centre, x) < d) return j;
   int found = -1;
   ForEachNear(x, [&](int j) {
-    if (!charts_[j].singular || (charts_[j].frame.centre - x).norm() >= d) return true;
+    if (!charts_[j].singular || topology_.Distance(charts_[j].frame.centre, x) >= d) return true;
     found = j;
     return false;
   });

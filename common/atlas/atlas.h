@@ -29,8 +29,9 @@ struct Chart {
 /// Charts of one manifold. Owns them; ids are indices in insertion order.
 class Atlas {
  public:
-  /// An empty atlas of k-dimensional charts in an m-dimensional ambient space.
-  Atlas(int m, const ChartSettings& settings);
+  /// An empty atlas of k-dimensional charts in an m-dimensional ambient space whose circular
+  /// coordinates topology gives.
+  Atlas(int m, const ChartSettings& settings, Topology topology);
 
   /// Adds a regular chart and cuts it and every neighbour with their bisecting half-spaces.
   /// Returns its id.
@@ -55,6 +56,8 @@ class Atlas {
   int ambient_dim() const { return m_; }
   /// Manifold dimension k.
   int dim() const { return settings_.k; }
+  /// The ambient space's circular coordinates.
+  const Topology& topology() const { return topology_; }
 
   /// A regular chart covering x: x within E of its tangent space and its tangent coordinates in
   /// the ball of radius R. Charts whose polytope also contains them are preferred (the
@@ -73,9 +76,9 @@ class Atlas {
   int CountSingular() const;
 
  private:
-  // Visits every chart whose centre lies within 2R of x, by increasing id (callers test their
-  // own, smaller distances), until visit returns false. The grid only gathers candidates, so the
-  // result does not depend on its layout.
+  // Visits every chart whose centre lies within 2R of x (the short way round on circular
+  // coordinates), by increasing id (callers test their own, smaller distances), until visit
+  // returns false. The grid only gathers candidates, so the result does not depend on its layout.
   template <typename Visit>
   void ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const;
   // Adds chart id to the grid; every so often re-chooses the grid's axes (Regrid).
@@ -88,17 +91,25 @@ class Atlas {
   }
   using Cell = std::array<int64_t, 3>;  // grid cell (unused coordinates are 0)
   Cell CellOf(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  // The cells along grid coordinate i to visit around x (whose cell there is base), in cells:
+  // base and its two neighbours, and on a circular coordinate near +-pi also those around x's
+  // image one turn away. Returns their number.
+  int GridCellsAround(const Eigen::Ref<const Eigen::VectorXd>& x, int i, int64_t base,
+                      std::array<int64_t, 9>& cells) const;
   struct CellHash {
     size_t operator()(const Cell& c) const;
   };
 
   int m_;
   ChartSettings settings_;
+  Topology topology_;
   std::vector<Chart> charts_;
   std::vector<double> centres_;  // m values per chart, contiguous for the neighbour scan
   // Cells of side 2R over the projections of the centres on g <= 3 orthonormal axes (rows),
-  // which shorten distances, so the 3^g cells around x hold every centre within 2R of x.
+  // which shorten distances, so the 3^g cells around x hold every centre within 2R of x. With
+  // circular coordinates the axes stay the coordinates grid_dims_ chosen at the first chart.
   Eigen::MatrixXd grid_axes_;
+  std::vector<int> grid_dims_;
   int next_regrid_ = 64;  // chart count at which the axes are next re-chosen
   std::unordered_map<Cell, std::vector<int>, CellHash> grid_;
 };
