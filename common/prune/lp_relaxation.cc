@@ -118,6 +118,7 @@ void LpRelaxationContractor::LoadRows() {
   }
   glp_load_matrix(lp_, static_cast<int>(ia_.size()) - 1, ia_.data(), ja_.data(), ar_.data());
   glp_std_basis(lp_);
+  dual_next_ = true;
 }
 
 void LpRelaxationContractor::SetColumn(int col, const Interval& bounds) {
@@ -139,14 +140,19 @@ void LpRelaxationContractor::SetObjective(int col, double sense) {
   }
 }
 
-// Primal simplex from the current basis. A basis GLPK cannot factorise, and a solve that fails
+// Primal simplex from the current basis: after a change of objective the previous optimum stays
+// primal feasible. The first LP of a box starts from the standard basis (all rows basic, every
+// column at a bound), which is dual feasible for a single-variable objective when that variable
+// sits at the bound it is optimised towards, so the dual simplex needs no phase 1 there (GLP_DUALP
+// falls back to the primal when it is not). A basis GLPK cannot factorise, and a solve that fails
 // (GLPK can loop on "numerical instability" until a limit on nearly degenerate LPs), are retried
 // once from the standard basis, which is always non-singular.
 bool LpRelaxationContractor::RunSimplex() {
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
-  parm.meth = GLP_PRIMAL;
+  parm.meth = dual_next_ ? GLP_DUALP : GLP_PRIMAL;
+  dual_next_ = false;
   parm.presolve = GLP_OFF;
   // A time limit makes GLPK read the clock at every iteration (measurably slow on LPs this small):
   // use it only when asked for; the iteration limit below always bounds the work.
@@ -157,10 +163,12 @@ bool LpRelaxationContractor::RunSimplex() {
   int ret = glp_simplex(lp_, &parm);
   if (ret != 0) {
     glp_std_basis(lp_);
+    parm.meth = GLP_DUALP;
     ret = glp_simplex(lp_, &parm);
   }
   if (ret != 0) {
     glp_std_basis(lp_);  // do not warm-start the next LP from a basis that failed
+    dual_next_ = true;
     return false;
   }
   return true;
@@ -241,39 +249,69 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
   bool reduced = false;
   std::fill(need_min_.begin(), need_min_.end(), 1);
   std::fill(need_max_.begin(), need_max_.end(), 1);
-  for (size_t t = 0; t < targets_.size(); ++t) {
-    const int var = targets_[t];
-    for (double sense : {1.0, -1.0}) {
-      if (!(sense > 0 ? need_min_[t] : need_max_[t])) continue;
-      const Interval before = box[var];
-      if (!(before.Width() >= options_.epsilon)) break;
-      if (!col_in_rows_[var]) break;  // no loaded row holds it: the LP optimum is its bound
-      double bound = 0.0;
-      const LpOutcome outcome = Optimise(var, sense, bound);
-      if (outcome == LpOutcome::kFailed) {
-        ++stats_.lp_failures;
-        continue;
-      }
-      if (outcome == LpOutcome::kInfeasible || !Tighten(box, var, bound, sense)) {
-        ++stats_.empty_proofs;
-        return ContractResult::kEmpty;
-      }
-      if (!(box[var] == before)) reduced = true;
-      SkipBoundsAttained(box, t);
-    }
+  // All minimisations in target order, then all maximisations in reverse order: consecutive
+  // optima then tend to share more of their basis (fewer simplex pivots per LP) than the
+  // min/max pairs of one variable, which lie at opposite ends of the relaxation.
+  const size_t n = targets_.size();
+  int solved = 0;
+  for (size_t k = 0; k < 2 * n; ++k) {
+    const size_t t = k < n ? k : 2 * n - 1 - k;
+    const double sense = k < n ? 1.0 : -1.0;
+    if (!WantsLp(box, t, sense, false)) continue;
+    ++solved;
+    if (!SolveTarget(box, t, sense, reduced)) return ContractResult::kEmpty;
+  }
+  // Every target was narrower than min_width: one LP still tests the relaxation's feasibility.
+  for (size_t t = 0; solved == 0 && t < n; ++t) {
+    if (!WantsLp(box, t, 1.0, true)) continue;
+    ++solved;
+    if (!SolveTarget(box, t, 1.0, reduced)) return ContractResult::kEmpty;
   }
   return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
 }
 
-// The optimum just found is a feasible point of the relaxation: a later target already at its
-// lower (upper) bound there cannot have its lower (upper) bound raised (lowered) by its own LP.
-// Skipping those LPs changes no bound by more than the tolerance.
+// Whether target t's LP in this sense is worth solving; any_width ignores min_width.
+bool LpRelaxationContractor::WantsLp(const Box& box, size_t t, double sense,
+                                     bool any_width) const {
+  if (!(sense > 0 ? need_min_[t] : need_max_[t])) return false;
+  const int var = targets_[t];
+  const double width = box[var].Width();
+  if (!(width >= options_.epsilon)) return false;
+  if (!col_in_rows_[var]) return false;  // no loaded row holds it: the LP optimum is its bound
+  return any_width || !(width < options_.min_width);
+}
+
+// Solves target t's LP in this sense and narrows the box; false when the box is proven empty.
+bool LpRelaxationContractor::SolveTarget(Box& box, size_t t, double sense, bool& reduced) {
+  const int var = targets_[t];
+  const Interval before = box[var];
+  double bound = 0.0;
+  const LpOutcome outcome = Optimise(var, sense, bound);
+  if (outcome == LpOutcome::kFailed) {
+    ++stats_.lp_failures;
+    return true;
+  }
+  if (outcome == LpOutcome::kInfeasible || !Tighten(box, var, bound, sense)) {
+    ++stats_.empty_proofs;
+    return false;
+  }
+  if (!(box[var] == before)) reduced = true;
+  SkipBoundsAttained(box, t);
+  return true;
+}
+
+// The optimum just found is a feasible point of the relaxation (of this box; the bounds tightened
+// since make it approximate): a target within tol of its lower (upper) bound there cannot have
+// that bound moved by much more than tol by its own LP, so that LP is skipped. Skipping an LP
+// only keeps a box larger, never loses a solution.
 void LpRelaxationContractor::SkipBoundsAttained(const Box& box, size_t done) {
-  for (size_t t = done + 1; t < targets_.size(); ++t) {
+  for (size_t t = 0; t < targets_.size(); ++t) {
+    if (t == done) continue;
     const int v = targets_[t];
     const Interval& x = box[v];
     const double value = glp_get_col_prim(lp_, v + 1);
-    const double tol = 1e-9 * std::max(1.0, x.Width());
+    const double tol =
+        std::max(1e-9 * std::max(1.0, x.Width()), options_.attained_fraction * x.Width());
     if (value <= x.lo + tol) need_min_[t] = 0;
     if (value >= x.hi - tol) need_max_[t] = 0;
   }

@@ -20,6 +20,12 @@ struct LpRelaxationOptions {
   double lr2tm_q = 0.25;     ///< below this side, squares use the first-order Taylor row
   double lr2tm_s = 0.1;      ///< below this side, products use the Taylor row instead of McCormick
   double time_limit_s = 10;  ///< per LP
+  /// Variables narrower than this get no LP of their own (their LP can narrow them by this much
+  /// at most); one LP per box still runs, so that an infeasible relaxation is still detected.
+  double min_width = 0;
+  /// An LP is skipped when an optimum found earlier on the box (a feasible point of the
+  /// relaxation) is within this fraction of the variable's width from the bound it would move.
+  double attained_fraction = 0;
   std::vector<bool> optimise;  ///< which variables to minimise/maximise (empty = all non-dummy)
 };
 
@@ -45,6 +51,8 @@ class LpRelaxationContractor : public Contractor {
 
   void ResetProblem();
   void SkipBoundsAttained(const Box& box, size_t done);
+  bool WantsLp(const Box& box, size_t t, double sense, bool any_width) const;
+  bool SolveTarget(Box& box, size_t t, double sense, bool& reduced);
   void LoadRows();
   void ReadDuals();
   void SetColumn(int col, const Interval& bounds);
@@ -71,6 +79,7 @@ class LpRelaxationContractor : public Contractor {
   std::vector<double> objective_;    // dense objective for the safe bound
   std::vector<double> duals_;
   std::vector<Interval> reduced_;
+  bool dual_next_ = false;   // the next LP starts from the standard basis: use the dual simplex
   int objective_col_ = -1;  // structural column holding the current objective, or -1
   std::vector<int> active_rows_;   // relaxation rows loaded into GLPK this box, in order
   std::vector<char> col_in_rows_;  // per structural column: some loaded row holds it

@@ -20,6 +20,9 @@ std::vector<bool> SizeMask(const System& system) {
 
 namespace {
 
+constexpr double kLpMinWidthOfSigma = 0.4;
+constexpr double kLpAttainedFraction = 0.05;
+
 std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Params& params,
                                                 const std::vector<bool>& size_mask) {
   PropagationOptions propagation;
@@ -29,6 +32,8 @@ std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Para
   lp.lr2tm_q = params.lr2tm_q;
   lp.lr2tm_s = params.lr2tm_s;
   lp.time_limit_s = 0;  // the LP's iteration limit bounds the work
+  lp.min_width = kLpMinWidthOfSigma * params.sigma;
+  lp.attained_fraction = kLpAttainedFraction;
   lp.optimise.resize(system.variables.size());
   for (size_t i = 0; i < system.variables.size(); ++i)
     lp.optimise[i] = system.variables[i].kind != VariableKind::kDummy;

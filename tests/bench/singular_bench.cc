@@ -11,9 +11,13 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "client/singular_solve.h"
 #include "client/world_problem.h"
+#include "interval/interval.h"
 #include "singular/singular_problem.h"
 
 namespace cuik {
@@ -33,7 +37,14 @@ struct Case {
   std::vector<std::string> inputs, outputs;  // singularity cases
 };
 
-void Run(const Case& c, double sigma, bool both_kinds) {
+// --range NAME=LO:HI: narrows one variable of the singularity system (e.g. the strip of
+// planar_parallel_ws_test: end_effector_r_x=1:1.2), for quick before/after comparisons.
+struct RangeOverride {
+  std::string name;
+  Interval range;
+};
+
+void Run(const Case& c, double sigma, bool both_kinds, const std::vector<RangeOverride>& ranges) {
   const std::string path = std::string(CUIK_SOURCE_DIR) + "/examples/" + c.world;
   ProblemRequest request;
   request.problem = path;
@@ -54,6 +65,13 @@ void Run(const Case& c, double sigma, bool both_kinds) {
       problems.emplace_back("inverse", singular::SingularityProblem(*world->mechanism, params, c.inputs,
                                                                     c.outputs, singular::SingularityKind::kInverse));
   }
+  for (auto& [kind, problem] : problems) {
+    for (const RangeOverride& r : ranges) {
+      const int v = problem.extension.system.FindVariable(r.name);
+      if (v < 0) throw std::runtime_error("--range: no variable " + r.name);
+      problem.extension.system.variables[v].range = r.range;
+    }
+  }
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   size_t total_boxes = 0;
   for (const auto& [kind, problem] : problems) {
@@ -63,8 +81,9 @@ void Run(const Case& c, double sigma, bool both_kinds) {
     const SingularRun run = SolveSingular(problem, texts, "bench.cuik", kind, options);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     total_boxes += run.projected.size();
-    std::cout << fmt::format("{:<12} {:<9} SIGMA={:<6} {:>6} boxes {:>7} processed {:>8.2f} s wall\n", c.name,
-                             kind, params.sigma, run.projected.size(), run.result.statistics.boxes_processed, wall);
+    std::cout << fmt::format("{:<12} {:<9} SIGMA={:<6} {:>6} boxes {:>7} processed {:>8} LPs {:>8.2f} s wall\n",
+                             c.name, kind, params.sigma, run.projected.size(), run.result.statistics.boxes_processed,
+                             run.result.statistics.lps_solved, wall);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << fmt::format("{:<12} total     {:>6} boxes, {:.2f} s wall ({:.2f} s equations + sampling), "
@@ -83,7 +102,19 @@ int main(int argc, char** argv) {
   app.add_option("cases", cases, "arm3r, fivebar, planar_parallel, rrr3")->capture_default_str();
   app.add_option("--sigma", sigma, "SIGMA override (default: per case, chosen for the original's box counts)");
   app.add_flag("--forward-only", forward_only, "Singularity cases: only the forward set");
+  std::vector<std::string> range_texts;
+  app.add_option("--range", range_texts, "NAME=LO:HI, narrow a variable of the singular system");
   CLI11_PARSE(app, argc, argv);
+  std::vector<cuik::RangeOverride> ranges;
+  for (const std::string& t : range_texts) {
+    const auto eq = t.find('='), colon = t.find(':', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || colon == std::string::npos) {
+      std::cerr << "--range expects NAME=LO:HI, got '" << t << "'\n";
+      return 2;
+    }
+    ranges.push_back({t.substr(0, eq), cuik::Interval(std::stod(t.substr(eq + 1, colon - eq - 1)),
+                                                      std::stod(t.substr(colon + 1)))});
+  }
   for (const std::string& name : cases) {
     cuik::Case c;
     c.name = name;
@@ -105,7 +136,7 @@ int main(int argc, char** argv) {
       std::cerr << "unknown case '" << name << "'\n";
       return 2;
     }
-    cuik::Run(c, s, !forward_only);
+    cuik::Run(c, s, !forward_only, ranges);
   }
   return 0;
 }
