@@ -44,6 +44,11 @@ LpRelaxationContractor::LpRelaxationContractor(const System& system, LpRelaxatio
   need_min_.assign(targets_.size(), 1);
   need_max_.assign(targets_.size(), 1);
 
+  if (options_.propagate_between) {
+    PropagationOptions propagation;
+    propagation.epsilon = options_.epsilon;
+    propagation_ = std::make_unique<PropagationContractor>(system_, propagation);
+  }
   glp_term_out(GLP_OFF);
   lp_ = glp_create_prob();
   ResetProblem();
@@ -259,7 +264,10 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
     const double sense = k < n ? 1.0 : -1.0;
     if (!WantsLp(box, t, sense, false)) continue;
     ++solved;
-    if (!SolveTarget(box, t, sense, reduced)) return ContractResult::kEmpty;
+    bool narrowed = false;
+    if (!SolveTarget(box, t, sense, narrowed)) return ContractResult::kEmpty;
+    reduced = reduced || narrowed;
+    if (narrowed && propagation_ && !Propagate(box)) return ContractResult::kEmpty;
   }
   // Every target was narrower than min_width: one LP still tests the relaxation's feasibility.
   for (size_t t = 0; solved == 0 && t < n; ++t) {
@@ -268,6 +276,23 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
     if (!SolveTarget(box, t, 1.0, reduced)) return ContractResult::kEmpty;
   }
   return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
+}
+
+// Propagation between LPs; false when it proves the box empty. The rows stay valid (they hold
+// on the box they were built for, which contains this one); only column bounds change.
+bool LpRelaxationContractor::Propagate(Box& box) {
+  before_propagation_ = box;
+  if (propagation_->Contract(box) == ContractResult::kEmpty) {
+    ++stats_.empty_proofs;
+    return false;
+  }
+  for (int v = 0; v < relaxation_.num_vars(); ++v) {
+    if (box[v] == before_propagation_[v]) continue;
+    relaxation_.TightenVariable(v, box[v]);
+    SetColumn(v, relaxation_.col_bounds()[v]);
+    for (int col : relaxation_.AuxColumnsOf(v)) SetColumn(col, relaxation_.col_bounds()[col]);
+  }
+  return true;
 }
 
 // Whether target t's LP in this sense is worth solving; any_width ignores min_width.

@@ -4,10 +4,12 @@
 // GLPK's duals (prune/lp_safe_bound.h). LP failures never discard a box.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "prune/contractor.h"
 #include "prune/lp_rows.h"
+#include "prune/propagation.h"
 #include "system/system.h"
 
 struct glp_prob;
@@ -26,6 +28,9 @@ struct LpRelaxationOptions {
   /// An LP is skipped when an optimum found earlier on the box (a feasible point of the
   /// relaxation) is within this fraction of the variable's width from the bound it would move.
   double attained_fraction = 0;
+  /// Propagate the equations (prune/propagation.h) on the box between LPs, after an LP narrowed
+  /// it: narrowed ranges become column bounds of the later LPs, and may make them unneeded.
+  bool propagate_between = false;
   std::vector<bool> optimise;  ///< which variables to minimise/maximise (empty = all non-dummy)
 };
 
@@ -53,6 +58,7 @@ class LpRelaxationContractor : public Contractor {
   void SkipBoundsAttained(const Box& box, size_t done);
   bool WantsLp(const Box& box, size_t t, double sense, bool any_width) const;
   bool SolveTarget(Box& box, size_t t, double sense, bool& reduced);
+  bool Propagate(Box& box);
   void LoadRows();
   void ReadDuals();
   void SetColumn(int col, const Interval& bounds);
@@ -72,6 +78,8 @@ class LpRelaxationContractor : public Contractor {
   std::vector<char> need_min_;  // per target: its minimisation may still tighten the box
   std::vector<char> need_max_;
   PruneStats stats_;
+  std::unique_ptr<PropagationContractor> propagation_;  // when propagate_between
+  Box before_propagation_;
   // Scratch reused across boxes.
   std::vector<int> ia_;     // 1-based GLPK triplets of the whole matrix: row indices,
   std::vector<int> ja_;     // column indices,

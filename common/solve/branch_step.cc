@@ -34,6 +34,7 @@ std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Para
   lp.time_limit_s = 0;  // the LP's iteration limit bounds the work
   lp.min_width = kLpMinWidthOfSigma * params.sigma;
   lp.attained_fraction = kLpAttainedFraction;
+  lp.propagate_between = true;
   lp.optimise.resize(system.variables.size());
   for (size_t i = 0; i < system.variables.size(); ++i)
     lp.optimise[i] = system.variables[i].kind != VariableKind::kDummy;

@@ -31,13 +31,13 @@ ContractResult Fixpoint(LpRelaxationContractor& ctc, Box& box, int passes = 30) 
 
 // The most important property: a planted solution is never lost and its box is never declared
 // empty, over thousands of random boxes of all sizes.
-TEST(LpRelaxation, NeverLosesAPlantedSolution) {
+void CheckPlantedSolutionsKept(const LpRelaxationOptions& options) {
   std::mt19937 rng(99);
   int boxes = 0, reduced = 0;
   uint64_t lps = 0;
   for (int sys = 0; sys < 60; ++sys) {
     const testing::PlantedSystem ps = testing::RandomPlantedSystem(rng, sys % 3 == 0, sys % 4 == 1);
-    LpRelaxationContractor ctc(ps.system);
+    LpRelaxationContractor ctc(ps.system, options);
     for (int b = 0; b < 60; ++b, ++boxes) {
       Box box = testing::RandomBoxAround(rng, ps.solution);
       const Box before = box;
@@ -60,6 +60,18 @@ TEST(LpRelaxation, NeverLosesAPlantedSolution) {
   }
   EXPECT_GT(reduced, boxes / 10);  // the contractor does real work on these systems
   EXPECT_GT(lps, 1000u);
+}
+
+TEST(LpRelaxation, NeverLosesAPlantedSolution) { CheckPlantedSolutionsKept({}); }
+
+// The same with the solver's LP savings: skipped narrow variables, skipped LPs whose bound an
+// earlier optimum nearly attains, and propagation between LPs.
+TEST(LpRelaxation, NeverLosesAPlantedSolutionWithSkipsAndPropagation) {
+  LpRelaxationOptions options;
+  options.min_width = 0.05;
+  options.attained_fraction = 0.05;
+  options.propagate_between = true;
+  CheckPlantedSolutionsKept(options);
 }
 
 System CircleAndLine() {
@@ -105,6 +117,26 @@ TEST(LpRelaxation, ProvesABoxWithoutSolutionsEmpty) {
   // A box holding the solution (1/sqrt2, 1/sqrt2) is not emptied.
   Box good{{0.6, 1.0}, {-1.0, 1.0}};
   EXPECT_NE(Fixpoint(ctc, good), ContractResult::kEmpty);
+  EXPECT_TRUE(good[0].Contains(std::sqrt(0.5)) && good[1].Contains(std::sqrt(0.5)));
+}
+
+// With every side narrower than min_width no variable gets an LP of its own, but one LP still
+// runs, and its infeasibility still empties the box.
+TEST(LpRelaxation, NarrowBoxStillGetsOneFeasibilityLp) {
+  System s;
+  const int x = AddVariable(s, "x", {0.8, 1.0});
+  const int y = AddVariable(s, "y", {-1.0, 1.0});
+  AddEquation(s, {Poly(1, {{x, 2}}), Poly(1, {{y, 2}})}, Comparison::kEqual, 1);
+  AddEquation(s, {Poly(1, {{x, 1}}), Poly(-1, {{y, 1}})}, Comparison::kEqual, 0);
+  LpRelaxationOptions options;
+  options.min_width = 10.0;
+  LpRelaxationContractor ctc(s, options);
+  Box box = InitialBox(s);
+  EXPECT_EQ(ctc.Contract(box), ContractResult::kEmpty);
+  EXPECT_EQ(ctc.stats().lps_solved, 2u);  // the LP and its elastic infeasibility certificate
+  Box good{{0.6, 1.0}, {-1.0, 1.0}};
+  EXPECT_NE(ctc.Contract(good), ContractResult::kEmpty);
+  EXPECT_EQ(ctc.stats().lps_solved, 3u);  // one LP for the feasible box
   EXPECT_TRUE(good[0].Contains(std::sqrt(0.5)) && good[1].Contains(std::sqrt(0.5)));
 }
 
