@@ -20,7 +20,7 @@ std::vector<bool> SizeMask(const System& system) {
 
 namespace {
 
-constexpr double kLpMinWidthOfSigma = 0.4;
+constexpr double kLpMinWidthOfSigma = 0.2;
 constexpr double kLpAttainedFraction = 0.05;
 
 std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Params& params,
