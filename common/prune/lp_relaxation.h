@@ -1,5 +1,5 @@
 // The linear-relaxation contractor (ALGORITHMS.md §6.2, steps 2-3): relaxes the system over the
-// box into an LP (prune/lp_rows.h), minimises and maximises each variable with GLPK's primal
+// box into an LP (prune/lp_rows.h), minimises and maximises each variable with GLPK's
 // simplex, and narrows the box only by the rigorous Neumaier-Shcherbina bounds computed from
 // GLPK's duals (prune/lp_safe_bound.h). LP failures never discard a box.
 #pragma once

@@ -20,6 +20,9 @@ std::vector<bool> SizeMask(const System& system) {
 
 namespace {
 
+// LP savings measured on examples/planar_parallel_ws (examples/README.md): a variable narrower
+// than this fraction of SIGMA gets no LP of its own, and an LP whose bound an earlier optimum
+// nearly attains (within this fraction of the width) is skipped.
 constexpr double kLpMinWidthOfSigma = 0.2;
 constexpr double kLpAttainedFraction = 0.05;
 
