@@ -1,13 +1,15 @@
 // The linear-relaxation contractor (ALGORITHMS.md §6.2, steps 2-3): relaxes the system over the
-// box into an LP (prune/lp_rows.h), minimises and maximises each variable with GLPK's primal
+// box into an LP (prune/lp_rows.h), minimises and maximises each variable with GLPK's
 // simplex, and narrows the box only by the rigorous Neumaier-Shcherbina bounds computed from
 // GLPK's duals (prune/lp_safe_bound.h). LP failures never discard a box.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "prune/contractor.h"
 #include "prune/lp_rows.h"
+#include "prune/propagation.h"
 #include "system/system.h"
 
 struct glp_prob;
@@ -20,6 +22,15 @@ struct LpRelaxationOptions {
   double lr2tm_q = 0.25;     ///< below this side, squares use the first-order Taylor row
   double lr2tm_s = 0.1;      ///< below this side, products use the Taylor row instead of McCormick
   double time_limit_s = 10;  ///< per LP
+  /// Variables narrower than this get no LP of their own (their LP can narrow them by this much
+  /// at most); one LP per box still runs, so that an infeasible relaxation is still detected.
+  double min_width = 0;
+  /// An LP is skipped when an optimum found earlier on the box (a feasible point of the
+  /// relaxation) is within this fraction of the variable's width from the bound it would move.
+  double attained_fraction = 0;
+  /// Propagate the equations (prune/propagation.h) on the box between LPs, after an LP narrowed
+  /// it: narrowed ranges become column bounds of the later LPs, and may make them unneeded.
+  bool propagate_between = false;
   std::vector<bool> optimise;  ///< which variables to minimise/maximise (empty = all non-dummy)
 };
 
@@ -45,6 +56,9 @@ class LpRelaxationContractor : public Contractor {
 
   void ResetProblem();
   void SkipBoundsAttained(const Box& box, size_t done);
+  bool WantsLp(const Box& box, size_t t, double sense, bool any_width) const;
+  bool SolveTarget(Box& box, size_t t, double sense, bool& reduced);
+  bool Propagate(Box& box);
   void LoadRows();
   void ReadDuals();
   void SetColumn(int col, const Interval& bounds);
@@ -64,6 +78,8 @@ class LpRelaxationContractor : public Contractor {
   std::vector<char> need_min_;  // per target: its minimisation may still tighten the box
   std::vector<char> need_max_;
   PruneStats stats_;
+  std::unique_ptr<PropagationContractor> propagation_;  // when propagate_between
+  Box before_propagation_;
   // Scratch reused across boxes.
   std::vector<int> ia_;     // 1-based GLPK triplets of the whole matrix: row indices,
   std::vector<int> ja_;     // column indices,
@@ -71,6 +87,7 @@ class LpRelaxationContractor : public Contractor {
   std::vector<double> objective_;    // dense objective for the safe bound
   std::vector<double> duals_;
   std::vector<Interval> reduced_;
+  bool dual_next_ = false;   // the next LP starts from the standard basis: use the dual simplex
   int objective_col_ = -1;  // structural column holding the current objective, or -1
   std::vector<int> active_rows_;   // relaxation rows loaded into GLPK this box, in order
   std::vector<char> col_in_rows_;  // per structural column: some loaded row holds it
