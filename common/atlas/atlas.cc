@@ -46,7 +46,7 @@ void Atlas::Insert(int id) {
     Regrid();  // files every chart, this one included
     return;
   }
-  grid_[CellOf(Centre(id))].push_back(id);
+  GridOf(charts_[id].singular)[CellOf(Centre(id))].push_back(id);
 }
 
 // Fixed coordinates spread a curved manifold badly (cyclooctane: about 880 candidates per query
@@ -62,12 +62,14 @@ void Atlas::Regrid() {
   for (int j = 0; j < n; j += stride, ++used) mean += all.col(j);
   mean /= used;
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m_, m_);
-  for (int j = 0; j < n; j += stride) cov.selfadjointView<Eigen::Lower>().rankUpdate(all.col(j) - mean);
+  for (int j = 0; j < n; j += stride)
+    cov.selfadjointView<Eigen::Lower>().rankUpdate(all.col(j) - mean);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov.selfadjointView<Eigen::Lower>());
   const int g = static_cast<int>(grid_axes_.rows());
   grid_axes_ = eig.eigenvectors().rightCols(g).transpose();  // the g largest variances
   grid_.clear();
-  for (int j = 0; j < n; ++j) grid_[CellOf(all.col(j))].push_back(j);
+  singular_grid_.clear();
+  for (int j = 0; j < n; ++j) GridOf(charts_[j].singular)[CellOf(all.col(j))].push_back(j);
 }
 
 int Atlas::GridCellsAround(const Eigen::Ref<const Eigen::VectorXd>& x, int i, int64_t base,
@@ -86,14 +88,17 @@ int Atlas::GridCellsAround(const Eigen::Ref<const Eigen::VectorXd>& x, int i, in
   for (double image : {w - 2 * M_PI, w, w + 2 * M_PI}) {
     const int64_t at = static_cast<int64_t>(std::floor(image / side));
     for (int64_t c = at - 1; c <= at + 1; ++c)
-      if (c >= lowest && c <= highest && std::find(cells.begin(), cells.begin() + n, c) == cells.begin() + n)
+      if (c >= lowest && c <= highest &&
+          std::find(cells.begin(), cells.begin() + n, c) == cells.begin() + n)
         cells[n++] = c;
   }
   return n;
 }
 
 template <typename Visit>
-void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const {
+void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, bool singular,
+                        Visit visit) const {
+  const Grid& grid = singular ? singular_grid_ : grid_;
   if (grid_axes_.rows() == 0) return;
   const int g = static_cast<int>(grid_axes_.rows());
   const Cell base = CellOf(x);
@@ -110,10 +115,13 @@ void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit)
       cell[i] = cells[i][c % n[i]];
       c /= n[i];
     }
-    const auto it = grid_.find(cell);
-    if (it == grid_.end()) continue;
-    for (int id : it->second)
-      if (topology_.SquaredDistance(Centre(id), x) < reach2) near.push_back(id);
+    const auto it = grid.find(cell);
+    if (it == grid.end()) continue;
+    for (int id : it->second) {
+      const double d2 = topology_.any() ? topology_.SquaredDistance(Centre(id), x)
+                                        : (Centre(id) - x).squaredNorm();
+      if (d2 < reach2) near.push_back(id);
+    }
   }
   std::sort(near.begin(), near.end());
   for (int id : near)
@@ -127,14 +135,13 @@ int Atlas::AddChart(ChartFrame frame, int parent) {
   const int id = size();
   Chart chart;
   // Each chart's border draws have their own stream (seeded by its id): reproducible.
-  chart.polytope = ChartPolytope::ForDimension(settings_.k, settings_.radius, settings_.max_vertex_dim,
-                                               static_cast<uint64_t>(id));
+  chart.polytope = ChartPolytope::ForDimension(settings_.k, settings_.radius,
+                                               settings_.max_vertex_dim, static_cast<uint64_t>(id));
   chart.parent = parent;
   chart.frame = std::move(frame);
   const Eigen::Map<const Eigen::VectorXd> c(chart.frame.centre.data(), m_);
-  ForEachNear(c, [&](int j) {
+  ForEachNear(c, false, [&](int j) {
     Chart& other = charts_[j];
-    if (other.singular) return true;
     const Eigen::Map<const Eigen::VectorXd> cj = Centre(j);
     if (!AreNeighbours(topology_, chart.frame, other.frame, settings_)) return true;
     // Equal radii: the bisecting plane of the two centres, seen from each chart.
@@ -177,9 +184,8 @@ int Atlas::FindChart(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   int in_polytope = -1;
   int in_ball = -1;
   double nearest = 0;
-  ForEachNear(x, [&](int j) {
+  ForEachNear(x, false, [&](int j) {
     const Chart& chart = charts_[j];
-    if (chart.singular) return true;
     const Eigen::VectorXd d = topology_.any() ? topology_.Difference(x, chart.frame.centre)
                                               : Eigen::VectorXd(x - chart.frame.centre);
     if (d.squaredNorm() > 4 * r * r) return true;
@@ -203,9 +209,8 @@ int Atlas::FindChart(const Eigen::Ref<const Eigen::VectorXd>& x) const {
 int Atlas::FindCompatibleChart(const ChartFrame& frame) const {
   const double r = settings_.radius;
   int found = -1;
-  ForEachNear(frame.centre, [&](int j) {
+  ForEachNear(frame.centre, false, [&](int j) {
     const Chart& chart = charts_[j];
-    if (chart.singular) return true;
     if (ManifoldToChart(topology_, chart.frame, frame.centre).squaredNorm() > r * r) return true;
     if (!AreNeighbours(topology_, chart.frame, frame, settings_)) return true;
     found = j;
@@ -219,8 +224,8 @@ int Atlas::SingularChartNear(const Eigen::Ref<const Eigen::VectorXd>& x, double 
     for (int j = 0; j < size(); ++j)
       if (charts_[j].singular && topology_.Distance(charts_[j].frame.centre, x) < d) return j;
   int found = -1;
-  ForEachNear(x, [&](int j) {
-    if (!charts_[j].singular || topology_.Distance(charts_[j].frame.centre, x) >= d) return true;
+  ForEachNear(x, true, [&](int j) {
+    if (topology_.Distance(charts_[j].frame.centre, x) >= d) return true;
     found = j;
     return false;
   });

@@ -17,12 +17,12 @@ namespace cuik::atlas {
 
 /// One chart of an atlas.
 struct Chart {
-  ChartFrame frame;          ///< centre, tangent basis, independent rows
-  ChartPolytope polytope;    ///< domain in tangent coordinates
-  int parent = -1;           ///< chart it was expanded from (-1: start or branch switch)
-  bool frontier = false;     ///< some expansion left the domain (ranges, inequalities, filter)
-  bool singular = false;     ///< marks a bifurcation point (no polytope, never expanded)
-  int degree = 0;            ///< sign det([J_B(c); T^T]) with its own frame (0: not computed)
+  ChartFrame frame;             ///< centre, tangent basis, independent rows
+  ChartPolytope polytope;       ///< domain in tangent coordinates
+  int parent = -1;              ///< chart it was expanded from (-1: start or branch switch)
+  bool frontier = false;        ///< some expansion left the domain (ranges, inequalities, filter)
+  bool singular = false;        ///< marks a bifurcation point (no polytope, never expanded)
+  int degree = 0;               ///< sign det([J_B(c); T^T]) with its own frame (0: not computed)
   std::vector<int> neighbours;  ///< charts whose half-spaces cut this one
 };
 
@@ -76,11 +76,12 @@ class Atlas {
   int CountSingular() const;
 
  private:
-  // Visits every chart whose centre lies within 2R of x (the short way round on circular
-  // coordinates), by increasing id (callers test their own, smaller distances), until visit
-  // returns false. The grid only gathers candidates, so the result does not depend on its layout.
+  // Visits every regular (or with singular, every singular) chart whose centre lies within 2R
+  // of x (the short way round on circular coordinates), by increasing id (callers test their own,
+  // smaller distances), until visit returns false. The grid only gathers candidates, so the result
+  // does not depend on its layout.
   template <typename Visit>
-  void ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, Visit visit) const;
+  void ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, bool singular, Visit visit) const;
   // Adds chart id to the grid; every so often re-chooses the grid's axes (Regrid).
   void Insert(int id);
   // Takes as grid axes the principal directions of the centres so far and re-files every chart.
@@ -111,7 +112,10 @@ class Atlas {
   Eigen::MatrixXd grid_axes_;
   std::vector<int> grid_dims_;
   int next_regrid_ = 64;  // chart count at which the axes are next re-chosen
-  std::unordered_map<Cell, std::vector<int>, CellHash> grid_;
+  using Grid = std::unordered_map<Cell, std::vector<int>, CellHash>;
+  Grid& GridOf(bool singular) { return singular ? singular_grid_ : grid_; }
+  Grid grid_;           // regular charts
+  Grid singular_grid_;  // singular charts, apart: no query wants both
 };
 
 }  // namespace cuik::atlas

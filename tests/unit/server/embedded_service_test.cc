@@ -187,7 +187,8 @@ TEST_F(EmbeddedServiceTest, ProgressFlowsWhileSolutionsStream) {
     last_processed = st.boxes_processed();
   }, nullptr);
   EXPECT_EQ(watched.final_info.state(), v1::JOB_STATE_SUCCEEDED);
-  EXPECT_EQ(watched.solutions.size(), 15456u);
+  const ReadyProblem ready = ReadyFromTexts(texts);
+  EXPECT_EQ(watched.solutions.size(), SolveHere(ready, 1).solutions.size());
   EXPECT_GE(progress, 1) << "wall " << watched.final_info.statistics().wall_seconds() << " s";
   EXPECT_TRUE(monotone);
 }

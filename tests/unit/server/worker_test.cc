@@ -233,7 +233,7 @@ TEST(Worker, DrainReturnsEveryPrefetchedTaskUnstarted) {
   options.task_boxes = 1000000;
   options.task_ms = 20000;  // the running task runs until the drain stops it
   Coordinator c(options);
-  const ProblemTexts texts = Fourbar("0.02");
+  const ProblemTexts texts = Fourbar("0.004");
   const std::string id = Submit(c.manager(), texts, 4);
   SplitLevels(c.manager(), 3);
   ASSERT_GE(c.manager().Get(id, false).statistics().pending_boxes(), 5u);
@@ -248,7 +248,8 @@ TEST(Worker, DrainReturnsEveryPrefetchedTaskUnstarted) {
   const v1::JobInfo after = c.manager().Get(id, false);
   ASSERT_EQ(after.state(), v1::JOB_STATE_RUNNING);
   EXPECT_EQ(after.statistics().leased_boxes(), 0u) << "a prefetched lease was not returned";
-  // Four queued at the target. A subtree of this job takes only tens of milliseconds, so in the
+  // Four queued at the target (SIGMA 0.004: the job takes several times the 100 ms wait). A
+  // subtree of this job takes only tens of milliseconds, so in the
   // 100 ms before the stop the running one may end and queued ones start: at least one is still
   // queued (prefetch refills the queue after each start), and none of them may be lost.
   EXPECT_GE(first->counters().returned.load(), 1u);
