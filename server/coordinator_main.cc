@@ -201,14 +201,16 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    if (!port_file.empty()) cuik::WriteTextFileAtomically(port_file, std::to_string(port) + "\n");
     std::unique_ptr<cuik::MetricsHttpServer> metrics;
     if (!metrics_listen.empty())
       metrics = std::make_unique<cuik::MetricsHttpServer>(metrics_listen, [&] { return RenderMetrics(manager); });
-    spdlog::info("cuik-coordinator listening on {} (port {}), data in {}{}{}", listen, port, data_dir,
-                 auth.open() ? ", no tokens (open)" : "", tls_cert.empty() ? "" : ", TLS");
+    // The port file says the coordinator is ready, so it comes last: a SIGTERM sent as soon as it
+    // appears must find the handler (before, it could kill the process, exit status by signal).
     std::signal(SIGTERM, OnSignal);
     std::signal(SIGINT, OnSignal);
+    if (!port_file.empty()) cuik::WriteTextFileAtomically(port_file, std::to_string(port) + "\n");
+    spdlog::info("cuik-coordinator listening on {} (port {}), data in {}{}{}", listen, port, data_dir,
+                 auth.open() ? ", no tokens (open)" : "", tls_cert.empty() ? "" : ", TLS");
     while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     spdlog::info("shutting down");
     manager.Shutdown();
