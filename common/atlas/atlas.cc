@@ -51,8 +51,9 @@ void Atlas::Insert(int id) {
 
 // Fixed coordinates spread a curved manifold badly (cyclooctane: about 880 candidates per query
 // for 8 within 2R); its principal directions spread it as well as any three can. The covariance
-// comes from at most 1024 evenly spaced centres, so a re-grid costs O(n·m) and, with the chart
-// count quadrupling between them, all of them together O(n·m) as well.
+// comes from at most 1024 evenly spaced centres, so a re-grid costs O(1024·m² + m³) plus
+// O(n·m) to re-file the charts; with the chart count quadrupling between re-grids, re-filing
+// stays O(n·m) in all.
 void Atlas::Regrid() {
   const int n = size();
   const int stride = std::max(1, n / 1024);

@@ -4,6 +4,7 @@
 // the atlas continues on every branch.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -101,6 +102,28 @@ TEST(AtlasTest, TorusIsCoveredByAClosedConnectedAtlas) {
       points.push_back(Eigen::Vector3d(rho * std::cos(u), rho * std::sin(u), 0.5 * std::sin(v)));
     }
   EXPECT_EQ(Uncovered(a, points), 0);
+}
+
+// The neighbour grid only gathers candidates (re-choosing its axes at 64 and 256 charts): every
+// pair of charts that pass the neighbour test must have found each other, as an all-pairs scan
+// finds them.
+TEST(AtlasTest, NeighbourListsEqualAnAllPairsScanAfterTheGridIsReChosen) {
+  const ManifoldEquations eq(ParseSystem(testing::kTorus));
+  const AtlasOptions o = Options(2, 0.2);  // about 450 charts
+  const Atlas& a = BuildAtlas(eq, Eigen::Vector3d(1.5, 0, 0), o).atlas;
+  ASSERT_GT(a.size(), 256);
+  int pairs = 0;
+  for (int i = 0; i < a.size(); ++i) {
+    std::vector<int> expected;
+    for (int j = 0; j < a.size(); ++j)
+      if (j != i && AreNeighbours(a.topology(), a.chart(i).frame, a.chart(j).frame, o.chart))
+        expected.push_back(j);
+    std::vector<int> got = a.chart(i).neighbours;
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, expected) << "chart " << i;
+    pairs += static_cast<int>(expected.size());
+  }
+  EXPECT_GT(pairs, 2 * a.size());
 }
 
 std::vector<Eigen::VectorXd> LemniscatePoints() {
