@@ -35,6 +35,20 @@ void Unary(Call call, const std::string& what) {
   if (!s.ok()) throw ClientError(s.error_code(), DescribeStatus(s, what));
 }
 
+// For reads, which are safe to repeat: retries while the coordinator is unreachable (restarting
+// on its store, say), for up to retry_seconds. call(ctx) makes one attempt with a fresh context.
+template <typename Call>
+void IdempotentUnary(Call call, double retry_seconds, const std::string& what) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(retry_seconds);
+  while (true) {
+    const grpc::Status s = call();
+    if (s.ok()) return;
+    if (s.error_code() != grpc::StatusCode::UNAVAILABLE || std::chrono::steady_clock::now() > give_up)
+      throw ClientError(s.error_code(), DescribeStatus(s, what));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+}
+
 }  // namespace
 
 v1::JobInfo JobClient::Submit(const ProblemTexts& texts, uint64_t seed, int priority) {
@@ -123,9 +137,11 @@ v1::JobInfo JobClient::Get(const std::string& job_id, bool include_problem, bool
   req.set_include_problem(include_problem);
   req.set_include_result(include_result);
   v1::JobInfo resp;
-  grpc::ClientContext ctx;
-  Authorize(ctx);
-  Unary([&] { return stub_->GetJob(&ctx, req, &resp); }, "coordinator");
+  IdempotentUnary([&] {
+    grpc::ClientContext ctx;
+    Authorize(ctx);
+    return stub_->GetJob(&ctx, req, &resp);
+  }, read_retry_seconds_, "coordinator");
   return resp;
 }
 
@@ -133,9 +149,11 @@ v1::ListJobsResponse JobClient::List(bool include_finished) {
   v1::ListJobsRequest req;
   req.set_include_finished(include_finished);
   v1::ListJobsResponse resp;
-  grpc::ClientContext ctx;
-  Authorize(ctx);
-  Unary([&] { return stub_->ListJobs(&ctx, req, &resp); }, "coordinator");
+  IdempotentUnary([&] {
+    grpc::ClientContext ctx;
+    Authorize(ctx);
+    return stub_->ListJobs(&ctx, req, &resp);
+  }, read_retry_seconds_, "coordinator");
   return resp;
 }
 

@@ -49,7 +49,8 @@ class JobClient {
   WatchedJob Watch(const std::string& job_id, const std::function<void(const v1::JobStatistics&)>& on_progress,
                    const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds = 60,
                    uint64_t from_solution = 0);
-  /// The job, optionally with its problem texts and (atlas jobs) its atlas.
+  /// The job, optionally with its problem texts and (atlas jobs) its atlas. Get and List retry
+  /// while the coordinator is unreachable, for up to read_retry_seconds.
   v1::JobInfo Get(const std::string& job_id, bool include_problem, bool include_result = false);
   /// All jobs, and the workers the coordinator has seen.
   v1::ListJobsResponse List(bool include_finished);
@@ -60,6 +61,10 @@ class JobClient {
   /// Whether Watch asks for solutions in batches (default true; false gives one event each, as
   /// clients before batch_solutions did: kept for comparisons).
   void set_batch_solutions(bool batch) { batch_solutions_ = batch; }
+  /// How long Get and List keep retrying an unreachable coordinator (default 0: one attempt, as
+  /// an interactive command should fail fast; commands that watch a job and then fetch its
+  /// result set the same window as the watch).
+  void set_read_retry_seconds(double seconds) { read_retry_seconds_ = seconds; }
 
  private:
   void Authorize(grpc::ClientContext& ctx) const;
@@ -68,6 +73,7 @@ class JobClient {
   std::unique_ptr<v1::JobService::Stub> stub_;
   std::string token_;
   bool batch_solutions_ = true;
+  double read_retry_seconds_ = 0;
 };
 
 /// A user-facing message for a failed call to target.

@@ -91,6 +91,7 @@ v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, c
   if (o.singular.avoid)
     *spec.mutable_avoid_singularities() = ToProto(ResolveMeasureInputs(p, o.singular.inputs), o.singular.margin);
   JobClient client(Connect(o.server), o.server.token);
+  client.set_read_retry_seconds(60);  // the result is fetched after the watch: ride out a restart as it does
   v1::SubmitJobRequest req;
   req.set_kind(v1::JOB_KIND_PLAN);
   *req.mutable_problem() = ToProto(texts, o.seed);

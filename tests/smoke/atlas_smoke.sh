@@ -17,9 +17,12 @@ deadline=$((SECONDS + 100))
 
 cp "$src"/examples/cyclooctane/cyclooctane.{cuik,param,links} "$work/"
 problem=$work/cyclooctane.cuik
-args=(--set DETECT_BIFURCATIONS=2 --batch 16)
+# R = 0.2 gives about 10,000 charts: enough that both kills land mid-job (at the default R the
+# atlas has 671 charts and was finished before the coordinator was killed).
+args=(--set DETECT_BIFURCATIONS=2 --set R=0.2 --batch 16)
 echo "local reference atlas"
-"$bin" atlas "$problem" "${args[@]}" -o "$work/local.atlas"
+"$bin" atlas "$problem" "${args[@]}" -o "$work/local.atlas" 2>&1 | tee "$work/local.log"
+total=$(awk '$1 == "charts:" {print $2}' "$work/local.log")
 
 start_coordinator() {
   rm -f "$work/port"
@@ -57,12 +60,14 @@ wait_for_charts() {  # until the atlas has more than $1 charts
   echo "FAILED: no progress"; exit 1
 }
 
-wait_for_charts 200
+wait_for_charts $((total / 6))
 echo "SIGKILL worker 1 (charts: $(rounds))"
 kill -9 "$worker1"
 start_worker 3
-wait_for_charts 600
-echo "SIGKILL the coordinator (charts: $(rounds))"
+wait_for_charts $((total / 2))
+at_kill=$(rounds)
+echo "SIGKILL the coordinator (charts: $at_kill of $total)"
+[ "$at_kill" -lt "$total" ] || { echo "FAILED: the atlas was complete before the coordinator kill: nothing tested"; exit 1; }
 kill -9 "$coordinator"
 wait "$coordinator" 2>/dev/null || true
 start_coordinator

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <functional>
 #include <vector>
 
@@ -147,6 +148,33 @@ TEST_F(EmbeddedServiceTest, UnknownJobIsNotFound) {
       EXPECT_NE(std::string(e.what()).find("j-none"), std::string::npos) << e.what();
     }
   }
+}
+
+// Reads retry an unreachable coordinator for the window set, and only then fail, as UNAVAILABLE;
+// a NOT_FOUND is not retried (UnknownJobIsNotFound runs with the default window of 0).
+TEST(JobClientReads, RetryUnreachableForTheWindowSet) {
+  JobClient client(grpc::CreateChannel("127.0.0.1:1", grpc::InsecureChannelCredentials()), "");
+  for (const double window : {0.0, 1.0}) {
+    client.set_read_retry_seconds(window);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      client.Get("j-any", false);
+      ADD_FAILURE() << "no error";
+    } catch (const ClientError& e) {
+      EXPECT_EQ(e.code(), grpc::StatusCode::UNAVAILABLE) << e.what();
+    }
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GE(waited, window);
+    EXPECT_LT(waited, window + 5);
+  }
+}
+
+TEST_F(EmbeddedServiceTest, NotFoundIsNotRetried) {
+  JobClient client(service_->channel(), "");
+  client.set_read_retry_seconds(30);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(client.Get("j-none", false), ClientError);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5);
 }
 
 TEST_F(EmbeddedServiceTest, CancelEndsTheWatch) {
