@@ -18,7 +18,9 @@ deadline=$((SECONDS + 80))
 
 problem=$work/welding2D
 cp "$src/examples/welding2D/welding2D.cuik" "$src/examples/welding2D/welding2D.param" "$work/"
-sets=(--set SIGMA=0.1)
+# SIGMA 0.07: 31,000 solution boxes, about 3.5 s embedded, so that the job outlives at least five
+# kills even as the service gets faster (at 0.1 one CI run saw the job end after 4 kills).
+sets=(--set SIGMA=0.07)
 echo "embedded reference run"
 "$bin" solve "$problem" "${sets[@]}" --quiet -o "$work/embedded.sol"
 
