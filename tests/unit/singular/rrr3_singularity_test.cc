@@ -2,10 +2,13 @@
 // orientations: at every box centre the right Jacobian block is nearly rank-deficient (exactly
 // so after Newton on the extended system), and the geometry holds: forward singularities have
 // the three distal links' lines concurrent or parallel, inverse ones a leg stretched or folded.
+// The forward set is also complete: forward-singular configurations sampled from the geometry
+// alone all lie in a box.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <random>
 
 #include "client/singular_solve.h"
 #include "client/world_problem.h"
@@ -69,6 +72,69 @@ double LegAlignment(const Pose& p) {
     best = std::min({best, std::abs(d - (kLp + kRho[i])), std::abs(d - std::abs(kLp - kRho[i]))});
   }
   return best;
+}
+
+// Leg i's proximal angle reaching the platform anchor of (x, y, theta) in assembly mode +-1;
+// NaN when the anchor is out of the leg's reach.
+double ProximalAngle(int i, double x, double y, double theta, int mode) {
+  const Pose p{{0, 0, 0}, x, y, theta};
+  const Eigen::Vector2d to = p.Anchor(i) - Pivot(i);
+  const double d = to.norm();
+  const double c = (kLp * kLp + d * d - kRho[i] * kRho[i]) / (2 * kLp * d);
+  if (!(std::abs(c) <= 1)) return std::nan("");
+  return std::atan2(to.y(), to.x()) + mode * std::acos(c);
+}
+
+// Forward-singular configurations of the slice, from the geometry alone: at a random theta in
+// the slice, y and assembly modes, the x where the distal lines' determinant changes sign
+// (scanned in steps of 0.01, then bisected).
+std::vector<Pose> SampleForwardSingular(Interval theta, int count) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Pose> out;
+  for (int tries = 0; tries < 200 * count && static_cast<int>(out.size()) < count; ++tries) {
+    const double t = theta.lo + unit(rng) * theta.Width(), y = -2 + 7 * unit(rng);
+    std::array<int, 3> mode;
+    for (int& m : mode) m = unit(rng) < 0.5 ? -1 : 1;
+    auto pose = [&](double x) {
+      Pose p{{}, x, y, t};
+      for (int i = 0; i < 3; ++i) p.prox[i] = ProximalAngle(i, x, y, t, mode[i]);
+      return p;
+    };
+    auto det = [&](double x) { return LinesDeterminant(pose(x)); };  // NaN out of reach
+    double x0 = -2 + 7 * unit(rng), f0 = det(x0);
+    for (int k = 1; k <= 100; ++k) {
+      const double x1 = x0 + 0.01, f1 = det(x1);
+      if (std::isfinite(f0) && std::isfinite(f1) && (f0 < 0) != (f1 < 0)) {
+        double lo = x0, hi = x1, flo = f0;
+        for (int it = 0; it < 60; ++it) {
+          const double mid = (lo + hi) / 2, fm = det(mid);
+          if ((fm < 0) == (flo < 0)) lo = mid, flo = fm; else hi = mid;
+        }
+        out.push_back(pose((lo + hi) / 2));
+        break;
+      }
+      x0 = x1, f0 = f1;
+    }
+  }
+  return out;
+}
+
+// a in [lo, hi] modulo 2 pi, within tol.
+bool AngleIn(double a, const Interval& r, double tol) {
+  if (r.Width() >= 2 * M_PI) return true;
+  a -= 2 * M_PI * std::floor((a - r.lo + tol) / (2 * M_PI));
+  return a >= r.lo - tol && a <= r.hi + tol;
+}
+
+bool InSomeBox(const Pose& p, const std::vector<Box>& boxes) {
+  constexpr double kTol = 1e-7;
+  for (const Box& b : boxes)
+    if (AngleIn(p.prox[0], b[0], kTol) && AngleIn(p.prox[1], b[1], kTol) && AngleIn(p.prox[2], b[2], kTol) &&
+        b[3].lo - kTol <= p.x && p.x <= b[3].hi + kTol && b[4].lo - kTol <= p.y && p.y <= b[4].hi + kTol &&
+        AngleIn(p.theta, b[5], kTol))
+      return true;
+  return false;
 }
 
 struct Solved {
@@ -173,6 +239,30 @@ TEST(Rrr3SingularityTest, ForwardSingularitiesHaveConcurrentDistalLines) {
   std::cerr << s.run.projected.size() << " boxes, worst |det| " << worst << "\n";
   EXPECT_LT(worst, 0.15);
   CheckRankDeficiency(s, kSigma);
+
+  // Complete: every forward-singular configuration of the slice lies in a box, and the same
+  // configurations moved off the set (0.3 along x, legs re-solved) mostly do not.
+  const std::vector<Pose> singular = SampleForwardSingular(kSlice, 300);
+  ASSERT_GE(singular.size(), 250u);
+  int missed = 0, shifted_inside = 0, shifted = 0;
+  for (const Pose& p : singular) {
+    missed += !InSomeBox(p, s.run.projected);
+    Pose q = p;
+    q.x += 0.3;
+    bool reachable = true;
+    for (int i = 0; i < 3; ++i) {
+      q.prox[i] = ProximalAngle(i, q.x, q.y, q.theta, 1);
+      reachable = reachable && std::isfinite(q.prox[i]);
+    }
+    if (!reachable || std::abs(LinesDeterminant(q)) < 0.2) continue;
+    ++shifted;
+    shifted_inside += InSomeBox(q, s.run.projected);
+  }
+  std::cerr << singular.size() << " sampled forward-singular configurations, " << missed << " in no box; "
+            << shifted_inside << " of " << shifted << " moved off the set in a box\n";
+  EXPECT_EQ(missed, 0) << "of " << singular.size() << " sampled forward-singular configurations";
+  ASSERT_GT(shifted, 50);
+  EXPECT_LT(shifted_inside, shifted / 10) << "boxes cover regular configurations too";
 }
 
 // DISABLED: passes but takes 78 s (measured 2026-12-14, load ~2.8: the solve gives 2687 boxes
