@@ -2,15 +2,24 @@
 
 namespace cuik {
 
+namespace {
+
+// Fills msg in place: no temporary SearchNode or BoxNode (a copy of every box otherwise).
+void FillBoxNode(const Box& box, const std::string& path, v1::BoxNode* msg) {
+  msg->set_path(path);
+  auto* b = msg->mutable_bounds();
+  b->Reserve(static_cast<int>(2 * box.size()));
+  for (const Interval& x : box) {
+    b->AddAlreadyReserved(x.lo);
+    b->AddAlreadyReserved(x.hi);
+  }
+}
+
+}  // namespace
+
 v1::BoxNode ToProto(const SearchNode& node) {
   v1::BoxNode msg;
-  msg.set_path(node.path);
-  auto* b = msg.mutable_bounds();
-  b->Reserve(static_cast<int>(2 * node.box.size()));
-  for (const Interval& x : node.box) {
-    b->Add(x.lo);
-    b->Add(x.hi);
-  }
+  FillBoxNode(node.box, node.path, &msg);
   return msg;
 }
 
@@ -25,12 +34,16 @@ bool FromProto(const v1::BoxNode& msg, SearchNode* node) {
 
 v1::Solution ToProto(const SolutionBox& s, uint64_t sequence) {
   v1::Solution msg;
-  msg.set_sequence(sequence);
-  *msg.mutable_box() = ToProto(SearchNode{s.box, s.path});
-  msg.set_verified(s.verified);
-  msg.set_lp_error(s.lp_error);
-  msg.set_seconds(s.seconds);
+  FillSolution(s, sequence, &msg);
   return msg;
+}
+
+void FillSolution(const SolutionBox& s, uint64_t sequence, v1::Solution* msg) {
+  msg->set_sequence(sequence);
+  FillBoxNode(s.box, s.path, msg->mutable_box());
+  msg->set_verified(s.verified);
+  msg->set_lp_error(s.lp_error);
+  msg->set_seconds(s.seconds);
 }
 
 bool FromProto(const v1::Solution& msg, SolutionBox* s) {

@@ -15,6 +15,8 @@ v1::BoxNode ToProto(const SearchNode& node);
 bool FromProto(const v1::BoxNode& msg, SearchNode* node);
 /// SolutionBox -> Solution with its sequence number.
 v1::Solution ToProto(const SolutionBox& s, uint64_t sequence);
+/// As ToProto, into a message in place (e.g. one just added to a repeated field).
+void FillSolution(const SolutionBox& s, uint64_t sequence, v1::Solution* msg);
 /// Solution -> SolutionBox.
 bool FromProto(const v1::Solution& msg, SolutionBox* s);
 /// Counters -> message (the fields SolveStatistics has).

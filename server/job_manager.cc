@@ -93,6 +93,7 @@ void JobManager::Shutdown() {
   std::lock_guard lock(mutex_);
   shutting_down_ = true;
   changed_.notify_all();
+  finished_.notify_all();
   expiry_wake_.notify_all();
 }
 
@@ -299,7 +300,10 @@ void JobManager::SetState(Job& job, v1::JobState state, const std::string& messa
   const uint64_t ticket = AppendOrDie([id = job.id, state, message = job.message, stats](JobStore& store) {
     store.UpdateJobState(id, state, message, stats);
   });
-  if (job.Done()) job.done_ticket = ticket;
+  if (job.Done()) {
+    job.done_ticket = ticket;
+    finished_.notify_all();
+  }
 }
 
 void JobManager::Fail(Job& job, const std::string& message) {

@@ -188,6 +188,11 @@ class JobManager {
   ManagerOptions options_;
   std::mutex mutex_;
   std::condition_variable changed_;     // any job changed, work appeared, or results became durable
+  // A job reached a final state, or shutdown: ends watchers' coalescing windows early. Apart
+  // from changed_ because that one fires per completion, and a window woken by each would cost a
+  // wake-up per commit (the 2 ms sleep steps it replaced cost about 5% of the coordinator's CPU
+  // on a solution-dense job).
+  std::condition_variable finished_;
   JobStore store_;
   // Every store write goes through the log, appended under mutex_ in the order memory changed.
   CommitLog log_;

@@ -1,7 +1,7 @@
 // JobManager's read side: the event feed watchers follow (durable results only) and the
 // counters behind `cuik jobs --stats` and the metrics.
 #include <algorithm>
-#include <thread>
+#include <deque>
 
 #include "proto/convert.h"
 #include "server/job_manager.h"
@@ -12,9 +12,6 @@ namespace cuik {
 namespace {
 // How long a batched feed waits after the first new solution for others to join its message.
 constexpr auto kCoalesceWindow = std::chrono::milliseconds(20);
-// The window is slept in steps, ending early once the job is over: its final event (what a
-// client waits for) should not sit out the rest of the window, up to 2% of a one-second job.
-constexpr auto kCoalesceStep = std::chrono::milliseconds(2);
 }  // namespace
 
 void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double timeout_s,
@@ -36,8 +33,8 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
     }
     // Not `search ? search->solutions() : std::vector<SolutionBox>{}`: that conditional is a
     // prvalue, a copy of every solution on each wake-up (quadratic in solutions, under the lock).
-    static const std::vector<SolutionBox> kNone;
-    const std::vector<SolutionBox>& sols = job.search ? job.search->solutions() : kNone;
+    static const std::deque<SolutionBox> kNone;
+    const std::deque<SolutionBox>& sols = job.search ? job.search->solutions() : kNone;
     const uint64_t durable = log_.durable_ticket();
     const size_t visible = VisibleSolutions(job, durable);
     if (cursor.batch_solutions) {
@@ -47,13 +44,12 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
       while (cursor.next_solution < visible &&
              (!batch || batch->solutions_size() < static_cast<int>(kMaxSolutionsPerCall))) {
         if (!batch) batch = out->emplace_back().mutable_solutions();
-        *batch->add_solutions() = ToProto(sols[cursor.next_solution], cursor.next_solution);
+        FillSolution(sols[cursor.next_solution], cursor.next_solution, batch->add_solutions());
         ++cursor.next_solution;
       }
     } else {
       while (cursor.next_solution < visible && added() < kMaxSolutionsPerCall) {
-        *out->emplace_back().mutable_solution() =
-            ToProto(sols[cursor.next_solution], cursor.next_solution);
+        FillSolution(sols[cursor.next_solution], cursor.next_solution, out->emplace_back().mutable_solution());
         ++cursor.next_solution;
       }
     }
@@ -80,13 +76,10 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
   }
   if (cursor.batch_solutions && !cursor.finished_sent && added() > 0 &&
       out->back().has_solutions() && !shutting_down_) {
-    // Without waking on each commit (a sleep, not the condition variable): more solutions join.
+    // Without waking on each commit (not changed_): more solutions join. finished_ ends the
+    // window early once the job is over, so its final event does not sit out the rest of it.
     const auto until = LeaseClock::now() + kCoalesceWindow;
-    do {
-      lock.unlock();
-      std::this_thread::sleep_for(std::min<LeaseClock::duration>(kCoalesceStep, until - LeaseClock::now()));
-      lock.lock();
-    } while (LeaseClock::now() < until && !shutting_down_ && !FindJob(id).Done());
+    finished_.wait_until(lock, until, [&] { return shutting_down_ || FindJob(id).Done(); });
     collect();
   }
 }

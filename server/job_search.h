@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -70,7 +71,7 @@ class JobSearch {
   /// Boxes out with workers.
   size_t leased() const { return leases_.size(); }
   /// Solutions in commit order.
-  const std::vector<SolutionBox>& solutions() const { return solutions_; }
+  const std::deque<SolutionBox>& solutions() const { return solutions_; }
   /// Counters summed over accepted completions (plus expiries and duplicates).
   const SolveStatistics& statistics() const { return statistics_; }
   /// Share of the initial volume still pending or leased.
@@ -88,7 +89,9 @@ class JobSearch {
   int n_solutions_;
   LeaseTable<Lease> leases_;
   double leased_fraction_ = 0;
-  std::vector<SolutionBox> solutions_;
+  // A deque: a solution-dense job grows it to tens of thousands, and a vector's reallocations
+  // (moving every box and faulting in twice the memory) were most of the cost of a completion.
+  std::deque<SolutionBox> solutions_;
   SolveStatistics statistics_;
   uint64_t leases_expired_ = 0;
   uint64_t duplicate_completions_ = 0;

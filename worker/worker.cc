@@ -76,16 +76,22 @@ void Worker::Run(const std::atomic<bool>& stop) {
   p.max_batch = options_.max_batch;
   p.linger_seconds = options_.batch_linger_ms / 1000;
   TaskPipeline pipeline(p);
-  std::atomic<bool> delivered_all{false};
+  Latch delivered_all;
   std::vector<std::thread> explorers;
   for (int i = 0; i < p.threads; ++i) explorers.emplace_back([&] { ExploreLoop(pipeline, stop); });
   std::thread sender([&] {
     SendLoop(pipeline);
-    delivered_all = true;
+    {
+      std::lock_guard lock(delivered_all.mutex);
+      delivered_all.set = true;
+    }
+    delivered_all.cv.notify_all();
   });
   std::thread leaser([&] { LeaseLoop(pipeline, stop); });
   std::thread heartbeat([&] { HeartbeatLoop(pipeline, delivered_all); });
-  while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // stop is set from signal handlers, so it is polled; each wake-up costs tens of microseconds on
+  // a virtual machine, and a drain may begin this much later.
+  while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(25));
   pipeline.Stop();
   for (auto& t : explorers) t.join();
   leaser.join();
@@ -140,7 +146,8 @@ std::optional<v1::TaskResult> Worker::Explore(const StartedTask& started, const 
     budget.stop_flags = {&stop, started.abandon.get()};
     SubtreeResult r = ExploreSubtree(*it->second.second, std::move(root), budget);
     if (started.abandon->load()) throw std::runtime_error("lease abandoned");
-    for (const SolutionBox& s : r.solutions) *result.add_solutions() = ToProto(s, 0);
+    result.mutable_solutions()->Reserve(static_cast<int>(r.solutions.size()));
+    for (const SolutionBox& s : r.solutions) FillSolution(s, 0, result.add_solutions());
     for (const SearchNode& n : r.unfinished) *result.add_unfinished() = ToProto(n);
     *result.mutable_counters() = ToProto(r.counters);
     counters_.boxes += r.counters.boxes_processed;
@@ -167,11 +174,12 @@ void Worker::SendLoop(TaskPipeline& pipeline) {
   }
 }
 
-std::vector<v1::Task> Worker::Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want,
-                                      double* linger_seconds) {
+std::vector<v1::Task> Worker::Deliver(std::vector<v1::TaskResult>& batch, uint32_t want, double* linger_seconds) {
   v1::CompleteTasksRequest req;
   req.set_worker_id(options_.worker_id);
-  for (const v1::TaskResult& r : batch) *req.add_results() = r;
+  req.mutable_results()->Reserve(static_cast<int>(batch.size()));
+  for (v1::TaskResult& r : batch) *req.add_results() = std::move(r);
+  batch.clear();
   req.set_lease_tasks(want);
   req.set_threads(static_cast<uint32_t>(std::max(1, options_.threads)));
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -231,17 +239,20 @@ void Worker::LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) {
   }
 }
 
-void Worker::HeartbeatLoop(TaskPipeline& pipeline, const std::atomic<bool>& done) {
+void Worker::HeartbeatLoop(TaskPipeline& pipeline, Latch& done) {
   // Runs through the drain too: results still being delivered hold their leases.
-  while (!done.load()) {
-    for (int waited = 0; waited < options_.heartbeat_seconds * 1000 && !done.load(); waited += 10)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto period = std::chrono::duration<double>(options_.heartbeat_seconds);
+  while (true) {
+    {
+      std::unique_lock lock(done.mutex);
+      if (done.cv.wait_for(lock, period, [&] { return done.set; })) return;
+    }
     v1::HeartbeatRequest req;
     req.set_worker_id(options_.worker_id);
     req.set_threads(options_.threads);
     req.set_busy_threads(static_cast<uint32_t>(pipeline.busy()));
     for (uint64_t id : pipeline.Held()) req.add_lease_ids(id);
-    if (req.lease_ids_size() == 0 || done.load()) continue;
+    if (req.lease_ids_size() == 0) continue;
     grpc::ClientContext ctx;
     Authorize(ctx);
     ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));

@@ -10,7 +10,9 @@
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <string>
 
@@ -66,14 +68,20 @@ class Worker {
   void ExploreLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop);
   void SendLoop(TaskPipeline& pipeline);
   void LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop);
-  void HeartbeatLoop(TaskPipeline& pipeline, const std::atomic<bool>& done);
+  // A flag a thread waits on without polling (the heartbeat's end).
+  struct Latch {
+    std::mutex mutex;
+    std::condition_variable cv;
+    bool set = false;
+  };
+  void HeartbeatLoop(TaskPipeline& pipeline, Latch& done);
   // Explores one task; nullopt when it was abandoned or could not run.
   std::optional<v1::TaskResult> Explore(const StartedTask& started, const std::atomic<bool>& stop, StepCache& steps,
                                         ManifoldCache& manifolds);
   // Sends batch (retrying), leasing up to want tasks in the same call; the coordinator's linger request
-  // goes to *linger_seconds (0 when it asked none or the call failed).
-  std::vector<v1::Task> Deliver(const std::vector<v1::TaskResult>& batch, uint32_t want,
-                                double* linger_seconds);
+  // goes to *linger_seconds (0 when it asked none or the call failed). The results are moved into
+  // the request (a copy of every solution box per call otherwise); batch is left empty.
+  std::vector<v1::Task> Deliver(std::vector<v1::TaskResult>& batch, uint32_t want, double* linger_seconds);
   void Authorize(grpc::ClientContext& ctx) const;
   void Backoff(int attempt, const std::atomic<bool>& stop) const;
 
