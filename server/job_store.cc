@@ -9,6 +9,10 @@
 namespace cuik {
 namespace {
 
+// solution_runs is a rowid table (its key in a separate index): a run's blob spans overflow
+// pages, and in a WITHOUT ROWID table every key comparison of an insert's descent loads a whole
+// overflowing row (tens of kilobytes) to compare its key, half the cost of storing a run. Stores
+// created before keep their WITHOUT ROWID table; the statements are the same for both.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS jobs(
   id TEXT PRIMARY KEY, kind INTEGER, state INTEGER, owner TEXT, priority INTEGER,
@@ -19,7 +23,7 @@ CREATE TABLE IF NOT EXISTS solutions(
   job TEXT, seq INTEGER, path TEXT, bounds BLOB, verified INTEGER, lp_error INTEGER, seconds REAL,
   PRIMARY KEY(job, seq)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS solution_runs(
-  job TEXT, seq INTEGER, count INTEGER, data BLOB, PRIMARY KEY(job, seq)) WITHOUT ROWID;
+  job TEXT, seq INTEGER, count INTEGER, data BLOB, PRIMARY KEY(job, seq));
 CREATE TABLE IF NOT EXISTS records(
   job TEXT, seq INTEGER, data BLOB, PRIMARY KEY(job, seq)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS files(

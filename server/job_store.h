@@ -4,7 +4,8 @@
 // The solutions of one completion are one row of `solution_runs` (a run: their sequence numbers
 // follow the first), not a row each: a task of a curve-like problem finds hundreds, and a row per
 // solution made their B-tree inserts the largest part of the coordinator's CPU. Stores written
-// before runs keep their `solutions` rows, which are still read.
+// before runs keep their `solutions` rows, which are still read; the runs' table of new stores
+// keeps its rows out of the key's B-tree (see kSchema).
 #pragma once
 
 #include <cstdint>

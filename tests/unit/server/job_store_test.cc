@@ -278,5 +278,76 @@ TEST(JobStore, SolutionRowsOfEarlierStoresLoadWithRuns) {
   EXPECT_TRUE(reopened.LoadAll().empty());
 }
 
+// The schema SQL of a table of the store in dir ("" when it has none).
+std::string TableSql(const std::string& dir, const std::string& table) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open((fs::path(dir) / "jobs.sqlite").c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db, "SELECT sql FROM sqlite_master WHERE type = 'table' AND name = ?1", -1, &s, nullptr);
+  sqlite3_bind_text(s, 1, table.c_str(), -1, SQLITE_TRANSIENT);
+  std::string sql;
+  if (sqlite3_step(s) == SQLITE_ROW) sql = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return sql;
+}
+
+// A completion of job j adding n solutions from sequence first (paths p<first+i>).
+StoredCompletion RunCompletion(uint64_t first, int n) {
+  std::vector<SolutionBox> sols;
+  for (int i = 0; i < n; ++i) sols.push_back(Solution("p" + std::to_string(first + i), 0.01 * (first + i), true));
+  return {"j", "", {}, sols, first, "s"};
+}
+
+TEST(JobStore, NewStoresKeepRunsOutOfTheKeyBTree) {
+  TempDir dir;
+  {
+    JobStore store(dir.path());
+    store.CreateJob(Job("j", 1), Node("", 0, 1));
+    // Runs large enough to overflow a page, written again under the same key (a replayed
+    // write replaces its row: no duplicates).
+    store.ApplyCompletions({RunCompletion(0, 300)});
+    store.ApplyCompletions({RunCompletion(300, 300)});
+    store.ApplyCompletions({RunCompletion(300, 300)});
+  }
+  const std::string sql = TableSql(dir.path(), "solution_runs");
+  ASSERT_FALSE(sql.empty());
+  EXPECT_EQ(sql.find("WITHOUT ROWID"), std::string::npos) << sql;
+  JobStore reopened(dir.path());
+  const auto all = reopened.LoadAll();
+  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(all[0].solutions.size(), 600u);
+  for (int i = 0; i < 600; ++i) ASSERT_EQ(all[0].solutions[i].path, "p" + std::to_string(i)) << i;
+}
+
+TEST(JobStore, RunsTableOfEarlierStoresKeepsWorking) {
+  TempDir dir;
+  {
+    // The layout coordinators created before: solution_runs WITHOUT ROWID.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((fs::path(dir.path()) / "jobs.sqlite").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "CREATE TABLE solution_runs(job TEXT, seq INTEGER, count INTEGER, data BLOB, "
+                           "PRIMARY KEY(job, seq)) WITHOUT ROWID",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  {
+    JobStore store(dir.path());
+    store.CreateJob(Job("j", 1), Node("", 0, 1));
+    store.ApplyCompletions({RunCompletion(0, 300)});
+    store.ApplyCompletions({RunCompletion(300, 5)});
+  }
+  EXPECT_NE(TableSql(dir.path(), "solution_runs").find("WITHOUT ROWID"), std::string::npos);
+  JobStore reopened(dir.path());
+  const auto all = reopened.LoadAll();
+  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(all[0].solutions.size(), 305u);
+  EXPECT_EQ(all[0].solutions[304].path, "p304");
+  reopened.DeleteJob("j");
+  EXPECT_TRUE(reopened.LoadAll().empty());
+}
+
 }  // namespace
 }  // namespace cuik
