@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "proto/convert.h"
+#include "proto/solution_run.h"
 
 namespace cuik {
 
@@ -91,23 +92,37 @@ WatchedJob JobClient::Watch(const std::string& job_id, const std::function<void(
     req.set_job_id(job_id);
     req.set_from_solution(skipped + out.solutions.size());
     req.set_batch_solutions(batch_solutions_);
+    req.set_packed_solutions(packed_solutions_);
     auto reader = stub_->WatchJob(&ctx, req);
     v1::JobEvent event;
     bool finished = false;
     // Keeps a solution unless we already have it (a re-attached stream may repeat the last).
-    auto take = [&](const v1::Solution& solution) {
-      if (solution.sequence() != skipped + out.solutions.size()) return;
-      SolutionBox s;
-      FromProto(solution, &s);
+    auto keep = [&](uint64_t sequence, SolutionBox&& s) {
+      if (sequence != skipped + out.solutions.size()) return;
       if (on_solution) on_solution(s);
       out.solutions.push_back(std::move(s));
+    };
+    auto take = [&](const v1::Solution& solution) {
+      SolutionBox s;
+      FromProto(solution, &s);
+      keep(solution.sequence(), std::move(s));
     };
     while (reader->Read(&event)) {
       failing = false;
       if (event.has_solution()) {
         take(event.solution());
       } else if (event.has_solutions()) {
-        for (const v1::Solution& solution : event.solutions().solutions()) take(solution);
+        const v1::SolutionBatch& batch = event.solutions();
+        for (const v1::Solution& solution : batch.solutions()) take(solution);
+        if (batch.packed_count() > 0) {
+          std::vector<SolutionBox> packed;
+          try {
+            packed = SolutionRun::Decode(batch.packed(), batch.packed_count());
+          } catch (const std::runtime_error& e) {
+            throw ClientError(grpc::StatusCode::DATA_LOSS, std::string("coordinator sent a malformed batch: ") + e.what());
+          }
+          for (size_t i = 0; i < packed.size(); ++i) keep(batch.first_sequence() + i, std::move(packed[i]));
+        }
       } else if (event.has_progress()) {
         if (on_progress) on_progress(event.progress());
       } else if (event.has_finished()) {

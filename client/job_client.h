@@ -61,6 +61,9 @@ class JobClient {
   /// Whether Watch asks for solutions in batches (default true; false gives one event each, as
   /// clients before batch_solutions did: kept for comparisons).
   void set_batch_solutions(bool batch) { batch_solutions_ = batch; }
+  /// Whether batches are asked for packed (SolutionBatch.packed; default true; false gives
+  /// Solution messages, as clients before packed_solutions got).
+  void set_packed_solutions(bool packed) { packed_solutions_ = packed; }
   /// How long Get and List keep retrying an unreachable coordinator (default 0: one attempt, as
   /// an interactive command should fail fast; commands that watch a job and then fetch its
   /// result set the same window as the watch).
@@ -73,6 +76,7 @@ class JobClient {
   std::unique_ptr<v1::JobService::Stub> stub_;
   std::string token_;
   bool batch_solutions_ = true;
+  bool packed_solutions_ = true;
   double read_retry_seconds_ = 0;
 };
 

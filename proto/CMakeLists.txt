@@ -19,7 +19,8 @@ endforeach()
 
 add_library(cuik_proto STATIC ${CUIK_PROTO_SRCS} ${CMAKE_CURRENT_SOURCE_DIR}/convert.cc
             ${CMAKE_CURRENT_SOURCE_DIR}/atlas_convert.cc ${CMAKE_CURRENT_SOURCE_DIR}/world_convert.cc
-            ${CMAKE_CURRENT_SOURCE_DIR}/plan_convert.cc ${CMAKE_CURRENT_SOURCE_DIR}/singular_convert.cc)
+            ${CMAKE_CURRENT_SOURCE_DIR}/plan_convert.cc ${CMAKE_CURRENT_SOURCE_DIR}/singular_convert.cc
+            ${CMAKE_CURRENT_SOURCE_DIR}/solution_run.cc)
 # Generated code is not ours to keep warning-free.
 set_source_files_properties(${CUIK_PROTO_SRCS} PROPERTIES COMPILE_OPTIONS "-w")
 target_include_directories(cuik_proto PUBLIC ${GEN_DIR} ${PROJECT_SOURCE_DIR})

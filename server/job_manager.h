@@ -57,6 +57,7 @@ struct WatchCursor {
   bool accepted_sent = false;        ///< the `accepted` event went out
   bool finished_sent = false;        ///< the `finished` event went out (stream over)
   bool batch_solutions = false;      ///< send `solutions` batches instead of single `solution`s
+  bool packed_solutions = false;     ///< with batch_solutions: batches in SolutionBatch.packed form
   std::chrono::steady_clock::time_point last_progress{};  ///< when the last `progress` went out
 };
 

@@ -4,6 +4,7 @@
 #include <deque>
 
 #include "proto/convert.h"
+#include "proto/solution_run.h"
 #include "server/job_manager.h"
 #include "server/managed_job.h"
 
@@ -41,10 +42,20 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
       // Joins the batch collected just before (coalescing), if it is the last event.
       v1::SolutionBatch* batch =
           added() > 0 && out->back().has_solutions() ? out->back().mutable_solutions() : nullptr;
-      while (cursor.next_solution < visible &&
-             (!batch || batch->solutions_size() < static_cast<int>(kMaxSolutionsPerCall))) {
-        if (!batch) batch = out->emplace_back().mutable_solutions();
-        FillSolution(sols[cursor.next_solution], cursor.next_solution, batch->add_solutions());
+      auto held = [&]() -> size_t {
+        return cursor.packed_solutions ? batch->packed_count() : static_cast<size_t>(batch->solutions_size());
+      };
+      while (cursor.next_solution < visible && (!batch || held() < kMaxSolutionsPerCall)) {
+        if (!batch) {
+          batch = out->emplace_back().mutable_solutions();
+          if (cursor.packed_solutions) batch->set_first_sequence(cursor.next_solution);
+        }
+        if (cursor.packed_solutions) {
+          SolutionRun::AppendTo(sols[cursor.next_solution], batch->mutable_packed());
+          batch->set_packed_count(batch->packed_count() + 1);
+        } else {
+          FillSolution(sols[cursor.next_solution], cursor.next_solution, batch->add_solutions());
+        }
         ++cursor.next_solution;
       }
     } else {

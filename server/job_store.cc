@@ -49,62 +49,7 @@ void BindBlob(sqlite3_stmt* s, int i, const std::string& v) {
   sqlite3_bind_blob(s, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
 }
 
-// A run: per solution, u32 path length, the path, u8 flags (1 verified, 2 LP error), f64 seconds,
-// u32 intervals, then (lo, hi) doubles; all little-endian as EncodeBox (this machine's order).
-template <typename T>
-void Put(std::string* out, T v) {
-  out->append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
-template <typename T>
-T Take(const std::string& in, size_t* at) {
-  if (in.size() - *at < sizeof(T)) throw std::runtime_error("job store: truncated solution run");
-  T v;
-  std::memcpy(&v, in.data() + *at, sizeof v);
-  *at += sizeof v;
-  return v;
-}
-
 }  // namespace
-
-void SolutionRun::Append(const SolutionBox& s) {
-  std::string* run = &data_;
-  ++count_;
-  run->reserve(run->size() + 17 + s.path.size() + s.box.size() * 2 * sizeof(double));
-  Put<uint32_t>(run, static_cast<uint32_t>(s.path.size()));
-  run->append(s.path);
-  Put<uint8_t>(run, static_cast<uint8_t>((s.verified ? 1 : 0) | (s.lp_error ? 2 : 0)));
-  Put<double>(run, s.seconds);
-  Put<uint32_t>(run, static_cast<uint32_t>(s.box.size()));
-  for (const Interval& x : s.box) {
-    Put<double>(run, x.lo);
-    Put<double>(run, x.hi);
-  }
-}
-
-std::vector<SolutionBox> SolutionRun::Decode(const std::string& run, size_t count) {
-  std::vector<SolutionBox> out(count);
-  size_t at = 0;
-  for (SolutionBox& s : out) {
-    const uint32_t path = Take<uint32_t>(run, &at);
-    if (run.size() - at < path) throw std::runtime_error("job store: truncated solution run");
-    s.path.assign(run, at, path);
-    at += path;
-    const uint8_t flags = Take<uint8_t>(run, &at);
-    s.verified = (flags & 1) != 0;
-    s.lp_error = (flags & 2) != 0;
-    s.seconds = Take<double>(run, &at);
-    const uint32_t n = Take<uint32_t>(run, &at);
-    if ((run.size() - at) / (2 * sizeof(double)) < n) throw std::runtime_error("job store: truncated solution run");
-    s.box.resize(n);
-    for (Interval& x : s.box) {
-      x.lo = Take<double>(run, &at);
-      x.hi = Take<double>(run, &at);
-    }
-  }
-  if (at != run.size()) throw std::runtime_error("job store: solution run longer than its count");
-  return out;
-}
 
 std::string EncodeBox(const Box& box) {
   std::string blob(box.size() * 2 * sizeof(double), '\0');

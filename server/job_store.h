@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "proto/solution_run.h"
 #include "solve/search_node.h"
 #include "solve/solve_result.h"
 
@@ -43,31 +44,6 @@ struct StoredJobContents {
   std::vector<SolutionBox> solutions;   ///< committed solutions in sequence order
   std::vector<std::string> records;     ///< the job's records in sequence order (atlas jobs)
   std::map<std::string, std::string> files;  ///< its world's files: SHA-256 -> bytes
-};
-
-/// Solutions with consecutive sequence numbers in the store's encoding: one buffer for all of
-/// them (the coordinator encodes a completion's solutions once, instead of copying every box).
-class SolutionRun {
- public:
-  SolutionRun() = default;
-  /// The run of these solutions.
-  SolutionRun(const std::vector<SolutionBox>& solutions) {  // NOLINT: implicit, as a vector
-    for (const SolutionBox& s : solutions) Append(s);
-  }
-  /// Appends a solution.
-  void Append(const SolutionBox& s);
-  /// The solutions in order; throws std::runtime_error when data was not a run of count.
-  static std::vector<SolutionBox> Decode(const std::string& data, size_t count);
-  /// The encoded solutions.
-  const std::string& data() const { return data_; }
-  /// Number of solutions.
-  uint32_t size() const { return count_; }
-  /// True when it holds none.
-  bool empty() const { return count_ == 0; }
-
- private:
-  std::string data_;
-  uint32_t count_ = 0;
 };
 
 /// One task completion to apply: remove root, add unfinished boxes and solutions, store counters.

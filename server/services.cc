@@ -41,6 +41,7 @@ grpc::Status JobServiceImpl::WatchJob(grpc::ServerContext* ctx, const v1::WatchJ
     WatchCursor cursor;
     cursor.next_solution = req->from_solution();
     cursor.batch_solutions = req->batch_solutions();
+    cursor.packed_solutions = req->batch_solutions() && req->packed_solutions();
     std::vector<v1::JobEvent> events;
     while (!cursor.finished_sent && !ctx->IsCancelled()) {
       events.clear();

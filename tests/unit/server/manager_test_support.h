@@ -15,6 +15,7 @@
 
 #include "client/problem_loader.h"
 #include "proto/convert.h"
+#include "proto/solution_run.h"
 #include "server/job_manager.h"
 #include "solve/local_driver.h"
 #include "solve/subtree.h"
@@ -150,13 +151,15 @@ class HandWorker {
 };
 
 // Every event of a finished job from solution `from` on, checking the feed's shape.
-// With batch, the feed is read as `solutions` batches (WatchJobRequest.batch_solutions).
+// With batch, the feed is read as `solutions` batches (WatchJobRequest.batch_solutions); with
+// packed too, as packed batches only (WatchJobRequest.packed_solutions).
 inline std::vector<SolutionBox> FeedSolutions(JobManager& manager, const std::string& id,
                                               uint64_t from = 0, v1::JobInfo* finished = nullptr,
-                                              bool batch = false) {
+                                              bool batch = false, bool packed = false) {
   WatchCursor cursor;
   cursor.next_solution = from;
   cursor.batch_solutions = batch;
+  cursor.packed_solutions = packed;
   std::vector<v1::JobEvent> events;
   while (!cursor.finished_sent) manager.NextEvents(id, cursor, 0.05, &events);
   std::vector<SolutionBox> out;
@@ -171,8 +174,14 @@ inline std::vector<SolutionBox> FeedSolutions(JobManager& manager, const std::st
   for (const v1::JobEvent& e : events) {
     EXPECT_FALSE(batch ? e.has_solution() : e.has_solutions());
     if (e.has_solution()) take(e.solution());
-    if (e.has_solutions())
-      for (const v1::Solution& solution : e.solutions().solutions()) take(solution);
+    if (!e.has_solutions()) continue;
+    const v1::SolutionBatch& b = e.solutions();
+    EXPECT_EQ(packed, b.packed_count() > 0);
+    EXPECT_EQ(packed, b.solutions_size() == 0);
+    for (const v1::Solution& solution : b.solutions()) take(solution);
+    if (!packed) continue;
+    EXPECT_EQ(b.first_sequence(), from + out.size());
+    for (SolutionBox& s : SolutionRun::Decode(b.packed(), b.packed_count())) out.push_back(std::move(s));
   }
   if (finished) *finished = events.back().finished();
   return out;

@@ -1,6 +1,7 @@
 // The watchers' feed: a solution becomes visible only once the transaction that stores it has
 // committed (so a watcher never sees a solution a coordinator crash could lose), and the batched
-// form of the feed carries exactly the solutions of the single-event form, in the same order.
+// form of the feed (messages or packed) carries exactly the solutions of the single-event form,
+// in the same order.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -117,6 +118,30 @@ TEST_F(WatchFeedTest, BatchedFeedEqualsSingleEventFeed) {
   EXPECT_EQ(tail.front().path, single[k].path);
   ExpectSameBoxes(batched, LocalSolutions("fourbar/fourbar"),
                   ReadyFromTexts(ExampleTexts("fourbar/fourbar")));
+}
+
+TEST_F(WatchFeedTest, PackedFeedEqualsSingleEventFeed) {
+  JobManager m(options_);
+  const std::string id = m.Submit(Request(ExampleTexts("fourbar/fourbar")), "alice").job_id();
+  HandWorker(m).Finish(id);
+  const std::vector<SolutionBox> single = FeedSolutions(m, id, 0, nullptr, false);
+  const std::vector<SolutionBox> packed = FeedSolutions(m, id, 0, nullptr, true, true);
+  ASSERT_FALSE(single.empty());
+  ASSERT_EQ(packed.size(), single.size());
+  for (size_t i = 0; i < single.size(); ++i) {
+    EXPECT_EQ(packed[i].path, single[i].path) << i;
+    EXPECT_EQ(packed[i].box, single[i].box) << i;
+    EXPECT_EQ(packed[i].verified, single[i].verified) << i;
+    EXPECT_EQ(packed[i].lp_error, single[i].lp_error) << i;
+    EXPECT_EQ(packed[i].seconds, single[i].seconds) << i;
+  }
+  // Resuming from k: the packed batches start at k and number the tail from there.
+  for (uint64_t k : {uint64_t{1}, single.size() / 2, single.size() - 1}) {
+    const std::vector<SolutionBox> tail = FeedSolutions(m, id, k, nullptr, true, true);
+    ASSERT_EQ(tail.size(), single.size() - k) << k;
+    EXPECT_EQ(tail.front().path, single[k].path) << k;
+    EXPECT_EQ(tail.back().path, single.back().path) << k;
+  }
 }
 
 TEST_F(WatchFeedTest, BatchedFeedSendsFewMessages) {
