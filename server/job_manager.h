@@ -57,6 +57,7 @@ struct WatchCursor {
   bool accepted_sent = false;        ///< the `accepted` event went out
   bool finished_sent = false;        ///< the `finished` event went out (stream over)
   bool batch_solutions = false;      ///< send `solutions` batches instead of single `solution`s
+  bool packed_solutions = false;     ///< with batch_solutions: batches in SolutionBatch.packed form
   std::chrono::steady_clock::time_point last_progress{};  ///< when the last `progress` went out
 };
 
@@ -188,6 +189,11 @@ class JobManager {
   ManagerOptions options_;
   std::mutex mutex_;
   std::condition_variable changed_;     // any job changed, work appeared, or results became durable
+  // A job reached a final state, or shutdown: ends watchers' coalescing windows early. Apart
+  // from changed_ because that one fires per completion, and a window woken by each would cost a
+  // wake-up per commit (the 2 ms sleep steps it replaced cost about 5% of the coordinator's CPU
+  // on a solution-dense job).
+  std::condition_variable finished_;
   JobStore store_;
   // Every store write goes through the log, appended under mutex_ in the order memory changed.
   CommitLog log_;
