@@ -113,6 +113,30 @@ TEST_F(EmbeddedServiceTest, FourbarGivesTheLocalBoxes) {
   ExpectSolvesLikeLocally(*service_, "fourbar/fourbar", 5);
 }
 
+// The three forms a watcher can ask for (packed batches, the default; batches of Solution
+// messages, what clients before packed_solutions got; one event per solution) give the same
+// solutions, in the same order, with the same flags.
+TEST_F(EmbeddedServiceTest, EveryWatchFormGivesTheSameSolutions) {
+  JobClient client(service_->channel(), "");
+  const v1::JobInfo job = client.Submit(ExampleTexts("fourbar/fourbar"), 5, 0);
+  const WatchedJob packed = client.Watch(job.job_id(), nullptr, nullptr);
+  ASSERT_EQ(packed.final_info.state(), v1::JOB_STATE_SUCCEEDED);
+  ASSERT_GT(packed.solutions.size(), 100u);
+  client.set_packed_solutions(false);
+  const WatchedJob messages = client.Watch(job.job_id(), nullptr, nullptr);
+  client.set_batch_solutions(false);
+  const WatchedJob single = client.Watch(job.job_id(), nullptr, nullptr);
+  for (const WatchedJob* other : {&messages, &single}) {
+    ASSERT_EQ(other->solutions.size(), packed.solutions.size());
+    for (size_t i = 0; i < packed.solutions.size(); ++i) {
+      EXPECT_EQ(other->solutions[i].path, packed.solutions[i].path);
+      EXPECT_EQ(other->solutions[i].box, packed.solutions[i].box);
+      EXPECT_EQ(other->solutions[i].verified, packed.solutions[i].verified);
+      EXPECT_EQ(other->solutions[i].seconds, packed.solutions[i].seconds);
+    }
+  }
+}
+
 TEST_F(EmbeddedServiceTest, BadProblemIsInvalidArgumentWithLocation) {
   JobClient client(service_->channel(), "");
   const ProblemTexts bad{
