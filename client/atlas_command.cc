@@ -57,7 +57,8 @@ std::string RemoteAtlas(const AtlasCommandOptions& o, const AtlasProblem& p, con
   spec.set_batch(static_cast<uint32_t>(options.batch));
   spec.set_dimension(static_cast<uint32_t>(options.chart.k));
   JobClient client(Connect(o.server), o.server.token);
-  client.set_read_retry_seconds(60);  // the result is fetched after the watch: ride out a restart as it does
+  // The result is fetched after the watch: it rides out a restart as the watch does.
+  client.set_read_retry_seconds(JobClient::kReconnectSeconds);
   v1::SubmitJobRequest req;
   req.set_kind(v1::JOB_KIND_ATLAS);
   *req.mutable_problem() = ToProto(texts, o.seed);

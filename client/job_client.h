@@ -35,6 +35,8 @@ struct WatchedJob {
 /// Client of one coordinator.
 class JobClient {
  public:
+  /// How long a watch rides out an unreachable coordinator by default (a restart on its store).
+  static constexpr double kReconnectSeconds = 60;
   /// token: bearer token ("" for an open coordinator).
   JobClient(std::shared_ptr<grpc::Channel> channel, std::string token);
   /// Submits; throws ClientError.
@@ -47,7 +49,8 @@ class JobClient {
   /// solution. Re-attaches (up to reconnect_seconds of failures) when the stream breaks. With
   /// from_solution = k the first k solutions are not fetched (the caller already has them).
   WatchedJob Watch(const std::string& job_id, const std::function<void(const v1::JobStatistics&)>& on_progress,
-                   const std::function<void(const SolutionBox&)>& on_solution, double reconnect_seconds = 60,
+                   const std::function<void(const SolutionBox&)>& on_solution,
+                   double reconnect_seconds = kReconnectSeconds,
                    uint64_t from_solution = 0);
   /// The job, optionally with its problem texts and (atlas jobs) its atlas. Get and List retry
   /// while the coordinator is unreachable, for up to read_retry_seconds.

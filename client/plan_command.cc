@@ -91,7 +91,8 @@ v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, c
   if (o.singular.avoid)
     *spec.mutable_avoid_singularities() = ToProto(ResolveMeasureInputs(p, o.singular.inputs), o.singular.margin);
   JobClient client(Connect(o.server), o.server.token);
-  client.set_read_retry_seconds(60);  // the result is fetched after the watch: ride out a restart as it does
+  // The result is fetched after the watch: it rides out a restart as the watch does.
+  client.set_read_retry_seconds(JobClient::kReconnectSeconds);
   v1::SubmitJobRequest req;
   req.set_kind(v1::JOB_KIND_PLAN);
   *req.mutable_problem() = ToProto(texts, o.seed);
@@ -150,21 +151,15 @@ int ManifoldDimension(const AtlasProblem& p, const std::string& start_file) {
 
 // circular: the columns that are angles of period 2 pi (their steps go the short way round).
 double RowsLength(const std::vector<std::vector<double>>& rows, const std::vector<int>& circular = {}) {
+  if (rows.empty()) return 0;
+  std::vector<bool> wraps(rows[0].size(), false);
+  for (int c : circular) wraps.at(c) = true;
+  const atlas::Topology topology(wraps);
+  const auto row = [&](size_t i) {
+    return Eigen::Map<const Eigen::VectorXd>(rows[i].data(), static_cast<Eigen::Index>(rows[i].size()));
+  };
   double length = 0;
-  std::vector<bool> wraps;
-  for (int c : circular) {
-    if (c >= static_cast<int>(wraps.size())) wraps.resize(c + 1, false);
-    wraps[c] = true;
-  }
-  for (size_t i = 1; i < rows.size(); ++i) {
-    double d2 = 0;
-    for (size_t j = 0; j < rows[i].size(); ++j) {
-      double d = rows[i][j] - rows[i - 1][j];
-      if (j < wraps.size() && wraps[j]) d = atlas::WrapAngle(d);
-      d2 += d * d;
-    }
-    length += std::sqrt(d2);
-  }
+  for (size_t i = 1; i < rows.size(); ++i) length += topology.Distance(row(i), row(i - 1));
   return length;
 }
 

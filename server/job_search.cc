@@ -17,7 +17,7 @@ std::optional<Lease> JobSearch::LeaseNext(uint64_t lease_id, const std::string& 
                                           LeaseClock::time_point deadline, bool steal) {
   if (frontier_.empty() || Finished()) return std::nullopt;
   Lease lease{lease_id, frontier_.Pop(steal), deadline, worker};
-  leased_fraction_ += std::ldexp(1.0, -lease.node.depth());
+  leased_fraction_ += lease.node.volume_share();
   leases_.Add(lease_id, lease);
   return lease;
 }
@@ -28,7 +28,7 @@ bool JobSearch::Complete(uint64_t lease_id, TaskOutcome outcome) {
     ++duplicate_completions_;
     return false;
   }
-  leased_fraction_ -= std::ldexp(1.0, -it->second.node.depth());
+  leased_fraction_ -= it->second.node.volume_share();
   leases_.erase(it);
   if (leases_.empty()) leased_fraction_ = 0;
   for (SearchNode& n : outcome.unfinished) frontier_.Push(std::move(n));
@@ -43,7 +43,7 @@ bool JobSearch::Extend(uint64_t lease_id, LeaseClock::time_point deadline) {
 
 std::vector<uint64_t> JobSearch::ExpireLeases(LeaseClock::time_point now) {
   std::vector<uint64_t> expired = leases_.Expire(now, [this](Lease& lease) {
-    leased_fraction_ -= std::ldexp(1.0, -lease.node.depth());
+    leased_fraction_ -= lease.node.volume_share();
     frontier_.Push(std::move(lease.node));
   });
   leases_expired_ += expired.size();

@@ -7,7 +7,6 @@
 // boxes are explored, so the solution set is the same either way.
 #pragma once
 
-#include <cmath>
 #include <functional>
 #include <iterator>
 #include <set>
@@ -27,8 +26,8 @@ class LeaseFrontier {
 
   /// Adds a box.
   void Push(SearchNode node) {
-    pending_fraction_ += std::ldexp(1.0, -node.depth());
-    const double key = order_ == SearchOrder::kMinimize && criterion_ ? criterion_(node.box) : 0.0;
+    pending_fraction_ += node.volume_share();
+    const double key = FrontierKey(order_, criterion_, node.box);
     entries_.insert(FrontierEntry{std::move(node), key});
   }
   /// Removes and returns the first box in search order, or with steal in a depth-first search
@@ -36,7 +35,7 @@ class LeaseFrontier {
   SearchNode Pop(bool steal = false) {
     auto it = steal && order_ == SearchOrder::kDepthFirst ? std::prev(entries_.end()) : entries_.begin();
     SearchNode node = std::move(entries_.extract(it).value().node);
-    pending_fraction_ = entries_.empty() ? 0 : pending_fraction_ - std::ldexp(1.0, -node.depth());
+    pending_fraction_ = entries_.empty() ? 0 : pending_fraction_ - node.volume_share();
     return node;
   }
   /// Drops every box.

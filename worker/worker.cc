@@ -81,11 +81,7 @@ void Worker::Run(const std::atomic<bool>& stop) {
   for (int i = 0; i < p.threads; ++i) explorers.emplace_back([&] { ExploreLoop(pipeline, stop); });
   std::thread sender([&] {
     SendLoop(pipeline);
-    {
-      std::lock_guard lock(delivered_all.mutex);
-      delivered_all.set = true;
-    }
-    delivered_all.cv.notify_all();
+    delivered_all.Set();
   });
   std::thread leaser([&] { LeaseLoop(pipeline, stop); });
   std::thread heartbeat([&] { HeartbeatLoop(pipeline, delivered_all); });
@@ -242,11 +238,7 @@ void Worker::LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop) {
 void Worker::HeartbeatLoop(TaskPipeline& pipeline, Latch& done) {
   // Runs through the drain too: results still being delivered hold their leases.
   const auto period = std::chrono::duration<double>(options_.heartbeat_seconds);
-  while (true) {
-    {
-      std::unique_lock lock(done.mutex);
-      if (done.cv.wait_for(lock, period, [&] { return done.set; })) return;
-    }
+  while (!done.WaitFor(period)) {
     v1::HeartbeatRequest req;
     req.set_worker_id(options_.worker_id);
     req.set_threads(options_.threads);

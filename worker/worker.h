@@ -10,6 +10,7 @@
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -69,10 +70,26 @@ class Worker {
   void SendLoop(TaskPipeline& pipeline);
   void LeaseLoop(TaskPipeline& pipeline, const std::atomic<bool>& stop);
   // A flag a thread waits on without polling (the heartbeat's end).
-  struct Latch {
-    std::mutex mutex;
-    std::condition_variable cv;
-    bool set = false;
+  class Latch {
+   public:
+    // Sets it and wakes the waiters.
+    void Set() {
+      {
+        std::lock_guard lock(mutex_);
+        set_ = true;
+      }
+      cv_.notify_all();
+    }
+    // Waits up to period; true when it is set.
+    bool WaitFor(std::chrono::duration<double> period) {
+      std::unique_lock lock(mutex_);
+      return cv_.wait_for(lock, period, [&] { return set_; });
+    }
+
+   private:
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    bool set_ = false;
   };
   void HeartbeatLoop(TaskPipeline& pipeline, Latch& done);
   // Explores one task; nullopt when it was abandoned or could not run.

@@ -119,9 +119,7 @@ void Atlas::ForEachNear(const Eigen::Ref<const Eigen::VectorXd>& x, bool singula
     const auto it = grid.find(cell);
     if (it == grid.end()) continue;
     for (int id : it->second) {
-      const double d2 = topology_.any() ? topology_.SquaredDistance(Centre(id), x)
-                                        : (Centre(id) - x).squaredNorm();
-      if (d2 < reach2) near.push_back(id);
+      if (topology_.SquaredDistance(Centre(id), x) < reach2) near.push_back(id);
     }
   }
   std::sort(near.begin(), near.end());
@@ -187,8 +185,7 @@ int Atlas::FindChart(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   double nearest = 0;
   ForEachNear(x, false, [&](int j) {
     const Chart& chart = charts_[j];
-    const Eigen::VectorXd d = topology_.any() ? topology_.Difference(x, chart.frame.centre)
-                                              : Eigen::VectorXd(x - chart.frame.centre);
+    const Eigen::VectorXd d = topology_.Difference(x, chart.frame.centre);
     if (d.squaredNorm() > 4 * r * r) return true;
     const Eigen::VectorXd t = chart.frame.tangent.transpose() * d;
     const double t2 = t.squaredNorm();

@@ -118,26 +118,19 @@ double ChartToManifold(const ManifoldEquations& equations, const ChartFrame& fra
 
 Eigen::VectorXd ManifoldToChart(const Topology& topology, const ChartFrame& frame,
                                 const Eigen::Ref<const Eigen::VectorXd>& x) {
-  if (!topology.any()) return frame.tangent.transpose() * (x - frame.centre);
   return frame.tangent.transpose() * topology.Difference(x, frame.centre);
 }
 
 double ProjectionError(const Topology& topology, const ChartFrame& frame,
                        const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& t) {
-  if (!topology.any()) return (x - frame.centre - frame.tangent * t).norm();
   return (topology.Difference(x, frame.centre) - frame.tangent * t).norm();
 }
 
 namespace {
 
 // Distance from p to the tangent space of frame (the affine plane c + span T): with T
-// orthonormal, |d|^2 - |T^T d|^2 (no temporaries but the k-vector).
+// orthonormal, |d|^2 - |T^T d|^2 (d computed once).
 double TangentDistance(const Topology& topology, const ChartFrame& frame, const Eigen::VectorXd& p) {
-  if (!topology.any()) {
-    const double d2 = (p - frame.centre).squaredNorm();
-    const double t2 = (frame.tangent.transpose() * (p - frame.centre)).squaredNorm();
-    return std::sqrt(std::max(0.0, d2 - t2));
-  }
   const Eigen::VectorXd d = topology.Difference(p, frame.centre);
   const double t2 = (frame.tangent.transpose() * d).squaredNorm();
   return std::sqrt(std::max(0.0, d.squaredNorm() - t2));

@@ -6,6 +6,20 @@
 
 namespace cuik::plan {
 
+NearestNeighbours::NearestNeighbours(int m, atlas::Topology topology) : m_(m), topology_(std::move(topology)) {
+  if (!topology_.any()) return;
+  circular_.assign(m_, false);
+  for (int i : topology_.indices()) circular_[i] = true;
+}
+
+Eigen::Ref<const Eigen::VectorXd> NearestNeighbours::Normalised(const Eigen::Ref<const Eigen::VectorXd>& query,
+                                                                Eigen::VectorXd& storage) const {
+  if (!topology_.any()) return query;
+  storage = query;
+  topology_.Normalise(storage);
+  return storage;
+}
+
 double NearestNeighbours::Distance2(int id, const Eigen::Ref<const Eigen::VectorXd>& q) const {
   const double* p = Point(id);
   double d2 = 0;
@@ -36,13 +50,7 @@ void NearestNeighbours::Consider(int id, double d2, int& best, double& best_d2) 
 void NearestNeighbours::Add(const Eigen::Ref<const Eigen::VectorXd>& x) {
   const int id = size();
   points_.insert(points_.end(), x.data(), x.data() + m_);
-  if (topology_.any()) {
-    if (circular_.empty()) {
-      circular_.assign(m_, false);
-      for (int i : topology_.indices()) circular_[i] = true;
-    }
-    for (int i : topology_.indices()) points_[static_cast<size_t>(id) * m_ + i] = atlas::WrapAngle(x(i));
-  }
+  for (int i : topology_.indices()) points_[static_cast<size_t>(id) * m_ + i] = atlas::WrapAngle(x(i));
   buffer_.push_back(id);
   if (static_cast<int>(buffer_.size()) < kLeaf) return;
   Block b;
@@ -110,12 +118,8 @@ void NearestNeighbours::Nearest(const Block& b, int node, const Eigen::Ref<const
 }
 
 int NearestNeighbours::Nearest(const Eigen::Ref<const Eigen::VectorXd>& query) const {
-  Eigen::VectorXd normalised;
-  if (topology_.any()) {
-    normalised = query;
-    topology_.Normalise(normalised);
-  }
-  const Eigen::Ref<const Eigen::VectorXd> q = topology_.any() ? Eigen::Ref<const Eigen::VectorXd>(normalised) : query;
+  Eigen::VectorXd storage;
+  const Eigen::Ref<const Eigen::VectorXd> q = Normalised(query, storage);
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
   for (int id : buffer_) Consider(id, Distance2(id, q), best, best_d2);
@@ -139,12 +143,8 @@ void NearestNeighbours::Radius(const Block& b, int node, const Eigen::Ref<const 
 
 std::vector<int> NearestNeighbours::WithinRadius(const Eigen::Ref<const Eigen::VectorXd>& query,
                                                  double r) const {
-  Eigen::VectorXd normalised;
-  if (topology_.any()) {
-    normalised = query;
-    topology_.Normalise(normalised);
-  }
-  const Eigen::Ref<const Eigen::VectorXd> q = topology_.any() ? Eigen::Ref<const Eigen::VectorXd>(normalised) : query;
+  Eigen::VectorXd storage;
+  const Eigen::Ref<const Eigen::VectorXd> q = Normalised(query, storage);
   std::vector<int> out;
   const double r2 = r * r;
   for (int id : buffer_)

@@ -21,7 +21,7 @@ namespace cuik::plan {
 class NearestNeighbours {
  public:
   /// An empty index of m-dimensional points (Euclidean, or with topology's circular coordinates).
-  explicit NearestNeighbours(int m, atlas::Topology topology = {}) : m_(m), topology_(std::move(topology)) {}
+  explicit NearestNeighbours(int m, atlas::Topology topology = {});
 
   /// Adds x; its id is the previous size().
   void Add(const Eigen::Ref<const Eigen::VectorXd>& x);
@@ -53,6 +53,10 @@ class NearestNeighbours {
   void Radius(const Block& b, int node, const Eigen::Ref<const Eigen::VectorXd>& q, double r2,
               std::vector<int>& out) const;
   static void Consider(int id, double d2, int& best, double& best_d2);
+  // query with its circular entries in (-pi, pi], where the points are (query itself when
+  // there are none; storage holds the copy otherwise).
+  Eigen::Ref<const Eigen::VectorXd> Normalised(const Eigen::Ref<const Eigen::VectorXd>& query,
+                                               Eigen::VectorXd& storage) const;
   // A lower bound of the distance along dimension dim from q to the far side of a split.
   double FarBound(int dim, double diff, const Eigen::Ref<const Eigen::VectorXd>& q) const;
 

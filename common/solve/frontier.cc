@@ -1,6 +1,6 @@
 #include "solve/frontier.h"
 
-#include <cmath>
+#include <algorithm>
 
 namespace cuik {
 
@@ -20,23 +20,27 @@ bool FrontierLater::operator()(const FrontierEntry& a, const FrontierEntry& b) c
 }
 
 Frontier::Frontier(SearchOrder order, std::function<double(const Box&)> criterion)
-    : order_(order), criterion_(std::move(criterion)), heap_(FrontierLater{order}) {}
+    : order_(order), criterion_(std::move(criterion)) {}
 
-double Frontier::KeyOf(const Box& box) const {
-  return (order_ == SearchOrder::kMinimize && criterion_) ? criterion_(box) : 0.0;
+double FrontierKey(SearchOrder order, const std::function<double(const Box&)>& criterion, const Box& box) {
+  return (order == SearchOrder::kMinimize && criterion) ? criterion(box) : 0.0;
 }
 
+double Frontier::KeyOf(const Box& box) const { return FrontierKey(order_, criterion_, box); }
+
 void Frontier::Push(SearchNode node) {
-  pending_fraction_ += std::ldexp(1.0, -node.depth());
+  pending_fraction_ += node.volume_share();
   FrontierEntry entry{std::move(node), 0.0};
   entry.key = KeyOf(entry.node.box);
-  heap_.push(std::move(entry));
+  heap_.push_back(std::move(entry));
+  std::push_heap(heap_.begin(), heap_.end(), FrontierLater{order_});
 }
 
 FrontierEntry Frontier::Pop() {
-  FrontierEntry top = heap_.top();
-  heap_.pop();
-  pending_fraction_ -= std::ldexp(1.0, -top.node.depth());
+  std::pop_heap(heap_.begin(), heap_.end(), FrontierLater{order_});
+  FrontierEntry top = std::move(heap_.back());
+  heap_.pop_back();
+  pending_fraction_ -= top.node.volume_share();
   if (heap_.empty()) pending_fraction_ = 0;
   return top;
 }

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <functional>
-#include <queue>
 #include <vector>
 
 #include "solve/search_node.h"
@@ -24,6 +23,9 @@ struct FrontierLater {
   SearchOrder order;  ///< the job's [SEARCH] mode
   bool operator()(const FrontierEntry& a, const FrontierEntry& b) const;
 };
+
+/// The key of box in order: the criterion at the box under kMinimize (when there is one), 0 else.
+double FrontierKey(SearchOrder order, const std::function<double(const Box&)>& criterion, const Box& box);
 
 /// Priority queue of pending boxes. Not thread-safe.
 class Frontier {
@@ -48,7 +50,9 @@ class Frontier {
  private:
   SearchOrder order_;
   std::function<double(const Box&)> criterion_;
-  std::priority_queue<FrontierEntry, std::vector<FrontierEntry>, FrontierLater> heap_;
+  // A binary heap (std::push_heap / pop_heap) rather than std::priority_queue, whose top() is
+  // const: popping would copy every box instead of moving it.
+  std::vector<FrontierEntry> heap_;
   double pending_fraction_ = 0;
 };
 

@@ -88,12 +88,12 @@ class LocalSearch {
       if (done_ || Cancelled() || (frontier_.empty() && in_flight_ == 0)) break;
       SearchNode node = frontier_.Pop().node;
       ++in_flight_;
-      in_flight_fraction_ += std::ldexp(1.0, -node.depth());
+      in_flight_fraction_ += node.volume_share();
       lock.unlock();
       StepResult r = step.Process(node);
       lock.lock();
       --in_flight_;
-      in_flight_fraction_ -= std::ldexp(1.0, -node.depth());
+      in_flight_fraction_ -= node.volume_share();
       Record(node, std::move(r));
       ReportProgress();
     }

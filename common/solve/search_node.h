@@ -1,6 +1,7 @@
 // A box of the branch-and-prune tree, named by its path from the root.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -17,6 +18,8 @@ struct SearchNode {
 
   /// Bisection level.
   int depth() const { return static_cast<int>(path.size()); }
+  /// The share 2^-depth of the initial volume the node covers.
+  double volume_share() const { return std::ldexp(1.0, -depth()); }
 };
 
 /// A deterministic 64-bit random stream for one node: splitmix64 over (seed, path).

@@ -15,7 +15,14 @@ namespace {
 
 using namespace cuik::test;  // NOLINT: the shared helpers
 
-class LeasePolicyTest : public ManagerFixture {};
+class LeasePolicyTest : public ManagerFixture {
+ protected:
+  // Submits the example while worker b waits with nothing (it asked before the job existed).
+  std::string SubmitWhileBWaits(JobManager& m, const std::string& example) {
+    EXPECT_TRUE(m.Lease("b", 1, 0, 1).empty());
+    return m.Submit(Request(ExampleTexts(example)), "alice").job_id();
+  }
+};
 
 bool CompleteAs(JobManager& m, const std::string& worker, const v1::TaskResult& r,
                 uint32_t lease_tasks = 0, std::vector<v1::Task>* leased = nullptr) {
@@ -27,8 +34,7 @@ bool CompleteAs(JobManager& m, const std::string& worker, const v1::TaskResult& 
 TEST_F(LeasePolicyTest, FirstTaskIsSmallWhileAnotherWorkerWaits) {
   options_.task_boxes = 512;
   JobManager m(options_);
-  EXPECT_TRUE(m.Lease("b", 1, 0, 1).empty());  // b is there before the job
-  const std::string id = m.Submit(Request(ExampleTexts("fourbar/fourbar")), "alice").job_id();
+  SubmitWhileBWaits(m, "fourbar/fourbar");
   const std::vector<v1::Task> first = m.Lease("a", 1, 0, 1);
   ASSERT_EQ(first.size(), 1u);
   EXPECT_LT(first[0].budget_boxes(), 512u) << "b waits with nothing: the root must come back soon";
@@ -49,8 +55,7 @@ TEST_F(LeasePolicyTest, StarvedWorkerGetsTheShallowestBoxAndOthersLeaveItOne) {
   options_.lease_seconds = 30;
   JobManager m(options_);
   HandWorker hand(m);
-  EXPECT_TRUE(m.Lease("b", 1, 0, 1).empty());  // b is there before the job
-  m.Submit(Request(ExampleTexts("welding2D/welding2D")), "alice");
+  SubmitWhileBWaits(m, "welding2D/welding2D");
   // a explores until its task leaves several boxes of different depths.
   std::vector<v1::Task> tasks = m.Lease("a", 1, 0, 1);
   v1::TaskResult r;
@@ -80,8 +85,7 @@ TEST_F(LeasePolicyTest, PrefetchLeavesTheLastBoxToAWorkerWithNone) {
   options_.lease_seconds = 30;
   JobManager m(options_);
   HandWorker hand(m);
-  EXPECT_TRUE(m.Lease("b", 1, 0, 1).empty());  // b is there before the job
-  m.Submit(Request(ExampleTexts("welding2D/welding2D")), "alice");
+  SubmitWhileBWaits(m, "welding2D/welding2D");
   // a takes the root and then asks for as many as it likes: while b has none, a keeps at most
   // all but one of the pending boxes beyond its own thread's task.
   std::vector<v1::Task> tasks = m.Lease("a", 8, 0, 1);
