@@ -105,21 +105,26 @@ v1::PlanOutcome RemotePlan(const PlanCommandOptions& o, const AtlasProblem& p, c
   const v1::JobStatistics& st = watched.final_info.statistics();
   std::cout << fmt::format("{} of {} attempts found a path ({:.3f} s on the service)\n", st.attempts_solved(),
                            st.attempts_done(), st.wall_seconds());
-  if (watched.final_info.state() != v1::JOB_STATE_SUCCEEDED) {
-    v1::PlanOutcome none;
-    return none;
-  }
+  // A failed job's result, when it has one, is the first seed's unsolved attempt with its tree.
+  if (watched.final_info.state() != v1::JOB_STATE_SUCCEEDED && watched.final_info.state() != v1::JOB_STATE_FAILED)
+    return v1::PlanOutcome();
   return client.Get(job.job_id(), false, /*include_result=*/true).plan_result();
 }
 
-// Writes what the local command writes for a solved query: NAME_path.sol, NAME.rrt and, for the
-// atlas planners, NAME.atlas (the chosen attempt's, byte for byte what the local run of that seed
-// writes). Unlike the local command, nothing is written when no attempt succeeds: the service
-// keeps the trees and atlases of solved attempts only.
+// Writes what the local command writes: NAME_path.sol, NAME.rrt and, for the atlas planners,
+// NAME.atlas, byte for byte what the local run of the chosen attempt's seed writes. When no
+// attempt succeeds, the chosen attempt is the first seed's and only its tree and atlas are written.
 int WriteRemotePath(const PlanCommandOptions& o, const AtlasProblem& p, const v1::PlanOutcome& best,
                     const singular::ForwardSingularityMeasure* measure) {
   if (!best.solved()) {
-    std::cout << "NOT SOLVED: no attempt found a path within its limits\n";
+    std::cout << "NOT SOLVED: no attempt found a path within its limits";
+    if (best.has_tree()) {
+      WriteRemoteTree(p.loaded.base + ".rrt", best, p.VariableNames());
+      if (!best.atlas_text().empty()) WriteTextFileAtomically(p.loaded.base + ".atlas", best.atlas_text());
+      std::cout << fmt::format(" -> seed {}'s tree: {}.rrt{}", best.seed(), p.loaded.base,
+                               best.atlas_text().empty() ? "" : ", " + p.loaded.base + ".atlas");
+    }
+    std::cout << "\n";
     return 1;
   }
   const int m = p.equations->ambient_dim();

@@ -78,6 +78,14 @@ int FinishAtlasJob(JobClient& client, const RemoteOptions& o, const std::string&
   return fin.state() == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
 }
 
+// BASE.rrt and, for the atlas planners, BASE.atlas of an attempt, as `cuik plan` writes them.
+void WriteTreeAndAtlas(const std::string& base, const v1::PlanOutcome& attempt, const std::vector<std::string>& names) {
+  WriteRemoteTree(base + ".rrt", attempt, names);
+  if (!attempt.atlas_text().empty()) WriteTextFileAtomically(base + ".atlas", attempt.atlas_text());
+  std::cerr << "-> seed " << attempt.seed() << "'s " << base << ".rrt"
+            << (attempt.atlas_text().empty() ? "" : ", " + base + ".atlas") << "\n";
+}
+
 // A planning job's end: its counters, and with write the chosen attempt's path as BASE_path.sol
 // (with BASE.rrt and, for the atlas planners, BASE.atlas).
 int FinishPlanJob(JobClient& client, const RemoteOptions& o, const LoadedProblem& p, const WatchedJob& watched,
@@ -87,8 +95,14 @@ int FinishPlanJob(JobClient& client, const RemoteOptions& o, const LoadedProblem
   std::cerr << fmt::format("job {} {}: {} of {} attempts found a path{}\n", o.job_id, StateName(fin.state()),
                            st.attempts_solved(), st.attempts_done(),
                            fin.message().empty() ? "" : " (" + fin.message() + ")");
-  if (fin.state() != v1::JOB_STATE_SUCCEEDED) return 1;
+  if (fin.state() != v1::JOB_STATE_SUCCEEDED && fin.state() != v1::JOB_STATE_FAILED) return 1;
   const v1::PlanOutcome best = client.Get(o.job_id, false, /*include_result=*/true).plan_result();
+  std::vector<std::string> names;
+  for (const Variable& v : p.ready.prepared.system.variables) names.push_back(v.name);
+  if (!best.solved()) {  // no path: the first seed's trees and atlas, when the job has them
+    if (write && best.has_tree()) WriteTreeAndAtlas(p.base, best, names);
+    return 1;
+  }
   const int m = static_cast<int>(p.ready.prepared.system.variables.size());
   std::vector<std::vector<double>> rows;
   for (int i = 0; i + m <= best.path_size(); i += m)
@@ -99,13 +113,8 @@ int FinishPlanJob(JobClient& client, const RemoteOptions& o, const LoadedProblem
   if (write) {
     const std::string out = o.output.empty() ? p.base + "_path.sol" : o.output;
     WriteTextFileAtomically(out, plan::PathFileText(rows));
-    std::vector<std::string> names;
-    for (const Variable& v : p.ready.prepared.system.variables) names.push_back(v.name);
-    WriteRemoteTree(p.base + ".rrt", best, names);
-    // The atlas planners' charts, as `cuik plan` writes them.
-    if (!best.atlas_text().empty()) WriteTextFileAtomically(p.base + ".atlas", best.atlas_text());
-    std::cerr << "-> " << out << ", " << p.base << ".rrt" << (best.atlas_text().empty() ? "" : ", " + p.base + ".atlas")
-              << "\n";
+    std::cerr << "-> " << out << ", ";
+    WriteTreeAndAtlas(p.base, best, names);
   }
   return 0;
 }

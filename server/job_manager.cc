@@ -279,7 +279,9 @@ v1::JobInfo JobManager::Get(const std::string& id, bool include_problem, bool in
   v1::JobInfo info = InfoOf(job, include_problem);
   if (include_result && job.kind == v1::JOB_KIND_ATLAS)
     info.set_atlas_text(job.atlas ? atlas::AtlasText(job.atlas->atlas(), job.atlas->VariableNames()) : job.atlas_text);
-  if (include_result && job.plan && job.plan->Best()) *info.mutable_plan_result() = *job.plan->Best();
+  if (include_result && job.plan) {
+    if (std::optional<v1::PlanOutcome> result = job.plan->Result()) *info.mutable_plan_result() = std::move(*result);
+  }
   return info;
 }
 
@@ -321,7 +323,7 @@ void JobManager::FinishIfDone(Job& job) {
     return;
   }
   if (job.plan) {
-    const bool solved = job.plan->Best().has_value();
+    const bool solved = job.plan->solved() > 0;
     SetState(job, solved ? v1::JOB_STATE_SUCCEEDED : v1::JOB_STATE_FAILED,
              solved ? "" : "no attempt found a path within its limits");
     spdlog::info("job {} finished: {} of {} attempts found a path", job.id, job.plan->solved(), job.plan->done());

@@ -77,8 +77,8 @@ bool JobManager::CompletePlanLocked(Job& job, const std::string& worker, const v
   }
   if (job.plan->done() > done_before) {
     const std::string stats = InfoOf(job, false).statistics().SerializeAsString();
-    // As PlanJob keeps it: the tree and atlas only while it is the lowest solved seed. (A better
-    // seed arriving later does not rewrite this record; Restore drops them again.)
+    // As PlanJob keeps it: the tree and atlas only while it is the result attempt. (A better seed
+    // arriving later does not rewrite this record; Restore drops them again.)
     const v1::PlanOutcome& outcome = *job.plan->Outcome(result.plan().seed());
     AppendOrDie([id = job.id, seq = job.plan->done(), data = kOutcomeRecord + outcome.SerializeAsString(),
                  stats](JobStore& store) { store.AppendRecord(id, seq, data, stats); });

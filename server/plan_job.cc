@@ -46,7 +46,7 @@ void PlanJob::AddSingularMargin(const System& system) {
 }
 
 PlanJob::PlanJob(const ReadyProblem& ready, const v1::PlanSpec& spec, uint64_t seed, atlas::PointFilter valid)
-    : valid_(std::move(valid)), spec_(spec) {
+    : valid_(std::move(valid)), spec_(spec), first_seed_(seed) {
   const System& system = ready.prepared.system;  // scalar or matrix (JOINTS) equations alike
   if (!plan::MakePlanner(spec.planner())) {
     std::string names;
@@ -143,24 +143,24 @@ void PlanJob::Restore(const v1::PlanOutcome& outcome) {
   Record(outcome);
 }
 
-// Only the lowest solved seed's tree and atlas can be the result: they are dropped from every
-// other outcome (unsolved, or above a solved seed), so a job keeps one of each, not one per
-// attempt (an atlas planner's is tens of kilobytes).
+// Only the result attempt keeps its tree and atlas: the lowest solved seed, or while none is
+// solved the job's first seed (the attempt `cuik plan --seed SEED` runs locally, whose tree and
+// atlas a failed local query writes). Every other outcome keeps its path and counters only, so a
+// job stores one tree and one atlas, not one per attempt (an atlas planner's is tens of kB).
 void PlanJob::Record(const v1::PlanOutcome& outcome) {
-  const auto solved = [](const auto& entry) { return entry.second.solved(); };
-  const auto strip = [](v1::PlanOutcome& o) {
+  outcomes_[outcome.seed()] = outcome;
+  const uint64_t kept = ResultSeed();
+  for (auto& [seed, o] : outcomes_) {
+    if (seed == kept) continue;
     o.clear_tree();
     o.clear_atlas_text();
-  };
-  outcomes_[outcome.seed()] = outcome;
-  const auto best = std::find_if(outcomes_.begin(), outcomes_.end(), solved);
-  if (best == outcomes_.end() || best->first != outcome.seed()) {
-    strip(outcomes_[outcome.seed()]);
-    return;
   }
-  // The new best: the previous one (the next solved seed) keeps its path only.
-  const auto previous = std::find_if(std::next(best), outcomes_.end(), solved);
-  if (previous != outcomes_.end()) strip(previous->second);
+}
+
+uint64_t PlanJob::ResultSeed() const {
+  for (const auto& [seed, o] : outcomes_)
+    if (o.solved()) return seed;
+  return first_seed_;
 }
 
 const v1::PlanOutcome* PlanJob::Outcome(uint64_t seed) const {
@@ -193,10 +193,10 @@ size_t PlanJob::solved() const {
   return std::count_if(outcomes_.begin(), outcomes_.end(), [](const auto& o) { return o.second.solved(); });
 }
 
-std::optional<v1::PlanOutcome> PlanJob::Best() const {
-  for (const auto& [seed, o] : outcomes_)
-    if (o.solved()) return o;
-  return std::nullopt;
+std::optional<v1::PlanOutcome> PlanJob::Result() const {
+  const auto it = outcomes_.find(ResultSeed());
+  if (it == outcomes_.end() || (!it->second.solved() && !Finished())) return std::nullopt;
+  return it->second;
 }
 
 }  // namespace cuik

@@ -61,11 +61,14 @@ class PlanJob {
   /// Attempts with an outcome, and of those the solved ones.
   size_t done() const { return outcomes_.size(); }
   size_t solved() const;
-  /// The outcome recorded for seed (null: none), as kept: only the lowest solved seed's has
-  /// its tree and atlas text.
+  /// The outcome recorded for seed (null: none), as kept: only the result attempt's (see
+  /// Result) has its tree and atlas text.
   const v1::PlanOutcome* Outcome(uint64_t seed) const;
-  /// The outcome of the lowest solved seed, when there is one.
-  std::optional<v1::PlanOutcome> Best() const;
+  /// The job's result: the outcome of the lowest solved seed; when no attempt solved the query,
+  /// once the job is finished, the first seed's unsolved outcome with its tree and atlas (what
+  /// the local command writes for that seed). nullopt before then, or if that outcome is missing
+  /// (the job was cancelled first).
+  std::optional<v1::PlanOutcome> Result() const;
   /// Leases that expired, completions dropped.
   uint64_t leases_expired() const { return leases_expired_; }
   uint64_t duplicate_completions() const { return duplicate_completions_; }
@@ -77,6 +80,7 @@ class PlanJob {
   };
   bool ValidPath(const v1::PlanOutcome& outcome) const;
   void Record(const v1::PlanOutcome& outcome);
+  uint64_t ResultSeed() const;  // the lowest solved seed, else first_seed_
   void AddSingularMargin(const System& system);
 
   std::unique_ptr<atlas::ManifoldEquations> equations_;
@@ -84,6 +88,7 @@ class PlanJob {
   atlas::PointFilter valid_;
   v1::PlanSpec spec_;
   uint32_t dimension_ = 0;
+  uint64_t first_seed_ = 0;     // the spec's seed: the attempts are first_seed_, first_seed_ + 1, ...
   std::deque<uint64_t> queue_;  // seeds not leased, lowest first
   LeaseTable<Out> leases_;
   std::map<uint64_t, v1::PlanOutcome> outcomes_;  // by seed

@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "atlas/atlas_format.h"
 #include "client/atlas_problem.h"
 #include "client/embedded_service.h"
 #include "client/job_client.h"
 #include "client/plan_query.h"
 #include "plan/planner_registry.h"
 #include "proto/convert.h"
+#include "proto/plan_convert.h"
 #include "server/job_manager.h"
 #include "worker/plan_attempts.h"
 
@@ -145,6 +147,56 @@ TEST(PlanServiceTest, ForgedPathsAreRefusedAndOutcomesSurviveARestart) {
     EXPECT_EQ(manager.Get(job, false).statistics().attempts_done(), 1u);
     HandPlanWorker(manager).Finish(job, 3);
     EXPECT_EQ(JobPath(manager, job), LocalPath(c, "atlasrrt", 1));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// A query no attempt solves: MAX_NODES_RRT = 2 leaves AtlasRRT its two roots and their charts (with
+// more nodes its first branch, straight to the goal, succeeds here). The job fails, and its result
+// is the first seed's attempt with the tree and atlas `cuik plan --seed` writes for it, however the
+// attempts complete and after a restart.
+TEST(PlanServiceTest, AJobWithNoPathReturnsTheFirstSeedsTreeAndAtlas) {
+  PlanCase c = MakeCase();
+  c.texts.overrides.push_back("MAX_NODES_RRT=2");
+  const uint64_t first = 3;
+  plan::PlannerLimits limits = PlanningLimits(c.problem->loaded.ready.params, first);
+  limits.max_nodes = 2;
+  const plan::PlanResult local =
+      plan::MakePlanner("atlasrrt")->Plan(c.space, c.query, limits, PlanningOptions(*c.problem));
+  ASSERT_FALSE(local.solved) << "the query must stay unsolved for this test to mean anything";
+  ASSERT_TRUE(local.atlas);
+  const std::string local_atlas = atlas::AtlasText(*local.atlas, c.problem->VariableNames());
+  const std::string dir = std::string(CUIK_BINARY_DIR) + "/plan_service_failed_store";
+  const auto expect_first_seeds = [&](JobManager& manager, const std::string& job, const std::string& what) {
+    const v1::JobInfo info = manager.Get(job, false, true);
+    EXPECT_EQ(info.state(), v1::JOB_STATE_FAILED) << what;
+    const v1::PlanOutcome& r = info.plan_result();
+    EXPECT_FALSE(r.solved()) << what;
+    EXPECT_EQ(r.seed(), first) << what;
+    plan::SearchTree tree;
+    ASSERT_TRUE(FromProto(r.tree(), c.space.ambient_dim(), &tree)) << what;
+    ASSERT_EQ(tree.nodes.size(), local.tree.nodes.size()) << what;
+    for (size_t i = 0; i < tree.nodes.size(); ++i) {
+      EXPECT_EQ(tree.nodes[i].x, local.tree.nodes[i].x) << what << ", node " << i;
+      EXPECT_EQ(tree.nodes[i].parent, local.tree.nodes[i].parent) << what << ", node " << i;
+    }
+    EXPECT_EQ(r.atlas_text(), local_atlas) << what;
+  };
+  for (uint32_t n : {1u, 3u}) {  // 3: the later seeds complete first
+    std::filesystem::remove_all(dir);
+    ManagerOptions options;
+    options.data_dir = dir;
+    std::string job;
+    {
+      JobManager manager(options);
+      job = manager.Submit(PlanRequest(c, "atlasrrt", 3, first), "").job_id();
+      HandPlanWorker(manager).Finish(job, n);
+      EXPECT_EQ(manager.Get(job, false).statistics().attempts_done(), 3u);
+      EXPECT_EQ(manager.Get(job, false).statistics().attempts_solved(), 0u);
+      expect_first_seeds(manager, job, std::to_string(n) + " out");
+    }
+    JobManager restarted(options);
+    expect_first_seeds(restarted, job, std::to_string(n) + " out, restarted");
   }
   std::filesystem::remove_all(dir);
 }
