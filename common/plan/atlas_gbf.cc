@@ -11,6 +11,7 @@
 
 #include "plan/chart_walk.h"
 #include "plan/graph_support.h"
+#include "plan/nearest_neighbours.h"
 
 namespace cuik::plan {
 namespace {
@@ -38,15 +39,15 @@ class GbfSearch {
         result_(result),
         valid_(space, result.stats),
         random_(limits.seed),
-        deadline_(limits.max_seconds) {}
+        deadline_(limits.max_seconds),
+        centres_(space.ambient_dim(), space.topology()) {}
 
   void Run() {
     std::string why;
     std::optional<atlas::ChartFrame> first =
         atlas::MakeChartFrame(*space_.equations, query_.start, space_.chart, ws_, &why);
     if (!first) throw std::invalid_argument("no chart at the start: " + why);
-    charts_.push_back({std::move(*first), -1, 0, false, false, {}});
-    Push(0);
+    AddChart({std::move(*first), -1, 0, false, false, {}});
     while (!heap_.empty() && !deadline_.Expired() &&
            static_cast<int>(charts_.size()) < limits_.max_nodes) {
       const auto [key, stamp, id] = heap_.top();
@@ -60,6 +61,11 @@ class GbfSearch {
   }
 
  private:
+  void AddChart(GbfChart chart) {
+    centres_.Add(chart.frame.centre);
+    charts_.push_back(std::move(chart));
+    Push(static_cast<int>(charts_.size()) - 1);
+  }
   void Push(int id) {
     const GbfChart& c = charts_[id];
     const double key = space_.Distance(c.frame.centre, query_.goal) * std::pow(beta_, c.penalties);
@@ -108,8 +114,8 @@ class GbfSearch {
       }
       const Eigen::VectorXd y = frame.centre + frame.tangent * t;
       bool covered = false;
-      for (size_t j = 0; j < charts_.size() && !covered; ++j)
-        covered = static_cast<int>(j) != id && space_.Distance(charts_[j].frame.centre, y) < 0.9 * r;
+      for (int j : centres_.WithinRadius(y, 0.9 * r))
+        covered = covered || (j != id && space_.Distance(charts_[j].frame.centre, y) < 0.9 * r);
       if (!covered) return true;
     }
     return false;
@@ -126,8 +132,7 @@ class GbfSearch {
         atlas::MakeChartFrame(*space_.equations, walk.points.back(), space_.chart, ws_);
     if (!next) return Penalise(id);
     atlas::OrientLike(frame, *next);
-    charts_.push_back({std::move(*next), id, 0, false, false, std::move(walk.points)});
-    Push(static_cast<int>(charts_.size()) - 1);
+    AddChart({std::move(*next), id, 0, false, false, std::move(walk.points)});
     if (walk.complete) {
       Push(id);
     } else {
@@ -164,6 +169,7 @@ class GbfSearch {
   Deadline deadline_;
   atlas::ChartWorkspace ws_;
   std::vector<GbfChart> charts_;
+  NearestNeighbours centres_;  // charts_[i].frame.centre is point i: the coverage test's index
   // Min-heap on (key, penalties when pushed, chart): an entry is live while its chart's penalty
   // count is unchanged; ties go to the fewer penalties, then the older chart.
   std::priority_queue<std::tuple<double, int, int>, std::vector<std::tuple<double, int, int>>,

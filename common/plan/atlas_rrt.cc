@@ -26,10 +26,6 @@ Growth GrowToward(AtlasPlannerRun& run, int tree, const Eigen::VectorXd& target,
   return g;
 }
 
-TangentSample Sample(AtlasPlannerRun& run, int tree, bool ambient) {
-  return ambient ? SampleAmbientBox(run.atlas, run.rng) : SampleTangent(run.atlas, tree, run.rng);
-}
-
 PlanResult OneTree(AtlasPlannerRun& run, bool ambient) {
   while (!run.OutOfBudget()) {
     const bool to_goal = run.iterations++ == 0 || run.rng.Uniform() < AtlasRrt::kGoalBias;
@@ -38,7 +34,7 @@ PlanResult OneTree(AtlasPlannerRun& run, bool ambient) {
       if (g.branch.reached()) return run.Finish(Path{run.FromRoot(g.last)});
       continue;
     }
-    const TangentSample s = Sample(run, 0, ambient);
+    const TangentSample s = SampleTarget(run.atlas, 0, ambient, run.rng);
     GrowToward(run, 0, s.x, !s.exploration);
   }
   return run.Finish(std::nullopt);
@@ -51,7 +47,7 @@ PlanResult TwoTrees(AtlasPlannerRun& run, bool ambient) {
     if (run.iterations++ == 0) {
       g = GrowToward(run, a, run.query.goal, true);  // the straight way, first
     } else {
-      const TangentSample s = Sample(run, a, ambient);
+      const TangentSample s = SampleTarget(run.atlas, a, ambient, run.rng);
       g = GrowToward(run, a, s.x, !s.exploration);
     }
     if (g.branch.points.empty() && run.iterations > 1) continue;

@@ -11,7 +11,8 @@ namespace {
 
 class RrtStar {
  public:
-  RrtStar(AtlasPlannerRun& run, double gamma) : run_(run), gamma_(gamma) {
+  RrtStar(AtlasPlannerRun& run, double gamma, bool ambient)
+      : run_(run), gamma_(gamma), ambient_(ambient) {
     via_.emplace_back();
     children_.emplace_back();
   }
@@ -25,7 +26,7 @@ class RrtStar {
       Eigen::VectorXd target = run_.query.goal;
       bool on_manifold = true;
       if (!to_goal) {
-        const TangentSample s = SampleTangent(run_.atlas, 0, run_.rng);
+        const TangentSample s = SampleTarget(run_.atlas, 0, ambient_, run_.rng);
         target = s.x;
         on_manifold = !s.exploration;
       }
@@ -133,6 +134,7 @@ class RrtStar {
 
   AtlasPlannerRun& run_;
   double gamma_;
+  bool ambient_;  // SAMPLING = AMBIENT_SAMPLING: targets from the variables' box
   int goal_ = -1;
   std::vector<std::vector<Eigen::VectorXd>> via_;  // per node: points between its parent and it
   std::vector<std::vector<int>> children_;         // per node
@@ -143,7 +145,7 @@ class RrtStar {
 PlanResult AtlasRrtStar::Plan(const ConstrainedSpace& space, const PlanQuery& query,
                               const PlannerLimits& limits, const PlannerOptions& options) const {
   AtlasPlannerRun run(space, query, limits, 1);
-  return RrtStar(run, options.gamma).Run();
+  return RrtStar(run, options.gamma, options.ambient_sampling).Run();
 }
 
 }  // namespace cuik::plan

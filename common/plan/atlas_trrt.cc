@@ -56,7 +56,7 @@ PlanResult AtlasTrrt::Plan(const ConstrainedSpace& space, const PlanQuery& query
     rq.target = query.goal;
     rq.target_on_manifold = true;
     if (!to_goal) {
-      const TangentSample s = SampleTangent(run.atlas, 0, run.rng);
+      const TangentSample s = SampleTarget(run.atlas, 0, options.ambient_sampling, run.rng);
       rq.target = s.x;
       rq.target_on_manifold = !s.exploration;
     }

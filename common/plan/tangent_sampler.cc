@@ -48,4 +48,8 @@ TangentSample SampleAmbientBox(const PlannerAtlas& atlas, RandomStream& rng) {
   return s;
 }
 
+TangentSample SampleTarget(PlannerAtlas& atlas, int tree, bool ambient, RandomStream& rng) {
+  return ambient ? SampleAmbientBox(atlas, rng) : SampleTangent(atlas, tree, rng);
+}
+
 }  // namespace cuik::plan

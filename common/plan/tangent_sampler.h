@@ -30,4 +30,8 @@ TangentSample SampleTangent(PlannerAtlas& atlas, int tree, RandomStream& rng);
 /// trees kept retrying connections from the same few blocked nodes.
 TangentSample SampleAmbientBox(const PlannerAtlas& atlas, RandomStream& rng);
 
+/// The sampler the SAMPLING parameter chooses: SampleAmbientBox when ambient, else SampleTangent
+/// among the charts of tree. Every atlas planner (AtlasRRT, AtlasRRT*, Atlas T-RRT) draws here.
+TangentSample SampleTarget(PlannerAtlas& atlas, int tree, bool ambient, RandomStream& rng);
+
 }  // namespace cuik::plan

@@ -96,6 +96,11 @@ int main(int argc, char** argv) {
     for (const std::string& name : cuik::plan::PlannerNames()) {
       if (!only_planner.empty() && name != only_planner) continue;
       const auto planner = cuik::plan::MakePlanner(name);
+      if (name == "atlastrrt" && !options.cost) {
+        std::printf("%-14s %-13s (no cost: the example has no [SEARCH] MIN and no 'avoid limits')\n", e.name.c_str(),
+                    name.c_str());
+        continue;
+      }
       std::vector<double> ms, cpu, length, smoothed, charts, nodes;
       for (int seed = 1; seed <= seeds; ++seed) {
         const double cpu0 = ThreadCpuMs();
