@@ -61,6 +61,9 @@ class GbfSearch {
   }
 
  private:
+  // Charts of this k have sampled polytopes (atlas/chart_polytope.h): too many dimensions to be
+  // closed by their neighbours.
+  bool HighDimensional() const { return space_.chart.k > space_.chart.max_vertex_dim; }
   void AddChart(GbfChart chart) {
     centres_.Add(chart.frame.centre);
     charts_.push_back(std::move(chart));
@@ -102,7 +105,7 @@ class GbfSearch {
   bool DrawBoundary(int id, Eigen::VectorXd& t) {
     const atlas::ChartFrame& frame = charts_[id].frame;
     const double r = space_.chart.radius;
-    const bool toward_goal = space_.chart.k > space_.chart.max_vertex_dim && !charts_[id].aimed;
+    const bool toward_goal = HighDimensional() && !charts_[id].aimed;
     charts_[id].aimed = true;
     for (int draw = toward_goal ? -1 : 0; draw < kBoundaryDraws; ++draw) {
       if (draw < 0) {
@@ -133,7 +136,11 @@ class GbfSearch {
     if (!next) return Penalise(id);
     atlas::OrientLike(frame, *next);
     AddChart({std::move(*next), id, 0, false, false, std::move(walk.points)});
-    if (walk.complete) {
+    // In many dimensions a chart is never covered all round by a few neighbours (the sphere of
+    // radius R needs thousands), so a chart left at its key would keep spawning random
+    // neighbours, each farther from the goal than itself: there every extension counts against
+    // the chart, and its new neighbour (aimed at the goal first) is popped next.
+    if (walk.complete && !HighDimensional()) {
       Push(id);
     } else {
       Penalise(id);

@@ -1,5 +1,5 @@
-// AtlasRRT in a high-dimensional C-space: the pinned planar loops of 10 and 20 links (k = 8 and
-// 18, self collisions checked), loaded as `cuik plan` loads them. With chart polytopes kept by
+// AtlasRRT and GBF in a high-dimensional C-space: the pinned planar loops of 10 and 20 links (k = 8
+// and 18, self collisions checked), loaded as `cuik plan` loads them. With chart polytopes kept by
 // their 2^k box vertices the planner solved none of 20 seeds in 10 s; with the sampled polytopes it
 // solves the seeds tried here with a valid path.
 #include <gtest/gtest.h>
@@ -40,8 +40,8 @@ void ExpectSolvesEverySeed(const LoopQuery& q, const std::string& planner, bool 
     std::printf("%s seed %d: %.2f s, %d nodes, %d charts\n", planner.c_str(), seed, r.stats.seconds,
                 static_cast<int>(r.stats.nodes), static_cast<int>(r.stats.charts));
     ExpectValidPath(q.space, q.query, r.path);
-    // Lazy charts: a handful per DELTA-long stretch at most, not one per node.
-    EXPECT_LT(r.stats.charts, r.stats.nodes) << "seed " << seed;
+    // Lazy charts (the tree planners): a handful per DELTA-long stretch at most, not one per node.
+    if (planner != "gbf") EXPECT_LT(r.stats.charts, r.stats.nodes) << "seed " << seed;
   }
 }
 
@@ -64,6 +64,25 @@ TEST(HighDimensionPlanTest, AtlasRrtSolvesThePlanarLoopOfTwentyLinks) {
   // a collision at its first step, from the same few nodes of the other tree. Ambient samples:
   // 20 of 20 (median 7,934 nodes).
   ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 2, 60000);
+}
+
+}  // namespace
+}  // namespace cuik::plan
+
+namespace cuik::plan {
+namespace {
+
+// GBF in many dimensions: charts are never closed by their neighbours there, so an extension
+// counts against the chart it came from (atlas_gbf.cc). Before, a chart kept its key while its
+// random extensions succeeded and was popped again and again: planar_loop20 used 13,515 charts
+// in 10 s and solved 1 of 3 seeds; now seeds 1-5 need a median of 2,871 charts (loop10: 2,127
+// -> 546). The chart bound (GBF's nodes are its charts) is on work, not time.
+TEST(HighDimensionPlanTest, GbfSolvesThePlanarLoopsOfTenAndTwentyLinks) {
+  for (const auto& [name, k] : {std::pair{"planar_loop10", 8}, std::pair{"planar_loop20", 18}}) {
+    const auto q = LoadLoop(name, k);
+    ASSERT_GT(q->space.chart.k, q->space.chart.max_vertex_dim);
+    ExpectSolvesEverySeed(*q, "gbf", /*bidirectional=*/false, 2, 8000);
+  }
 }
 
 }  // namespace
