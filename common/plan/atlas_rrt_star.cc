@@ -50,11 +50,15 @@ class RrtStar {
   }
 
  private:
-  // r = GAMMA (log n / n)^(1/k), at least DELTA.
+  // r = GAMMA (log n / n)^(1/k), at least DELTA and at most R. The ceiling is Karaman and
+  // Frazzoli's min(., eta) with the chart radius as the steering bound: without it, in many
+  // dimensions (log n / n)^(1/k) stays near 1 for any practical n (k = 8, n = 1000: 0.54, r = 2.2
+  // with GAMMA 4), every node is a neighbour of every new point and each one costs O(n) walks.
   double Radius() const {
     const double n = std::max(2, run_.trees.size());
-    const double k = run_.atlas.space().chart.k;
-    return std::max(run_.atlas.space().delta, gamma_ * std::pow(std::log(n) / n, 1.0 / k));
+    const ConstrainedSpace& space = run_.atlas.space();
+    const double r = gamma_ * std::pow(std::log(n) / n, 1.0 / space.chart.k);
+    return std::max(space.delta, std::min(space.chart.radius, r));
   }
 
   // An on-manifold connection from node a to the point x: the intermediate points (x excluded)

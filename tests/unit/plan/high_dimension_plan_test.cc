@@ -87,3 +87,25 @@ TEST(HighDimensionPlanTest, GbfSolvesThePlanarLoopsOfTenAndTwentyLinks) {
 
 }  // namespace
 }  // namespace cuik::plan
+
+namespace cuik::plan {
+namespace {
+
+// AtlasRRT*'s rewiring radius is capped at R: uncapped, GAMMA (log n / n)^(1/8) stayed above 2
+// (every node a neighbour of every new point, O(n) walks each) and none of 3 seeds found a path
+// of the loop of 10 links in 10 s; capped, 3 of 3 did (cuik_plan_bench, load 6). Seed 1 has a
+// path within 400 iterations (10,751 nodes). Bounded by iterations, not time.
+TEST(HighDimensionPlanTest, AtlasRrtStarSolvesThePlanarLoopOfTenLinks) {
+  const auto q = LoadLoop("planar_loop10", 8);
+  PlannerLimits limits = PlanningLimits(q->problem->loaded.ready.params, 1);
+  limits.max_iterations = 400;
+  limits.max_seconds = 300;  // only a guard
+  const PlanResult r = MakePlanner("atlasrrtstar")->Plan(q->space, q->query, limits, q->options);
+  ASSERT_TRUE(r.solved) << r.stats.iterations << " iterations, " << r.stats.nodes << " nodes";
+  std::printf("atlasrrtstar seed 1: %.2f s, %d nodes, %d charts\n", r.stats.seconds, static_cast<int>(r.stats.nodes),
+              static_cast<int>(r.stats.charts));
+  ExpectValidPath(q->space, q->query, r.path);
+}
+
+}  // namespace
+}  // namespace cuik::plan
