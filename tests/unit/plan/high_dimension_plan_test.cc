@@ -66,11 +66,6 @@ TEST(HighDimensionPlanTest, AtlasRrtSolvesThePlanarLoopOfTwentyLinks) {
   ExpectSolvesEverySeed(*q, "atlasrrt", /*bidirectional=*/true, 2, 60000);
 }
 
-}  // namespace
-}  // namespace cuik::plan
-
-namespace cuik::plan {
-namespace {
 
 // GBF in many dimensions: charts are never closed by their neighbours there, so an extension
 // counts against the chart it came from (atlas_gbf.cc). Before, a chart kept its key while its
@@ -85,11 +80,6 @@ TEST(HighDimensionPlanTest, GbfSolvesThePlanarLoopsOfTenAndTwentyLinks) {
   }
 }
 
-}  // namespace
-}  // namespace cuik::plan
-
-namespace cuik::plan {
-namespace {
 
 // AtlasRRT*'s rewiring radius is capped at R: uncapped, GAMMA (log n / n)^(1/8) stayed above 2
 // (every node a neighbour of every new point, O(n) walks each) and none of 3 seeds found a path
