@@ -36,6 +36,38 @@ bool WithinLease(const SearchNode& node, const SearchNode& root) {
   return true;
 }
 
+// The same for a solution read in place (n: the job's variables).
+bool WithinLease(const SolutionView& s, size_t n, const SearchNode& root) {
+  if (s.intervals != n || n != root.box.size() || s.path.substr(0, root.path.size()) != root.path) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const Interval x = s.interval(i);
+    if (!(x.lo <= x.hi) || x.lo < root.box[i].lo || x.hi > root.box[i].hi) return false;
+  }
+  return true;
+}
+
+// The solutions of a result as one run stamped with the job time `seconds`: its packed bytes as
+// they came, then its Solution messages (a worker sends one form or the other). False when one
+// is malformed or outside the lease's box.
+bool ResultSolutions(const v1::TaskResult& r, size_t n, const SearchNode& root, double seconds, SolutionRun* out) {
+  try {
+    SolutionRun run(r.packed_solutions(), r.packed_count());
+    size_t at = 0;
+    for (uint32_t i = 0; i < run.size(); ++i)
+      if (!WithinLease(SolutionRun::Read(run.data(), &at), n, root)) return false;
+    for (const v1::Solution& s : r.solutions()) {
+      SolutionBox box;
+      if (!FromProto(s, &box) || box.box.size() != n || !WithinLease({box.box, box.path}, root)) return false;
+      run.Append(box);
+    }
+    run.SetSeconds(seconds);
+    *out = std::move(run);
+    return true;
+  } catch (const std::runtime_error&) {
+    return false;  // packed bytes that are not a run of packed_count
+  }
+}
+
 double UnixNow() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -139,7 +171,7 @@ void JobManager::RestoreJobs() {
                                                 job->ready->params.n_solutions);
       job->search->RestoreStatistics(FromProto(stats));
       job->search->RestoreLeaseCounters(stats.leases_expired(), stats.duplicate_completions());
-      for (SolutionBox& s : c.solutions) job->search->RestoreSolution(std::move(s));
+      job->search->RestoreSolutions(c.solutions);
       job->durable_solutions = job->search->solutions().size();
       if (!job->Done())
         for (SearchNode& n : c.pending) job->search->AddPending(std::move(n));
@@ -450,6 +482,7 @@ void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std:
                                       : options_.task_boxes);
     t.set_budget_ms(options_.task_ms);
     t.set_lease_seconds(options_.lease_seconds);
+    t.set_packed_solutions(true);
     ++counters_.tasks_leased;
   }
 }
@@ -509,12 +542,7 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
       valid = valid && FromProto(b, &node) && node.box.size() == n && WithinLease(node, lease->node);
       o.unfinished.push_back(std::move(node));
     }
-    for (const v1::Solution& s : r.solutions()) {
-      SolutionBox box;
-      valid = valid && FromProto(s, &box) && box.box.size() == n && WithinLease({box.box, box.path}, lease->node);
-      box.seconds = job->Wall();
-      o.solutions.push_back(std::move(box));
-    }
+    valid = valid && ResultSolutions(r, n, lease->node, job->Wall(), &o.solutions);
     if (!valid) {
       spdlog::warn("worker {} sent a malformed result for lease {}; ignored (the lease will expire)", worker, r.lease_id());
       accepted.push_back(false);
@@ -523,13 +551,12 @@ std::vector<bool> JobManager::Complete(const std::string& worker,
     o.counters = FromProto(r.counters());
     const std::string root_path = lease->node.path;
     const uint64_t first_sequence = job->search->solutions().size();
-    // The store's copy of the boxes; the search takes the originals. The solutions go encoded,
-    // one buffer for all of them instead of two allocations per box.
+    // The store's copy of the boxes and of the encoded solutions; the search takes the originals.
     StoredCompletion& stored = batch.emplace_back();
     stored.job_id = job->id;
     stored.root_path = root_path;
     stored.unfinished = o.unfinished;
-    for (const SolutionBox& s : o.solutions) stored.solutions.Append(s);
+    stored.solutions = o.solutions;
     stored.first_sequence = first_sequence;
     job->search->Complete(r.lease_id(), std::move(o));
     ForgetLease(r.lease_id());

@@ -1,7 +1,6 @@
 // JobManager's read side: the event feed watchers follow (durable results only) and the
 // counters behind `cuik jobs --stats` and the metrics.
 #include <algorithm>
-#include <deque>
 
 #include "proto/convert.h"
 #include "proto/solution_run.h"
@@ -32,10 +31,10 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
       *out->emplace_back().mutable_accepted() = InfoOf(job, false);
       cursor.accepted_sent = true;
     }
-    // Not `search ? search->solutions() : std::vector<SolutionBox>{}`: that conditional is a
-    // prvalue, a copy of every solution on each wake-up (quadratic in solutions, under the lock).
-    static const std::deque<SolutionBox> kNone;
-    const std::deque<SolutionBox>& sols = job.search ? job.search->solutions() : kNone;
+    // Not `search ? search->solutions() : SolutionLog{}`: that conditional is a prvalue, a copy
+    // of every solution on each wake-up (quadratic in solutions, under the lock).
+    static const SolutionLog kNone;
+    const SolutionLog& sols = job.search ? job.search->solutions() : kNone;
     const uint64_t durable = log_.durable_ticket();
     const size_t visible = VisibleSolutions(job, durable);
     if (cursor.batch_solutions) {
@@ -51,16 +50,19 @@ void JobManager::NextEvents(const std::string& id, WatchCursor& cursor, double t
           if (cursor.packed_solutions) batch->set_first_sequence(cursor.next_solution);
         }
         if (cursor.packed_solutions) {
-          SolutionRun::AppendTo(sols[cursor.next_solution], batch->mutable_packed());
-          batch->set_packed_count(batch->packed_count() + 1);
+          // The stored bytes as they are, as many as the batch takes in one copy.
+          const size_t to = std::min<size_t>(visible, cursor.next_solution + kMaxSolutionsPerCall - held());
+          sols.CopyEncoded(cursor.next_solution, to, batch->mutable_packed());
+          batch->set_packed_count(batch->packed_count() + static_cast<uint32_t>(to - cursor.next_solution));
+          cursor.next_solution = to;
         } else {
-          FillSolution(sols[cursor.next_solution], cursor.next_solution, batch->add_solutions());
+          FillSolution(sols.at(cursor.next_solution), cursor.next_solution, batch->add_solutions());
+          ++cursor.next_solution;
         }
-        ++cursor.next_solution;
       }
     } else {
       while (cursor.next_solution < visible && added() < kMaxSolutionsPerCall) {
-        FillSolution(sols[cursor.next_solution], cursor.next_solution, out->emplace_back().mutable_solution());
+        FillSolution(sols.at(cursor.next_solution), cursor.next_solution, out->emplace_back().mutable_solution());
         ++cursor.next_solution;
       }
     }

@@ -11,8 +11,6 @@ JobSearch::JobSearch(SearchOrder order, std::function<double(const Box&)> criter
 
 void JobSearch::AddPending(SearchNode node) { frontier_.Push(std::move(node)); }
 
-void JobSearch::RestoreSolution(SolutionBox solution) { solutions_.push_back(std::move(solution)); }
-
 std::optional<Lease> JobSearch::LeaseNext(uint64_t lease_id, const std::string& worker,
                                           LeaseClock::time_point deadline, bool steal) {
   if (frontier_.empty() || Finished()) return std::nullopt;
@@ -32,7 +30,7 @@ bool JobSearch::Complete(uint64_t lease_id, TaskOutcome outcome) {
   leases_.erase(it);
   if (leases_.empty()) leased_fraction_ = 0;
   for (SearchNode& n : outcome.unfinished) frontier_.Push(std::move(n));
-  for (SolutionBox& s : outcome.solutions) solutions_.push_back(std::move(s));
+  solutions_.Append(outcome.solutions);
   Accumulate(outcome.counters);
   return true;
 }

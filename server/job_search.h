@@ -5,15 +5,16 @@
 
 #include <chrono>
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "proto/solution_run.h"
 #include "server/lease_frontier.h"
-#include "solve/solve_result.h"
 #include "server/lease_table.h"
+#include "server/solution_log.h"
+#include "solve/solve_result.h"
 
 namespace cuik {
 
@@ -27,7 +28,7 @@ struct Lease {
 
 /// What a worker reports for one lease.
 struct TaskOutcome {
-  std::vector<SolutionBox> solutions;  ///< found in the subtree
+  SolutionRun solutions;               ///< found in the subtree, encoded
   std::vector<SearchNode> unfinished;  ///< left when the budget ran out
   SolveStatistics counters;            ///< work done in the subtree
 };
@@ -40,8 +41,8 @@ class JobSearch {
 
   /// Adds a pending box (the root at submission, or boxes restored from the store).
   void AddPending(SearchNode node);
-  /// Re-adds a committed solution restored from the store.
-  void RestoreSolution(SolutionBox solution);
+  /// Re-adds committed solutions restored from the store (after those restored before).
+  void RestoreSolutions(const SolutionRun& solutions) { solutions_.Append(solutions); }
   /// Restores the counters saved in the store.
   void RestoreStatistics(const SolveStatistics& statistics) { statistics_ = statistics; }
   /// Restores the lease counters saved in the store.
@@ -71,7 +72,7 @@ class JobSearch {
   /// Boxes out with workers.
   size_t leased() const { return leases_.size(); }
   /// Solutions in commit order.
-  const std::deque<SolutionBox>& solutions() const { return solutions_; }
+  const SolutionLog& solutions() const { return solutions_; }
   /// Counters summed over accepted completions (plus expiries and duplicates).
   const SolveStatistics& statistics() const { return statistics_; }
   /// Share of the initial volume still pending or leased.
@@ -89,9 +90,7 @@ class JobSearch {
   int n_solutions_;
   LeaseTable<Lease> leases_;
   double leased_fraction_ = 0;
-  // A deque: a solution-dense job grows it to tens of thousands, and a vector's reallocations
-  // (moving every box and faulting in twice the memory) were most of the cost of a completion.
-  std::deque<SolutionBox> solutions_;
+  SolutionLog solutions_;
   SolveStatistics statistics_;
   uint64_t leases_expired_ = 0;
   uint64_t duplicate_completions_ = 0;

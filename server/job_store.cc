@@ -86,6 +86,19 @@ JobStore::JobStore(const std::string& dir) {
     Exec("PRAGMA synchronous=NORMAL");
   }
   Exec(kSchema);
+  if (durable_) {
+    // Checkpoints leave the commit path (see wal_checkpointer.h): the hook replaces SQLite's
+    // automatic checkpoint. The log file is truncated back to this size after a checkpoint.
+    checkpointer_ = std::make_unique<WalCheckpointer>(path);
+    sqlite3_wal_hook(
+        db_,
+        [](void* checkpointer, sqlite3*, const char*, int frames) {
+          static_cast<WalCheckpointer*>(checkpointer)->Committed(frames);
+          return SQLITE_OK;
+        },
+        checkpointer_.get());
+    Exec("PRAGMA journal_size_limit=67108864");
+  }
   insert_node_ = Prepare("INSERT OR REPLACE INTO nodes(job, path, bounds) VALUES(?1, ?2, ?3)");
   delete_node_ = Prepare("DELETE FROM nodes WHERE job = ?1 AND path = ?2");
   insert_run_ = Prepare("INSERT OR REPLACE INTO solution_runs(job, seq, count, data) VALUES(?1, ?2, ?3, ?4)");
@@ -103,6 +116,9 @@ JobStore::~JobStore() {
   for (sqlite3_stmt* s : {insert_node_, delete_node_, insert_run_, update_stats_, insert_record_, begin_,
                           commit_, savepoint_, release_, rollback_to_})
     sqlite3_finalize(s);
+  // Its connection first: closing the last one checkpoints what is left and removes the log.
+  sqlite3_wal_hook(db_, nullptr, nullptr);
+  checkpointer_.reset();
   sqlite3_close(db_);
 }
 

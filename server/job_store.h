@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "proto/solution_run.h"
+#include "server/wal_checkpointer.h"
 #include "solve/search_node.h"
 #include "solve/solve_result.h"
 
@@ -96,6 +97,8 @@ class JobStore {
   std::vector<StoredJobContents> LoadAll();
   /// True when the store is on disk (not in memory).
   bool durable() const { return durable_; }
+  /// Background checkpoints of the log so far (0 in memory).
+  uint64_t checkpoints() const { return checkpointer_ ? checkpointer_->checkpoints() : 0; }
 
  private:
   void Exec(const char* sql);
@@ -115,6 +118,7 @@ class JobStore {
 
   sqlite3* db_ = nullptr;
   bool durable_ = false;
+  std::unique_ptr<WalCheckpointer> checkpointer_;  // durable stores only
   sqlite3_stmt* insert_node_ = nullptr;
   sqlite3_stmt* delete_node_ = nullptr;
   sqlite3_stmt* insert_run_ = nullptr;

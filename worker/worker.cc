@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "proto/convert.h"
+#include "proto/solution_run.h"
 #include "solve/subtree.h"
 #include "worker/plan_attempts.h"
 
@@ -142,8 +143,15 @@ std::optional<v1::TaskResult> Worker::Explore(const StartedTask& started, const 
     budget.stop_flags = {&stop, started.abandon.get()};
     SubtreeResult r = ExploreSubtree(*it->second.second, std::move(root), budget);
     if (started.abandon->load()) throw std::runtime_error("lease abandoned");
-    result.mutable_solutions()->Reserve(static_cast<int>(r.solutions.size()));
-    for (const SolutionBox& s : r.solutions) FillSolution(s, 0, result.add_solutions());
+    if (task.packed_solutions()) {
+      // One byte string the coordinator keeps as it is, instead of four messages per solution.
+      std::string* packed = result.mutable_packed_solutions();
+      for (const SolutionBox& s : r.solutions) SolutionRun::AppendTo(s, packed);
+      result.set_packed_count(static_cast<uint32_t>(r.solutions.size()));
+    } else {
+      result.mutable_solutions()->Reserve(static_cast<int>(r.solutions.size()));
+      for (const SolutionBox& s : r.solutions) FillSolution(s, 0, result.add_solutions());
+    }
     for (const SearchNode& n : r.unfinished) *result.add_unfinished() = ToProto(n);
     *result.mutable_counters() = ToProto(r.counters);
     counters_.boxes += r.counters.boxes_processed;

@@ -103,6 +103,60 @@ TEST_F(JobManagerTest, HandDrivenJobGivesTheLocalBoxes) {
   EXPECT_EQ(m.active_jobs(), 0);
 }
 
+TEST_F(JobManagerTest, SolutionMessagesOfOlderWorkersGiveTheSameBoxes) {
+  options_.lease_seconds = 5;
+  JobManager m(options_);
+  const ProblemTexts texts = ExampleTexts("fourbar/fourbar");
+  const std::string id = m.Submit(Request(texts), "alice").job_id();
+  HandWorker packed(m), messages(m, true);
+  // Taking turns, so that both forms reach the same job.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+  for (int round = 0; m.Get(id, false).state() < v1::JOB_STATE_SUCCEEDED; ++round) {
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "job did not finish";
+    (round % 2 ? packed : messages).Round();
+  }
+  v1::JobInfo done;
+  const std::vector<SolutionBox> got = FeedSolutions(m, id, 0, &done);
+  SolveStatistics local;
+  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 1, &local), ReadyFromTexts(texts));
+  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);
+}
+
+TEST_F(JobManagerTest, MalformedPackedSolutionsAreRefusedWhole) {
+  options_.lease_seconds = 5;
+  JobManager m(options_);
+  const std::string id = m.Submit(Request(ExampleTexts("fourbar/fourbar")), "alice").job_id();
+  HandWorker worker(m);
+  // A result with solutions: explore until one comes back with some, completing the others.
+  v1::TaskResult good;
+  for (int i = 0; i < 1000 && good.packed_count() == 0; ++i) {
+    const std::vector<v1::Task> tasks = m.Lease("hand", 1, 0);
+    ASSERT_EQ(tasks.size(), 1u);
+    ASSERT_TRUE(tasks[0].packed_solutions());
+    v1::TaskResult r = worker.Explore(tasks[0]);
+    if (r.packed_count() == 0)
+      ASSERT_EQ(worker.Complete({r}), 1);
+    else
+      good = r;
+  }
+  ASSERT_GT(good.packed_count(), 0u);
+  const uint64_t processed = m.Get(id, false).statistics().boxes_processed();
+  const uint64_t found = m.Get(id, false).statistics().solutions();
+  v1::TaskResult truncated = good, miscounted = good, outside = good;
+  truncated.mutable_packed_solutions()->pop_back();
+  miscounted.set_packed_count(good.packed_count() + 1);
+  // The first solution's first lower bound far below the leased box.
+  std::vector<SolutionBox> sols = SolutionRun::Decode(good.packed_solutions(), good.packed_count());
+  sols[0].box[0].lo -= 1e3;
+  outside.set_packed_solutions(SolutionRun(sols).data());
+  for (const v1::TaskResult& bad : {truncated, miscounted, outside}) EXPECT_EQ(worker.Complete({bad}), 0);
+  EXPECT_EQ(m.Get(id, false).statistics().boxes_processed(), processed);
+  EXPECT_EQ(m.Get(id, false).statistics().solutions(), found);
+  EXPECT_EQ(worker.Complete({good}), 1);  // the lease is still active
+  worker.Finish(id);
+  EXPECT_EQ(FeedSolutions(m, id, 0, nullptr, true, true).size(), LocalSolutions("fourbar/fourbar").size());
+}
+
 TEST_F(JobManagerTest, LateCompletionIsRejectedAndTheBoxIsDoneOnce) {
   JobManager m(options_);
   const ProblemTexts texts = ExampleTexts("fourbar/fourbar");

@@ -66,7 +66,7 @@ TEST(JobSearch, CompletionAppliesOnceAndDuplicatesAreCounted) {
 
   TaskOutcome outcome;
   outcome.unfinished = {Node("0", 0, 0.5), Node("1", 0.5, 1)};
-  outcome.solutions = {Solution("00")};
+  outcome.solutions = std::vector<SolutionBox>{Solution("00")};
   outcome.counters.boxes_processed = 5;
   outcome.counters.bisections = 2;
   outcome.counters.max_depth = 3;
@@ -75,7 +75,7 @@ TEST(JobSearch, CompletionAppliesOnceAndDuplicatesAreCounted) {
   EXPECT_EQ(search.pending(), 2u);
   EXPECT_EQ(search.leased(), 0u);
   ASSERT_EQ(search.solutions().size(), 1u);
-  EXPECT_EQ(search.solutions()[0].path, "00");
+  EXPECT_EQ(search.solutions().at(0).path, "00");
   EXPECT_EQ(search.statistics().boxes_processed, 5u);
   EXPECT_EQ(search.statistics().max_depth, 3);
 
@@ -163,13 +163,13 @@ TEST(JobSearch, FinishedWhenNSolutionsAreCommitted) {
   search.AddPending(Node(""));
   ASSERT_TRUE(search.LeaseNext(1, "w", kT0 + seconds(10)));
   TaskOutcome one;
-  one.solutions = {Solution("00")};
+  one.solutions = std::vector<SolutionBox>{Solution("00")};
   one.unfinished = {Node("01"), Node("1")};
   ASSERT_TRUE(search.Complete(1, one));
   EXPECT_FALSE(search.Finished());
   ASSERT_TRUE(search.LeaseNext(2, "w", kT0 + seconds(10)));
   TaskOutcome two;
-  two.solutions = {Solution("01")};
+  two.solutions = std::vector<SolutionBox>{Solution("01")};
   ASSERT_TRUE(search.Complete(2, two));
   EXPECT_EQ(search.pending(), 1u);  // box "1" is never needed
   EXPECT_TRUE(search.Finished());
@@ -204,14 +204,14 @@ TEST(JobSearch, RestoredStateIsUsed) {
   SolveStatistics st;
   st.boxes_processed = 40;
   search.RestoreStatistics(st);
-  search.RestoreSolution(Solution("0"));
-  search.RestoreSolution(Solution("10"));
+  search.RestoreSolutions(std::vector<SolutionBox>{Solution("0")});
+  search.RestoreSolutions(std::vector<SolutionBox>{Solution("10")});
   search.AddPending(Node("11"));
   EXPECT_EQ(search.solutions().size(), 2u);
   EXPECT_FALSE(search.Finished());
   ASSERT_TRUE(search.LeaseNext(1, "w", kT0 + seconds(10)));
   TaskOutcome o;
-  o.solutions = {Solution("11")};
+  o.solutions = std::vector<SolutionBox>{Solution("11")};
   o.counters.boxes_processed = 2;
   ASSERT_TRUE(search.Complete(1, o));
   EXPECT_EQ(search.statistics().boxes_processed, 42u);

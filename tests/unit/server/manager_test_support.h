@@ -86,10 +86,13 @@ inline void ExpectSameBoxes(std::vector<SolutionBox> got, const std::vector<Solu
   }
 }
 
-// Plays the worker's part: explores leased tasks with one BranchAndPruneStep per problem.
+// Plays the worker's part: explores leased tasks with one BranchAndPruneStep per problem. Like
+// cuik-worker it sends the solutions packed when the task allows it; with messages, as Solution
+// messages (a worker that predates packed results).
 class HandWorker {
  public:
-  explicit HandWorker(JobManager& manager) : manager_(manager) {}
+  explicit HandWorker(JobManager& manager, bool messages = false)
+      : manager_(manager), messages_(messages) {}
 
   /// The result a worker would send for task.
   v1::TaskResult Explore(const v1::Task& task) {
@@ -109,7 +112,12 @@ class HandWorker {
     v1::TaskResult result;
     result.set_lease_id(task.lease_id());
     result.set_job_id(task.job_id());
-    for (const SolutionBox& s : r.solutions) *result.add_solutions() = ToProto(s, 0);
+    if (task.packed_solutions() && !messages_) {
+      result.set_packed_solutions(SolutionRun(r.solutions).data());
+      result.set_packed_count(static_cast<uint32_t>(r.solutions.size()));
+    } else {
+      for (const SolutionBox& s : r.solutions) *result.add_solutions() = ToProto(s, 0);
+    }
     for (const SearchNode& n : r.unfinished) *result.add_unfinished() = ToProto(n);
     *result.mutable_counters() = ToProto(r.counters);
     return result;
@@ -147,6 +155,7 @@ class HandWorker {
     std::unique_ptr<BranchAndPruneStep> step;
   };
   JobManager& manager_;
+  bool messages_;
   std::map<std::string, Entry> entries_;
 };
 

@@ -1,0 +1,48 @@
+#include "server/solution_log.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cuik {
+
+void SolutionLog::Append(const SolutionRun& run) {
+  if (run.empty()) return;
+  if (chunks_.empty() || chunks_.back().data.size() + run.data().size() > kChunkBytes)
+    chunks_.push_back(Chunk{size_, {}, {}});
+  Chunk& c = chunks_.back();
+  const size_t base = c.data.size();
+  if (base + run.data().size() > UINT32_MAX) throw std::length_error("solution log chunk too large");
+  size_t at = 0;
+  for (uint32_t i = 0; i < run.size(); ++i) {
+    c.offsets.push_back(static_cast<uint32_t>(base + at));
+    SolutionRun::Read(run.data(), &at);
+  }
+  c.data.append(run.data());
+  size_ += run.size();
+}
+
+const SolutionLog::Chunk& SolutionLog::ChunkOf(size_t i) const {
+  if (i >= size_) throw std::out_of_range("no solution " + std::to_string(i));
+  auto after = std::upper_bound(chunks_.begin(), chunks_.end(), i,
+                                [](size_t k, const Chunk& c) { return k < c.first; });
+  return *std::prev(after);
+}
+
+SolutionBox SolutionLog::at(size_t i) const {
+  const Chunk& c = ChunkOf(i);
+  size_t start = c.offsets[i - c.first];
+  return SolutionRun::Read(c.data, &start).ToBox();
+}
+
+void SolutionLog::CopyEncoded(size_t from, size_t to, std::string* out) const {
+  while (from < to) {
+    const Chunk& c = ChunkOf(from);
+    const size_t last = std::min(to, c.first + c.offsets.size());  // one past, within c
+    const size_t begin = c.offsets[from - c.first];
+    const size_t end = EndOf(c, last - 1);
+    out->append(c.data, begin, end - begin);
+    from = last;
+  }
+}
+
+}  // namespace cuik
