@@ -14,6 +14,13 @@ WalCheckpointer::WalCheckpointer(const std::string& path, CheckpointPolicy polic
     throw std::runtime_error("cannot open job store " + path + " for checkpoints: " + why);
   }
   sqlite3_busy_timeout(db_, 5000);
+  // A connection learns that the database is in WAL mode when it first reads it; until then a
+  // checkpoint does nothing (and reports -1 frames).
+  if (sqlite3_exec(db_, "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr) != SQLITE_OK) {
+    const std::string why = sqlite3_errmsg(db_);
+    sqlite3_close(db_);
+    throw std::runtime_error("cannot open job store " + path + " for checkpoints: " + why);
+  }
   thread_ = std::thread([this] { Loop(); });
 }
 
@@ -65,6 +72,7 @@ void WalCheckpointer::Loop() {
     const int rc = sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_PASSIVE, &log, &copied);
     if (rc != SQLITE_OK && rc != SQLITE_BUSY)
       spdlog::warn("job store checkpoint failed: {} (the log keeps the commits)", sqlite3_errmsg(db_));
+    spdlog::debug("job store checkpoint: {} of {} frames copied", copied, log);
     lock.lock();
     ++checkpoints_;
   }

@@ -73,9 +73,11 @@ TEST_F(WalCheckpointerTest, CommitsDoNotCheckpointButAPauseDoes) {
 
 TEST_F(WalCheckpointerTest, LongLogIsCheckpointedWhileWritesGoOn) {
   Start({.quiet_frames = 16, .quiet = milliseconds(10000), .max_frames = 200});
+  const uintmax_t empty = DatabaseBytes();
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (checkpointer_->checkpoints() < 2 && std::chrono::steady_clock::now() < give_up) Commit(5);
   EXPECT_GE(checkpointer_->checkpoints(), 2u);  // the log was reset and grew past max again
+  EXPECT_GT(DatabaseBytes(), empty + 200 * 4000u);
 }
 
 TEST_F(WalCheckpointerTest, JobStoreKeepsEveryCommitAcrossCheckpointsAndReopening) {
@@ -99,6 +101,7 @@ TEST_F(WalCheckpointerTest, JobStoreKeepsEveryCommitAcrossCheckpointsAndReopenin
     }
     for (int i = 0; i < 100 && s.checkpoints() == 0; ++i) std::this_thread::sleep_for(milliseconds(20));
     EXPECT_GE(s.checkpoints(), 1u);
+    EXPECT_GT(fs::file_size(store + "/jobs.sqlite"), 20 * 2000 * 40u);  // the runs left the log
   }
   JobStore reopened(store);
   const std::vector<StoredJobContents> all = reopened.LoadAll();

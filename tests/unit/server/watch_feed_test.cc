@@ -57,6 +57,9 @@ size_t SolutionsIn(const std::vector<v1::JobEvent>& events) {
   return n;
 }
 
+// Solutions a task result carries, as messages or packed.
+size_t SolutionsIn(const v1::TaskResult& r) { return r.solutions_size() + r.packed_count(); }
+
 TEST_F(WatchFeedTest, SolutionIsInvisibleUntilItsCommitIsDurable) {
   options_.lease_seconds = 30;
   JobManager m(options_);
@@ -68,11 +71,11 @@ TEST_F(WatchFeedTest, SolutionIsInvisibleUntilItsCommitIsDurable) {
 
   // Work until a task result carries a solution; complete the others normally.
   v1::TaskResult with_solution;
-  for (int round = 0; with_solution.solutions_size() == 0; ++round) {
+  for (int round = 0; SolutionsIn(with_solution) == 0; ++round) {
     ASSERT_LT(round, 10000) << "no task found a solution";
     for (const v1::Task& t : m.Lease("hand", 1, 20)) {
       v1::TaskResult r = worker.Explore(t);
-      if (r.solutions_size() > 0) with_solution = r;
+      if (SolutionsIn(r) > 0) with_solution = r;
       else worker.Complete({r});
     }
   }
@@ -94,8 +97,8 @@ TEST_F(WatchFeedTest, SolutionIsInvisibleUntilItsCommitIsDurable) {
   completer.join();
   events.clear();
   m.NextEvents(id, cursor, 0.05, &events);
-  EXPECT_EQ(SolutionsIn(events), static_cast<size_t>(with_solution.solutions_size()));
-  EXPECT_EQ(cursor.next_solution, seen_before + with_solution.solutions_size());
+  EXPECT_EQ(SolutionsIn(events), SolutionsIn(with_solution));
+  EXPECT_EQ(cursor.next_solution, seen_before + SolutionsIn(with_solution));
 }
 
 TEST_F(WatchFeedTest, BatchedFeedEqualsSingleEventFeed) {
