@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Chaos test: a real cuik-coordinator and three worker slots on loopback. While a job runs, a
-# random worker is killed with SIGKILL every 0.2-0.7 s and a fresh one started in its place
+# random worker is killed with SIGKILL every 0.1-0.4 s and a fresh one started in its place
 # (sometimes two at once, sometimes with no replacement for a while). The final solution set must
 # be identical, box for box, to the embedded run, and the job must have seen real kills and
 # expired leases. Bounded: gives up after 80 s.
@@ -18,9 +18,10 @@ deadline=$((SECONDS + 80))
 
 problem=$work/welding2D
 cp "$src/examples/welding2D/welding2D.cuik" "$src/examples/welding2D/welding2D.param" "$work/"
-# SIGMA 0.07: 31,000 solution boxes, about 3.5 s embedded, so that the job outlives at least five
-# kills even as the service gets faster (at 0.1 one CI run saw the job end after 4 kills).
-sets=(--set SIGMA=0.07)
+# SIGMA 0.05, so that the job outlives at least five kills even as the service gets faster: at
+# 0.1 one CI run saw the job end after 4 kills, at 0.07 (31,000 boxes) after 2 once workers sent
+# their solutions packed.
+sets=(--set SIGMA=0.05)
 echo "embedded reference run"
 "$bin" solve "$problem" "${sets[@]}" --quiet -o "$work/embedded.sol"
 
@@ -50,7 +51,7 @@ pids+=("$result_pid")
 kills=0
 while kill -0 "$result_pid" 2>/dev/null; do
   [ $SECONDS -lt $deadline ] || { echo "FAILED: job not done within the time bound"; tail "$work"/*.log; exit 1; }
-  sleep "0.$((2 + RANDOM % 6))"
+  sleep "0.$((1 + RANDOM % 4))"
   k=$((RANDOM % 3))
   if [ "${slot[$k]}" -ne 0 ] && kill -9 "${slot[$k]}" 2>/dev/null; then
     wait "${slot[$k]}" 2>/dev/null || true
