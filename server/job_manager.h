@@ -145,6 +145,12 @@ class JobManager {
   uint32_t HungryThreadsLocked(const std::string& except) const;
   // Solutions of a job that are durable (the only ones watchers see).
   size_t VisibleSolutions(Job& job, uint64_t durable_ticket);
+  // Completing solve tasks (job_manager_complete.cc): one result checked and applied, its store
+  // write queued in batch (false: refused); then, after the batch's write (ticket), which
+  // solutions of the touched jobs become visible when.
+  bool CompleteSearchLocked(Job* job, const std::string& worker, const v1::TaskResult& result,
+                            std::vector<StoredCompletion>* batch);
+  void NoteSolutionTicketsLocked(const std::vector<Job*>& touched, uint64_t ticket);
   void ForgetLease(uint64_t lease_id);
   int active_jobs_locked() const;
   v1::JobInfo InfoOf(const Job& job, bool include_problem) const;
