@@ -60,11 +60,7 @@ TEST_F(BatchCompletionTest, DuplicateAndLateResultsInsideABatchAreDroppedAlone) 
   EXPECT_EQ(info.statistics().leased_boxes(), 0u);
 
   worker.Finish(id);
-  v1::JobInfo done;
-  const std::vector<SolutionBox> got = FeedSolutions(m, id, 0, &done);
-  SolveStatistics local;
-  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 1, &local), ReadyFromTexts(texts));
-  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);
+  ExpectLocalResult(m, id, "fourbar/fourbar");
 }
 
 TEST_F(BatchCompletionTest, BatchPartlyForACancelledJobAppliesTheOtherJobOnly) {
@@ -104,11 +100,7 @@ TEST_F(BatchCompletionTest, BatchPartlyForACancelledJobAppliesTheOtherJobOnly) {
   EXPECT_EQ(restarted.Get(kept, false).statistics().boxes_processed(), kept_boxes);
   HandWorker worker(restarted);
   worker.Finish(kept);
-  v1::JobInfo done;
-  const std::vector<SolutionBox> got = FeedSolutions(restarted, kept, 0, &done);
-  SolveStatistics local;
-  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 2, &local), ReadyFromTexts(texts));
-  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);
+  ExpectLocalResult(restarted, kept, "fourbar/fourbar", 2);
 }
 
 TEST_F(BatchCompletionTest, CompletionLeasesTheNextTasksInTheSameCall) {
@@ -173,11 +165,7 @@ TEST_F(BatchCompletionTest, ConcurrentCompletionsAreDurableAndShareTransactions)
             before.statistics().pending_boxes() + before.statistics().leased_boxes());
   HandWorker worker(restarted);
   worker.Finish(id);
-  v1::JobInfo done;
-  const std::vector<SolutionBox> got = FeedSolutions(restarted, id, 0, &done);
-  SolveStatistics local;
-  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 1, &local), ReadyFromTexts(texts));
-  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);
+  ExpectLocalResult(restarted, id, "fourbar/fourbar");
 }
 
 }  // namespace

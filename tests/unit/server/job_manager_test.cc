@@ -115,11 +115,7 @@ TEST_F(JobManagerTest, SolutionMessagesOfOlderWorkersGiveTheSameBoxes) {
     ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "job did not finish";
     (round % 2 ? packed : messages).Round();
   }
-  v1::JobInfo done;
-  const std::vector<SolutionBox> got = FeedSolutions(m, id, 0, &done);
-  SolveStatistics local;
-  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 1, &local), ReadyFromTexts(texts));
-  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);
+  ExpectLocalResult(m, id, "fourbar/fourbar");
 }
 
 TEST_F(JobManagerTest, MalformedPackedSolutionsAreRefusedWhole) {
@@ -186,11 +182,7 @@ TEST_F(JobManagerTest, LateCompletionIsRejectedAndTheBoxIsDoneOnce) {
   EXPECT_EQ(again[0].root().path(), tasks[0].root().path());
   EXPECT_EQ(worker.Complete({worker.Explore(again[0])}), 1);
   worker.Finish(id);
-  v1::JobInfo done;
-  const std::vector<SolutionBox> got = FeedSolutions(m, id, 0, &done);
-  SolveStatistics local;
-  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 1, &local), ReadyFromTexts(texts));
-  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);  // no box twice
+  ExpectLocalResult(m, id, "fourbar/fourbar");
 }
 
 TEST_F(JobManagerTest, HeartbeatKeepsLeasesAlive) {
@@ -398,12 +390,7 @@ TEST_F(JobManagerTest, RestartResumesTheJob) {
     worker.Finish(id);
   }
   JobManager third(options_);
-  v1::JobInfo done;
-  const std::vector<SolutionBox> got = FeedSolutions(third, id, 0, &done);
-  EXPECT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED);
-  SolveStatistics local;
-  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 1, &local), ReadyFromTexts(texts));
-  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);
+  EXPECT_EQ(ExpectLocalResult(third, id, "fourbar/fourbar").state(), v1::JOB_STATE_SUCCEEDED);
   EXPECT_TRUE(third.Lease("w", 1, 0).empty());
 }
 
@@ -437,11 +424,7 @@ TEST_F(JobManagerTest, CompletionFromBeforeARestartIsStale) {
   for (const v1::Task& t : fresh) results.push_back(worker.Explore(t));
   EXPECT_EQ(worker.Complete(results), 2);
   worker.Finish(id);
-  v1::JobInfo done;
-  const std::vector<SolutionBox> got = FeedSolutions(second, id, 0, &done);
-  SolveStatistics local;
-  ExpectSameBoxes(got, LocalSolutions("fourbar/fourbar", 1, &local), ReadyFromTexts(texts));
-  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);
+  ExpectLocalResult(second, id, "fourbar/fourbar");
 }
 
 // The coordinator stopped after committing a job's last completion but before marking the job

@@ -196,6 +196,18 @@ inline std::vector<SolutionBox> FeedSolutions(JobManager& manager, const std::st
   return out;
 }
 
+// A finished job's feed against the local run of the same example and seed: the same solution
+// boxes, and every box processed once (the same count). Returns the job's final info.
+inline v1::JobInfo ExpectLocalResult(JobManager& manager, const std::string& id, const std::string& example,
+                                     uint64_t seed = 1) {
+  v1::JobInfo done;
+  const std::vector<SolutionBox> got = FeedSolutions(manager, id, 0, &done);
+  SolveStatistics local;
+  ExpectSameBoxes(got, LocalSolutions(example, seed, &local), ReadyFromTexts(ExampleTexts(example)));
+  EXPECT_EQ(done.statistics().boxes_processed(), local.boxes_processed);  // no box twice
+  return done;
+}
+
 // A store directory of its own and short leases for every test.
 class ManagerFixture : public ::testing::Test {
  protected:
