@@ -90,13 +90,7 @@ JobStore::JobStore(const std::string& dir) {
     // Checkpoints leave the commit path (see wal_checkpointer.h): the hook replaces SQLite's
     // automatic checkpoint. The log file is truncated back to this size after a checkpoint.
     checkpointer_ = std::make_unique<WalCheckpointer>(path);
-    sqlite3_wal_hook(
-        db_,
-        [](void* checkpointer, sqlite3*, const char*, int frames) {
-          static_cast<WalCheckpointer*>(checkpointer)->Committed(frames);
-          return SQLITE_OK;
-        },
-        checkpointer_.get());
+    checkpointer_->AttachTo(db_);
     Exec("PRAGMA journal_size_limit=67108864");
   }
   insert_node_ = Prepare("INSERT OR REPLACE INTO nodes(job, path, bounds) VALUES(?1, ?2, ?3)");

@@ -34,6 +34,16 @@ WalCheckpointer::~WalCheckpointer() {
   sqlite3_close(db_);
 }
 
+void WalCheckpointer::AttachTo(sqlite3* writer) {
+  sqlite3_wal_hook(
+      writer,
+      [](void* checkpointer, sqlite3*, const char*, int frames) {
+        static_cast<WalCheckpointer*>(checkpointer)->Committed(frames);
+        return SQLITE_OK;
+      },
+      this);
+}
+
 void WalCheckpointer::Committed(int wal_frames) {
   bool wake = false;
   {

@@ -35,6 +35,10 @@ class WalCheckpointer {
   WalCheckpointer(const WalCheckpointer&) = delete;
   WalCheckpointer& operator=(const WalCheckpointer&) = delete;
 
+  /// Makes writer's commits report to Committed (sqlite3_wal_hook, which also turns SQLite's
+  /// automatic checkpoint off). writer must be detached (sqlite3_wal_hook(writer, nullptr,
+  /// nullptr)) or closed before this object is destroyed.
+  void AttachTo(sqlite3* writer);
   /// A commit left wal_frames frames in the log (what sqlite3_wal_hook reports).
   void Committed(int wal_frames);
   /// Checkpoints done so far (for tests).

@@ -41,13 +41,7 @@ class WalCheckpointerTest : public ::testing::Test {
   void Exec(const std::string& sql) { ASSERT_EQ(sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql; }
   void Start(CheckpointPolicy policy) {
     checkpointer_ = std::make_unique<WalCheckpointer>(path_, policy);
-    sqlite3_wal_hook(
-        db_,
-        [](void* c, sqlite3*, const char*, int frames) {
-          static_cast<WalCheckpointer*>(c)->Committed(frames);
-          return SQLITE_OK;
-        },
-        checkpointer_.get());
+    checkpointer_->AttachTo(db_);
   }
   // One commit of about `pages` new 4 KB pages.
   void Commit(int pages) {
