@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <limits>
 
 namespace cuik {
 namespace {
@@ -254,26 +255,24 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
   bool reduced = false;
   std::fill(need_min_.begin(), need_min_.end(), 1);
   std::fill(need_max_.begin(), need_max_.end(), 1);
-  // All minimisations in target order, then all maximisations in reverse order: consecutive
-  // optima then tend to share more of their basis (fewer simplex pivots per LP) than the
-  // min/max pairs of one variable, which lie at opposite ends of the relaxation.
-  const size_t n = targets_.size();
+  at_optimum_ = false;
   int solved = 0;
-  for (size_t k = 0; k < 2 * n; ++k) {
-    const size_t t = k < n ? k : 2 * n - 1 - k;
-    const double sense = k < n ? 1.0 : -1.0;
-    if (!WantsLp(box, t, sense, false)) continue;
+  size_t t = 0;
+  double sense = 1.0;
+  while (NextLp(box, t, sense)) {
     ++solved;
+    (sense > 0 ? need_min_ : need_max_)[t] = 0;
     bool narrowed = false;
     if (!SolveTarget(box, t, sense, narrowed)) return ContractResult::kEmpty;
     reduced = reduced || narrowed;
     if (narrowed && propagation_ && !Propagate(box)) return ContractResult::kEmpty;
   }
+  const size_t n = targets_.size();
   // Every target was narrower than min_width: one LP still tests the relaxation's feasibility.
-  for (size_t t = 0; solved == 0 && t < n; ++t) {
-    if (!WantsLp(box, t, 1.0, true)) continue;
+  for (size_t u = 0; solved == 0 && u < n; ++u) {
+    if (!WantsLp(box, u, 1.0, true)) continue;
     ++solved;
-    if (!SolveTarget(box, t, 1.0, reduced)) return ContractResult::kEmpty;
+    if (!SolveTarget(box, u, 1.0, reduced)) return ContractResult::kEmpty;
   }
   return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
 }
@@ -295,6 +294,39 @@ bool LpRelaxationContractor::Propagate(Box& box) {
   return true;
 }
 
+// The next LP of the box: the wanted bound nearest (as a fraction of the variable's width) to the
+// last optimum. The primal simplex walks from that optimum, and a bound it nearly reaches is a
+// few pivots away: on planar_parallel_ws this order takes 28% fewer pivots than a fixed one
+// (examples/README.md). Before the box's first optimum (or after a failed LP, which resets the
+// basis): all minimisations in target order, then the maximisations in reverse order. Ties go to
+// the first in that order, so the choice depends on the box alone.
+bool LpRelaxationContractor::NextLp(const Box& box, size_t& t, double& sense) const {
+  const size_t n = targets_.size();
+  double best = std::numeric_limits<double>::infinity();
+  bool found = false;
+  for (size_t k = 0; k < 2 * n; ++k) {
+    const size_t u = k < n ? k : 2 * n - 1 - k;
+    const double s = k < n ? 1.0 : -1.0;
+    if (!WantsLp(box, u, s, false)) continue;
+    if (!at_optimum_) {
+      t = u;
+      sense = s;
+      return true;
+    }
+    const Interval& x = box[targets_[u]];
+    const double value = glp_get_col_prim(lp_, targets_[u] + 1);
+    double gap = (s > 0 ? value - x.lo : x.hi - value) / x.Width();
+    if (std::isnan(gap)) gap = 1.0;  // an unbounded side: far
+    if (!found || gap < best) {
+      best = gap;
+      found = true;
+      t = u;
+      sense = s;
+    }
+  }
+  return found;
+}
+
 // Whether target t's LP in this sense is worth solving; any_width ignores min_width.
 bool LpRelaxationContractor::WantsLp(const Box& box, size_t t, double sense,
                                      bool any_width) const {
@@ -312,6 +344,7 @@ bool LpRelaxationContractor::SolveTarget(Box& box, size_t t, double sense, bool&
   const Interval before = box[var];
   double bound = 0.0;
   const LpOutcome outcome = Optimise(var, sense, bound);
+  at_optimum_ = outcome == LpOutcome::kBound;
   if (outcome == LpOutcome::kFailed) {
     ++stats_.lp_failures;
     return true;

@@ -56,6 +56,7 @@ class LpRelaxationContractor : public Contractor {
 
   void ResetProblem();
   void SkipBoundsAttained(const Box& box, size_t done);
+  bool NextLp(const Box& box, size_t& t, double& sense) const;
   bool WantsLp(const Box& box, size_t t, double sense, bool any_width) const;
   bool SolveTarget(Box& box, size_t t, double sense, bool& reduced);
   bool Propagate(Box& box);
@@ -87,6 +88,7 @@ class LpRelaxationContractor : public Contractor {
   std::vector<double> objective_;    // dense objective for the safe bound
   std::vector<double> duals_;
   std::vector<Interval> reduced_;
+  bool at_optimum_ = false;  // the last LP of this box ended at an optimum (GLPK holds its point)
   bool dual_next_ = false;   // the next LP starts from the standard basis: use the dual simplex
   int objective_col_ = -1;  // structural column holding the current objective, or -1
   std::vector<int> active_rows_;   // relaxation rows loaded into GLPK this box, in order

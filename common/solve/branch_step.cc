@@ -90,6 +90,7 @@ StepResult BranchAndPruneStep::Process(const SearchNode& node) {
       return result;
     }
     result.verified = certifier_->last_box_verified() || CertifyInflated(node.box, result.box);
+    if (result.verified) TightenVerified(result.box);
     result.outcome = StepOutcome::kSolution;
     return result;
   }
@@ -111,6 +112,23 @@ bool BranchAndPruneStep::CertifyInflated(const Box& node_box, Box& box) {
   if (certifier_->Contract(inflated) == ContractResult::kEmpty || !certifier_->last_box_verified()) return false;
   for (size_t i = 0; i < box.size(); ++i) box[i] = Intersect(box[i], inflated[i]);
   return true;
+}
+
+// Inside a box where Krawczyk proved a unique solution, X <- X & K(X) is the interval Newton
+// iteration: it converges quadratically to that solution, so a few steps take the box from where
+// the LPs stalled (their optimum is only as good as the relaxation) to a few ulps. The result is
+// then a function of the solution rather than of the LP path. Stops when a step gains less than
+// half the width. Every step keeps the solution (K is a contractor), so an "empty" verdict, which
+// rounding could give only in a degenerate box, is ignored.
+void BranchAndPruneStep::TightenVerified(Box& box) {
+  constexpr int kMaxSteps = 8;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    const double before = MaxWidth(box, size_mask_);
+    Box next = box;
+    if (certifier_->Contract(next) == ContractResult::kEmpty) return;
+    box = std::move(next);
+    if (!(MaxWidth(box, size_mask_) < 0.5 * before)) return;
+  }
 }
 
 const PruneStats& BranchAndPruneStep::stats() const { return reducer_->stats(); }

@@ -56,6 +56,7 @@ class BranchAndPruneStep {
  private:
   bool IsSolutionSized(const Box& box) const;
   bool CertifyInflated(const Box& node_box, Box& box);
+  void TightenVerified(Box& box);
 
   const System& system_;
   Params params_;

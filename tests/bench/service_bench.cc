@@ -125,6 +125,8 @@ struct RunRow {
   double tasks = -1;
   double calls = -1;     // CompleteTasks calls (-1: the coordinator does not count them)
   double explored = -1;  // seconds the workers' threads spent exploring (from their drain logs)
+  double workers_cpu = -1;  // CPU seconds of all worker processes, submit to finished
+  double client_cpu = -1;   // CPU seconds of this process (the watching client), submit to finished
   std::string note;
 };
 
@@ -182,12 +184,19 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
         dir + "/worker" + std::to_string(i) + ".log"));
   cuik::JobClient client(coordinator.Connect(), "");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers dial in
-  const double cpu0 = coordinator.CpuSeconds();
+  auto workers_cpu = [&pool] {
+    double sum = 0;
+    for (auto& w : pool) sum += ProcessCpuSeconds(w->pid());
+    return sum;
+  };
+  const double cpu0 = coordinator.CpuSeconds(), workers0 = workers_cpu(), self0 = SelfCpuSeconds();
   double cpu_submitted = 0;
   RunRow row =
       Watched(client, texts, "processes, " + std::to_string(workers) + " worker(s) x 1 thread",
               [&] { cpu_submitted = coordinator.CpuSeconds(); });
   row.coordinator_cpu = coordinator.CpuSeconds() - cpu0;
+  row.workers_cpu = workers_cpu() - workers0;
+  row.client_cpu = SelfCpuSeconds() - self0;
   row.submit_cpu = cpu_submitted - cpu0;
   row.tasks = coordinator.Metric("cuik_tasks_completed_total");
   row.calls = coordinator.Metric("cuik_complete_calls_total");
@@ -309,6 +318,7 @@ void PartPairs(TaskSettings task, int rounds) {
   std::printf("%5s %9s %9s %9s %9s %9s %9s %8s %8s  %s\n", "round", "local", "embedded", "1 worker",
               "2 workers", "1w/emb", "2w/1w", "1w busy", "2w busy", "load");
   std::vector<double> one_vs_embedded, two_vs_one, embedded_vs_local, walls[4], busy[2];
+  std::vector<double> cpu_workers, cpu_coordinator, cpu_client, cpu_share;
   for (int r = 0; r < rounds; ++r) {
     double load[3] = {0, 0, 0};
     getloadavg(load, 3);
@@ -322,6 +332,13 @@ void PartPairs(TaskSettings task, int rounds) {
       w[1 + k] = row.wall;
       b[k - 1] = row.explored / (k * row.wall);
       busy[k - 1].push_back(b[k - 1]);
+      if (k == 2) {
+        cpu_workers.push_back(row.workers_cpu);
+        cpu_coordinator.push_back(row.coordinator_cpu);
+        cpu_client.push_back(row.client_cpu);
+        cpu_share.push_back((row.workers_cpu + row.coordinator_cpu + row.client_cpu) /
+                            (2 * row.wall));
+      }
     }
     for (int i = 0; i < 4; ++i) walls[i].push_back(w[i]);
     one_vs_embedded.push_back(w[2] / w[1]);
@@ -348,6 +365,11 @@ void PartPairs(TaskSettings task, int rounds) {
   PrintSpread("local / 2 workers (same round; target >= 1.8)", speedup_two);
   PrintSpread("1 worker: busy share of the wall time", busy[0]);
   PrintSpread("2 workers: busy share of the wall time", busy[1]);
+  // Where the two cores go during the 2-worker job: the processes' CPU from submit to finished.
+  PrintSpread("2 workers: CPU s of both worker processes", cpu_workers);
+  PrintSpread("2 workers: CPU s of the coordinator", cpu_coordinator);
+  PrintSpread("2 workers: CPU s of the watching client", cpu_client);
+  PrintSpread("2 workers: all three / (2 cores x wall)", cpu_share);
 }
 
 // ---- part 2: overhead per task ------------------------------------------------------------------
