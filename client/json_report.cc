@@ -10,6 +10,7 @@ nlohmann::json StatisticsJson(const SolveStatistics& st) {
           {"bisections", st.bisections},           {"solutions", st.solutions},
           {"verified", st.verified},               {"lp_error_boxes", st.lp_error_boxes},
           {"reductions", st.reductions},           {"lps_solved", st.lps_solved},
+          {"simplex_pivots", st.simplex_pivots},
           {"lp_failures", st.lp_failures},         {"max_depth", st.max_depth},
           {"threads", st.threads},                 {"wall_seconds", st.wall_seconds},
           {"cpu_seconds", st.cpu_seconds},         {"search_volume", st.search_volume},

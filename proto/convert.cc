@@ -20,12 +20,14 @@ void FillBoxNode(const Box& box, const std::string& path, v1::BoxNode* msg) {
 v1::BoxNode ToProto(const SearchNode& node) {
   v1::BoxNode msg;
   FillBoxNode(node.box, node.path, &msg);
+  msg.set_lp_start(node.lp_start);
   return msg;
 }
 
 bool FromProto(const v1::BoxNode& msg, SearchNode* node) {
   if (msg.bounds_size() % 2 != 0) return false;
   node->path = msg.path();
+  node->lp_start = msg.lp_start();
   node->box.resize(msg.bounds_size() / 2);
   for (size_t i = 0; i < node->box.size(); ++i)
     node->box[i] = {msg.bounds(static_cast<int>(2 * i)), msg.bounds(static_cast<int>(2 * i + 1))};
@@ -67,6 +69,7 @@ v1::JobStatistics ToProto(const SolveStatistics& st) {
   m.set_lp_error_boxes(st.lp_error_boxes);
   m.set_reductions(st.reductions);
   m.set_lps_solved(st.lps_solved);
+  m.set_simplex_pivots(st.simplex_pivots);
   m.set_lp_failures(st.lp_failures);
   m.set_max_depth(st.max_depth);
   m.set_wall_seconds(st.wall_seconds);
@@ -85,6 +88,7 @@ SolveStatistics FromProto(const v1::JobStatistics& m) {
   st.lp_error_boxes = m.lp_error_boxes();
   st.reductions = m.reductions();
   st.lps_solved = m.lps_solved();
+  st.simplex_pivots = m.simplex_pivots();
   st.lp_failures = m.lp_failures();
   st.max_depth = m.max_depth();
   st.wall_seconds = m.wall_seconds();

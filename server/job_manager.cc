@@ -174,7 +174,7 @@ v1::JobInfo JobManager::Submit(const v1::SubmitJobRequest& request, const std::s
   job->hash = ProblemHash(problem);
   const System& system = job->ready->prepared.system;
   job->search = std::make_unique<JobSearch>(system.search, CriterionOf(*job->ready), job->ready->params.n_solutions);
-  SearchNode root{Box(system.variables.size()), ""};
+  SearchNode root{Box(system.variables.size()), "", {}};
   for (size_t i = 0; i < root.box.size(); ++i) root.box[i] = system.variables[i].range;
 
   std::unique_lock lock(mutex_);

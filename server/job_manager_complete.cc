@@ -44,7 +44,7 @@ bool ResultSolutions(const v1::TaskResult& r, size_t n, const SearchNode& root, 
       if (!WithinLease(SolutionRun::Read(run.data(), &at), n, root)) return false;
     for (const v1::Solution& s : r.solutions()) {
       SolutionBox box;
-      if (!FromProto(s, &box) || box.box.size() != n || !WithinLease({box.box, box.path}, root)) return false;
+      if (!FromProto(s, &box) || box.box.size() != n || !WithinLease({box.box, box.path, {}}, root)) return false;
       run.Append(box);
     }
     run.SetSeconds(seconds);

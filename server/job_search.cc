@@ -78,6 +78,7 @@ void JobSearch::Accumulate(const SolveStatistics& c) {
   s.lp_error_boxes += c.lp_error_boxes;
   s.reductions += c.reductions;
   s.lps_solved += c.lps_solved;
+  s.simplex_pivots += c.simplex_pivots;
   s.lp_failures += c.lp_failures;
   s.max_depth = std::max(s.max_depth, c.max_depth);
   s.cpu_seconds += c.wall_seconds;

@@ -18,7 +18,7 @@ CREATE TABLE IF NOT EXISTS jobs(
   id TEXT PRIMARY KEY, kind INTEGER, state INTEGER, owner TEXT, priority INTEGER,
   problem BLOB, submitted REAL, message TEXT, statistics BLOB);
 CREATE TABLE IF NOT EXISTS nodes(
-  job TEXT, path TEXT, bounds BLOB, PRIMARY KEY(job, path)) WITHOUT ROWID;
+  job TEXT, path TEXT, bounds BLOB, lp_start BLOB, PRIMARY KEY(job, path)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS solutions(
   job TEXT, seq INTEGER, path TEXT, bounds BLOB, verified INTEGER, lp_error INTEGER, seconds REAL,
   PRIMARY KEY(job, seq)) WITHOUT ROWID;
@@ -86,6 +86,7 @@ JobStore::JobStore(const std::string& dir) {
     Exec("PRAGMA synchronous=NORMAL");
   }
   Exec(kSchema);
+  AddNodesLpStart();
   if (durable_) {
     // Checkpoints leave the commit path (see wal_checkpointer.h): the hook replaces SQLite's
     // automatic checkpoint. The log file is truncated back to this size after a checkpoint.
@@ -93,7 +94,8 @@ JobStore::JobStore(const std::string& dir) {
     checkpointer_->AttachTo(db_);
     Exec("PRAGMA journal_size_limit=67108864");
   }
-  insert_node_ = Prepare("INSERT OR REPLACE INTO nodes(job, path, bounds) VALUES(?1, ?2, ?3)");
+  insert_node_ =
+      Prepare("INSERT OR REPLACE INTO nodes(job, path, bounds, lp_start) VALUES(?1, ?2, ?3, ?4)");
   delete_node_ = Prepare("DELETE FROM nodes WHERE job = ?1 AND path = ?2");
   insert_run_ = Prepare("INSERT OR REPLACE INTO solution_runs(job, seq, count, data) VALUES(?1, ?2, ?3, ?4)");
   update_stats_ = Prepare("UPDATE jobs SET statistics = ?2 WHERE id = ?1");
@@ -123,6 +125,13 @@ void JobStore::Exec(const char* sql) {
     sqlite3_free(error);
     throw std::runtime_error(std::string("job store: ") + message);
   }
+}
+
+// Stores written before pending boxes carried an LP basis get the column; their boxes resume from
+// the standard basis.
+void JobStore::AddNodesLpStart() {
+  Statement columns{Prepare("SELECT 1 FROM pragma_table_info('nodes') WHERE name = 'lp_start'")};
+  if (sqlite3_step(columns.stmt) != SQLITE_ROW) Exec("ALTER TABLE nodes ADD COLUMN lp_start BLOB");
 }
 
 void JobStore::Step(sqlite3_stmt* statement) {
@@ -167,6 +176,7 @@ void JobStore::InsertNode(const std::string& job, const SearchNode& node) {
   BindText(insert_node_, 1, job);
   BindText(insert_node_, 2, node.path);
   BindBlob(insert_node_, 3, EncodeBox(node.box));
+  BindBlob(insert_node_, 4, node.lp_start);
   if (sqlite3_step(insert_node_) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
 }
 
@@ -302,10 +312,12 @@ std::vector<StoredJobContents> JobStore::LoadAll() {
     out.push_back(std::move(c));
   }
   for (StoredJobContents& c : out) {
-    Statement nodes{Prepare("SELECT path, bounds FROM nodes WHERE job = ?1 ORDER BY path")};
+    Statement nodes{
+        Prepare("SELECT path, bounds, lp_start FROM nodes WHERE job = ?1 ORDER BY path")};
     BindText(nodes.stmt, 1, c.job.id);
     while (sqlite3_step(nodes.stmt) == SQLITE_ROW)
-      c.pending.push_back({DecodeBox(ColumnText(nodes.stmt, 1)), ColumnText(nodes.stmt, 0)});
+      c.pending.push_back({DecodeBox(ColumnText(nodes.stmt, 1)), ColumnText(nodes.stmt, 0),
+                           ColumnText(nodes.stmt, 2)});
     // By sequence number: rows of stores written before runs, then runs.
     std::map<uint64_t, SolutionBox> by_sequence;
     Statement sols{Prepare(

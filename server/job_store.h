@@ -102,6 +102,7 @@ class JobStore {
 
  private:
   void Exec(const char* sql);
+  void AddNodesLpStart();
   void Step(sqlite3_stmt* statement);
   sqlite3_stmt* Prepare(const char* sql);
   void Savepoint();

@@ -19,6 +19,7 @@ enum class ContractResult : uint8_t {
 struct PruneStats {
   uint64_t contractions = 0;   ///< contract() calls
   uint64_t lps_solved = 0;     ///< LP optimisations run
+  uint64_t simplex_pivots = 0; ///< simplex iterations of those LPs
   uint64_t lp_failures = 0;    ///< LPs that ended without a usable answer (box kept)
   uint64_t empty_proofs = 0;   ///< boxes proven empty
 };

@@ -44,6 +44,7 @@ const PruneStats& FixpointContractor::stats() const {
   for (const auto& c : contractors_) {
     const PruneStats& s = c->stats();
     sum.lps_solved += s.lps_solved;
+    sum.simplex_pivots += s.simplex_pivots;
     sum.lp_failures += s.lp_failures;
     sum.empty_proofs += s.empty_proofs;
   }

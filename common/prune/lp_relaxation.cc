@@ -28,6 +28,14 @@ void BoundsToGlpk(const Interval& b, int& type, double& lo, double& hi) {
   }
 }
 
+// glp_simplex, its iterations counted in stats.
+int Simplex(glp_prob* lp, const glp_smcp& parm, PruneStats& stats) {
+  const int before = glp_get_it_cnt(lp);
+  const int ret = glp_simplex(lp, &parm);
+  stats.simplex_pivots += static_cast<uint64_t>(std::max(0, glp_get_it_cnt(lp) - before));
+  return ret;
+}
+
 }  // namespace
 
 LpRelaxationContractor::LpRelaxationContractor(const System& system, LpRelaxationOptions options)
@@ -166,11 +174,11 @@ bool LpRelaxationContractor::RunSimplex() {
   parm.tm_lim = (options_.time_limit_s <= 0 || ms >= INT_MAX) ? INT_MAX : std::max(1, static_cast<int>(ms));
   parm.it_lim = 50 * (glp_get_num_rows(lp_) + glp_get_num_cols(lp_)) + 1000;
   ++stats_.lps_solved;
-  int ret = glp_simplex(lp_, &parm);
+  int ret = Simplex(lp_, parm, stats_);
   if (ret != 0) {
     glp_std_basis(lp_);
     parm.meth = GLP_DUALP;
-    ret = glp_simplex(lp_, &parm);
+    ret = Simplex(lp_, parm, stats_);
   }
   if (ret != 0) {
     glp_std_basis(lp_);  // do not warm-start the next LP from a basis that failed
@@ -259,7 +267,11 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
   int solved = 0;
   size_t t = 0;
   double sense = 1.0;
-  while (NextLp(box, t, sense)) {
+  // A restored basis is optimal, hence dual feasible, for its own objective on any box: that LP
+  // goes first, with the dual simplex (LoadRows asked for it).
+  const bool warm = carry_ && has_start_ && RestoreStart();
+  bool next = (warm && StartObjective(box, t, sense)) || NextLp(box, t, sense);
+  for (; next; next = NextLp(box, t, sense)) {
     ++solved;
     (sense > 0 ? need_min_ : need_max_)[t] = 0;
     bool narrowed = false;
@@ -274,7 +286,76 @@ ContractResult LpRelaxationContractor::Contract(Box& box) {
     ++solved;
     if (!SolveTarget(box, u, 1.0, reduced)) return ContractResult::kEmpty;
   }
+  if (carry_ && at_optimum_) SaveStart();
   return reduced ? ContractResult::kReduced : ContractResult::kUnchanged;
+}
+
+void LpRelaxationContractor::StartFrom(std::string_view lp_start) {
+  carry_ = true;
+  has_start_ = start_.Decode(lp_start, static_cast<size_t>(relaxation_.num_rows()), num_structural_);
+}
+
+std::string LpRelaxationContractor::FinalBasis() const {
+  return has_start_ ? start_.Encode() : std::string();
+}
+
+// The optimum GLPK holds, by relaxation row and structural column.
+void LpRelaxationContractor::SaveStart() {
+  auto status = [](int glpk) {
+    return glpk == GLP_BS ? BasisStatus::kBasic
+                          : glpk == GLP_NU ? BasisStatus::kAtUpper : BasisStatus::kAtLower;
+  };
+  start_.rows.assign(static_cast<size_t>(relaxation_.num_rows()), BasisStatus::kBasic);
+  for (size_t a = 0; a < active_rows_.size(); ++a)
+    start_.rows[active_rows_[a]] = status(glp_get_row_stat(lp_, static_cast<int>(a) + 1));
+  start_.cols.resize(num_structural_);
+  for (int c = 0; c < num_structural_; ++c) start_.cols[c] = status(glp_get_col_stat(lp_, c + 1));
+  start_.objective_col = objective_col_;
+  start_.minimise = objective_[objective_col_] > 0;
+  has_start_ = true;
+}
+
+// Loads start_ into GLPK for the rows of this box. The rows differ from those the basis was taken
+// on (a smaller box frees some rows and, below LR2TM_Q / LR2TM_S, swaps McCormick rows for Taylor
+// rows), so it is repaired: a row new to the box enters as basic, a basic column that no loaded
+// row holds leaves (it would make the basis singular), and rows are made basic while basics are
+// missing. A basis still of the wrong size is dropped for the standard one (false). GLPK sets a
+// non-basic status to the bound type's own, and a singular basis is retried from the standard
+// basis in RunSimplex.
+bool LpRelaxationContractor::RestoreStart() {
+  auto glpk = [](BasisStatus s) {
+    return s == BasisStatus::kBasic ? GLP_BS : s == BasisStatus::kAtUpper ? GLP_NU : GLP_NL;
+  };
+  const int m = static_cast<int>(active_rows_.size());
+  int basic = 0;
+  for (int a = 0; a < m; ++a) {
+    const int s = glpk(start_.rows[active_rows_[a]]);
+    glp_set_row_stat(lp_, a + 1, s);
+    basic += s == GLP_BS;
+  }
+  for (int c = 0; c < num_structural_; ++c) {
+    int s = glpk(start_.cols[c]);
+    if (s == GLP_BS && !col_in_rows_[c]) s = GLP_NL;
+    glp_set_col_stat(lp_, c + 1, s);
+    basic += s == GLP_BS;
+  }
+  for (int a = 0; a < m && basic < m; ++a) {
+    if (glp_get_row_stat(lp_, a + 1) == GLP_BS) continue;
+    glp_set_row_stat(lp_, a + 1, GLP_BS);
+    ++basic;
+  }
+  if (basic == m) return true;
+  glp_std_basis(lp_);
+  return false;
+}
+
+// The LP the restored basis is optimal for, if the box still wants it.
+bool LpRelaxationContractor::StartObjective(const Box& box, size_t& t, double& sense) const {
+  const auto it = std::find(targets_.begin(), targets_.end(), start_.objective_col);
+  if (it == targets_.end()) return false;
+  t = static_cast<size_t>(it - targets_.begin());
+  sense = start_.minimise ? 1.0 : -1.0;
+  return WantsLp(box, t, sense, false);
 }
 
 // Propagation between LPs; false when it proves the box empty. The rows stay valid (they hold

@@ -5,9 +5,12 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "prune/contractor.h"
+#include "prune/lp_basis.h"
 #include "prune/lp_rows.h"
 #include "prune/propagation.h"
 #include "system/system.h"
@@ -48,6 +51,14 @@ class LpRelaxationContractor : public Contractor {
 
   /// One pass of min/max over the optimised variables; kEmpty only with a rigorous proof.
   ContractResult Contract(Box& box) override;
+  /// Starts a search node: its Contract calls warm-start, the first from lp_start (the
+  /// LpBasis bytes of its parent's FinalBasis; empty or malformed: the standard basis), each
+  /// later one from the previous call's last optimum. Without StartFrom, every Contract starts
+  /// from the standard basis, so results never depend on the boxes contracted before.
+  void StartFrom(std::string_view lp_start);
+  /// The basis for this node's children: its last optimum, or what StartFrom gave when no LP
+  /// reached one; empty when neither exists.
+  std::string FinalBasis() const;
   /// Counters since construction.
   const PruneStats& stats() const override { return stats_; }
 
@@ -55,6 +66,9 @@ class LpRelaxationContractor : public Contractor {
   enum class LpOutcome { kBound, kInfeasible, kFailed };
 
   void ResetProblem();
+  bool RestoreStart();
+  void SaveStart();
+  bool StartObjective(const Box& box, size_t& t, double& sense) const;
   void SkipBoundsAttained(const Box& box, size_t done);
   bool NextLp(const Box& box, size_t& t, double& sense) const;
   bool WantsLp(const Box& box, size_t t, double sense, bool any_width) const;
@@ -88,6 +102,9 @@ class LpRelaxationContractor : public Contractor {
   std::vector<double> objective_;    // dense objective for the safe bound
   std::vector<double> duals_;
   std::vector<Interval> reduced_;
+  bool carry_ = false;       // StartFrom was called: carry the basis between Contract calls
+  bool has_start_ = false;   // start_ holds a basis
+  LpBasis start_;            // the basis the next Contract starts from
   bool at_optimum_ = false;  // the last LP of this box ended at an optimum (GLPK holds its point)
   bool dual_next_ = false;   // the next LP starts from the standard basis: use the dual simplex
   int objective_col_ = -1;  // structural column holding the current objective, or -1

@@ -64,8 +64,8 @@ int Bisector::ChooseVariable(const Box& box, NodeRandom& random) const {
 
 std::pair<SearchNode, SearchNode> Bisector::Split(const SearchNode& node, const Box& reduced, int v,
                                                   NodeRandom& random) const {
-  SearchNode lower{reduced, node.path + '0'};
-  SearchNode upper{reduced, node.path + '1'};
+  SearchNode lower{reduced, node.path + '0', {}};
+  SearchNode upper{reduced, node.path + '1', {}};
   const Interval side = reduced[v];
   const double t = 0.45 + 0.1 * random.Uniform();
   double cut = side.lo + t * (side.hi - side.lo);

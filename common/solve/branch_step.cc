@@ -26,26 +26,30 @@ namespace {
 constexpr double kLpMinWidthOfSigma = 0.2;
 constexpr double kLpAttainedFraction = 0.05;
 
+// The reducer, and in lp the LP contractor it owns.
 std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Params& params,
-                                                const std::vector<bool>& size_mask) {
+                                                const std::vector<bool>& size_mask,
+                                                LpRelaxationContractor** lp) {
   PropagationOptions propagation;
   propagation.epsilon = params.epsilon;
-  LpRelaxationOptions lp;
-  lp.epsilon = params.epsilon;
-  lp.lr2tm_q = params.lr2tm_q;
-  lp.lr2tm_s = params.lr2tm_s;
-  lp.time_limit_s = 0;  // the LP's iteration limit bounds the work
-  lp.min_width = kLpMinWidthOfSigma * params.sigma;
-  lp.attained_fraction = kLpAttainedFraction;
-  lp.propagate_between = true;
-  lp.optimise.resize(system.variables.size());
+  LpRelaxationOptions lp_options;
+  lp_options.epsilon = params.epsilon;
+  lp_options.lr2tm_q = params.lr2tm_q;
+  lp_options.lr2tm_s = params.lr2tm_s;
+  lp_options.time_limit_s = 0;  // the LP's iteration limit bounds the work
+  lp_options.min_width = kLpMinWidthOfSigma * params.sigma;
+  lp_options.attained_fraction = kLpAttainedFraction;
+  lp_options.propagate_between = true;
+  lp_options.optimise.resize(system.variables.size());
   for (size_t i = 0; i < system.variables.size(); ++i)
-    lp.optimise[i] = system.variables[i].kind != VariableKind::kDummy;
+    lp_options.optimise[i] = system.variables[i].kind != VariableKind::kDummy;
 
   std::vector<std::unique_ptr<Contractor>> members;
   // Cheap propagation first; the LP only once propagation has stalled within a round.
   members.push_back(std::make_unique<PropagationContractor>(system, propagation));
-  members.push_back(std::make_unique<LpRelaxationContractor>(system, lp));
+  auto lp_contractor = std::make_unique<LpRelaxationContractor>(system, lp_options);
+  *lp = lp_contractor.get();
+  members.push_back(std::move(lp_contractor));
   FixpointOptions fixpoint;
   fixpoint.rho = params.rho;
   fixpoint.small_sigma = params.small_sigma;
@@ -57,7 +61,7 @@ std::unique_ptr<FixpointContractor> MakeReducer(const System& system, const Para
 
 BranchAndPruneStep::BranchAndPruneStep(const System& system, const Params& params, uint64_t seed)
     : system_(system), params_(params), seed_(seed), size_mask_(SizeMask(system)) {
-  reducer_ = MakeReducer(system, params, size_mask_);
+  reducer_ = MakeReducer(system, params, size_mask_, &lp_);
   certifier_ = std::make_unique<KrawczykContractor>(system);
   bisector_ = std::make_unique<Bisector>(system, size_mask_, static_cast<SplitRule>(params.split_type),
                                          params.epsilon);
@@ -73,6 +77,7 @@ StepResult BranchAndPruneStep::Process(const SearchNode& node) {
   StepResult result;
   result.box = node.box;
   const uint64_t failures_before = reducer_->stats().lp_failures;
+  lp_->StartFrom(node.lp_start);
   if (reducer_->Contract(result.box) == ContractResult::kEmpty) {
     result.outcome = StepOutcome::kEmpty;
     return result;
@@ -95,6 +100,8 @@ StepResult BranchAndPruneStep::Process(const SearchNode& node) {
     return result;
   }
   auto [lower, upper] = bisector_->Split(node, result.box, split_var, random);
+  lower.lp_start = lp_->FinalBasis();
+  upper.lp_start = lower.lp_start;
   result.children = {std::move(lower), std::move(upper)};
   result.outcome = StepOutcome::kSplit;
   return result;

@@ -18,6 +18,7 @@ namespace cuik {
 
 class FixpointContractor;
 class KrawczykContractor;
+class LpRelaxationContractor;
 
 /// What became of a processed box.
 enum class StepOutcome : uint8_t {
@@ -63,6 +64,7 @@ class BranchAndPruneStep {
   uint64_t seed_;
   std::vector<bool> size_mask_;
   std::unique_ptr<FixpointContractor> reducer_;
+  LpRelaxationContractor* lp_ = nullptr;  // owned by reducer_
   std::unique_ptr<KrawczykContractor> certifier_;
   std::unique_ptr<Bisector> bisector_;
 };

@@ -23,7 +23,7 @@ void SortCanonically(std::vector<SolutionBox>& solutions, SearchOrder order,
   std::vector<FrontierEntry> entries;
   entries.reserve(solutions.size());
   for (auto& s : solutions) {
-    FrontierEntry e{SearchNode{{}, s.path}, 0.0};
+    FrontierEntry e{SearchNode{{}, s.path, {}}, 0.0};
     if (order == SearchOrder::kMinimize && criterion) e.key = criterion(s.box);
     entries.push_back(std::move(e));
   }
@@ -57,7 +57,7 @@ class LocalSearch {
     Box root(system_.variables.size());
     for (size_t i = 0; i < root.size(); ++i) root[i] = system_.variables[i].range;
     result_.statistics.search_volume = Volume(root, size_mask_);
-    frontier_.Push(SearchNode{root, ""});
+    frontier_.Push(SearchNode{root, "", {}});
     const int threads = std::max(1, options_.threads);
     result_.statistics.threads = threads;
     const double cpu_start = CpuSeconds();
@@ -156,6 +156,7 @@ class LocalSearch {
   void Accumulate(const PruneStats& s) {
     // Called with the lock held.
     result_.statistics.lps_solved += s.lps_solved;
+    result_.statistics.simplex_pivots += s.simplex_pivots;
     result_.statistics.lp_failures += s.lp_failures;
   }
 

@@ -15,6 +15,10 @@ namespace cuik {
 struct SearchNode {
   Box box;           ///< current (unreduced) box over the prepared system's variables
   std::string path;  ///< bisection choices from the root; depth = path.size()
+  /// Where the box's first LP starts: the parent's last LP basis (prune/lp_basis.h bytes,
+  /// empty for the standard basis). It makes the LP path, and so the result, the same whichever
+  /// process solves the node.
+  std::string lp_start;
 
   /// Bisection level.
   int depth() const { return static_cast<int>(path.size()); }

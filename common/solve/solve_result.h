@@ -28,6 +28,7 @@ struct SolveStatistics {
   uint64_t lp_error_boxes = 0;   ///< boxes that met an LP failure
   uint64_t reductions = 0;       ///< fixpoint rounds over all boxes
   uint64_t lps_solved = 0;       ///< LP optimisations
+  uint64_t simplex_pivots = 0;   ///< simplex iterations of those LPs
   uint64_t lp_failures = 0;      ///< LPs without a usable answer
   int max_depth = 0;             ///< deepest bisection level
   int threads = 1;               ///< threads used

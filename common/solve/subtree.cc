@@ -42,6 +42,7 @@ SubtreeResult ExploreSubtree(BranchAndPruneStep& step, SearchNode root, const Su
   out.unfinished = std::move(stack);
   const PruneStats& after = step.stats();
   st.lps_solved = after.lps_solved - before.lps_solved;
+  st.simplex_pivots = after.simplex_pivots - before.simplex_pivots;
   st.lp_failures = after.lp_failures - before.lp_failures;
   st.wall_seconds = elapsed();
   return out;

@@ -81,9 +81,10 @@ void Run(const Case& c, double sigma, bool both_kinds, const std::vector<RangeOv
     const SingularRun run = SolveSingular(problem, texts, "bench.cuik", kind, options);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     total_boxes += run.projected.size();
-    std::cout << fmt::format("{:<12} {:<9} SIGMA={:<6} {:>6} boxes {:>7} processed {:>8} LPs {:>8.2f} s wall\n",
-                             c.name, kind, params.sigma, run.projected.size(), run.result.statistics.boxes_processed,
-                             run.result.statistics.lps_solved, wall);
+    std::cout << fmt::format(
+        "{:<12} {:<9} SIGMA={:<6} {:>6} boxes {:>7} processed {:>8} LPs {:>9} pivots {:>8.2f} s wall\n",
+        c.name, kind, params.sigma, run.projected.size(), run.result.statistics.boxes_processed,
+        run.result.statistics.lps_solved, run.result.statistics.simplex_pivots, wall);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << fmt::format("{:<12} total     {:>6} boxes, {:.2f} s wall ({:.2f} s equations + sampling), "

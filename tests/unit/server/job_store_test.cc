@@ -65,7 +65,8 @@ bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(JobStore, CompletionsAndStateSurviveReopening) {
   TempDir dir;
-  const std::vector<SearchNode> children = {Node("0", 0, 0.5), Node("1", 0.5, 1)};
+  std::vector<SearchNode> children = {Node("0", 0, 0.5), Node("1", 0.5, 1)};
+  children[1].lp_start = std::string("basis\0bytes\xff", 12);
   const std::vector<SolutionBox> first = {Solution("00", 0.1, true), Solution("01", 0.2, false)};
   const std::vector<SearchNode> none;
   const std::vector<SolutionBox> second = {Solution("0", 0.3, true)};
@@ -94,6 +95,7 @@ TEST(JobStore, CompletionsAndStateSurviveReopening) {
   ASSERT_EQ(c.pending.size(), 1u);
   EXPECT_EQ(c.pending[0].path, "1");
   EXPECT_EQ(c.pending[0].box, children[1].box);
+  EXPECT_EQ(c.pending[0].lp_start, children[1].lp_start) << "the LP basis is resumed with the box";
   ASSERT_EQ(c.solutions.size(), 3u);
   const std::vector<SolutionBox> expected = {first[0], first[1], second[0]};
   for (size_t i = 0; i < expected.size(); ++i) {
@@ -347,6 +349,33 @@ TEST(JobStore, RunsTableOfEarlierStoresKeepsWorking) {
   EXPECT_EQ(all[0].solutions[304].path, "p304");
   reopened.DeleteJob("j");
   EXPECT_TRUE(reopened.LoadAll().empty());
+}
+
+// A store whose nodes table predates LP bases gets the column; its boxes resume from the
+// standard basis (an empty lp_start).
+TEST(JobStore, NodesOfEarlierStoresGainAnLpStartColumn) {
+  TempDir dir;
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((fs::path(dir.path()) / "jobs.sqlite").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "CREATE TABLE nodes(job TEXT, path TEXT, bounds BLOB, PRIMARY KEY(job, path)) "
+                           "WITHOUT ROWID",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  {
+    JobStore store(dir.path());
+    store.CreateJob(Job("j", 1), Node("", 0, 1));
+  }
+  EXPECT_NE(TableSql(dir.path(), "nodes").find("lp_start"), std::string::npos);
+  JobStore reopened(dir.path());
+  const auto all = reopened.LoadAll();
+  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(all[0].pending.size(), 1u);
+  EXPECT_EQ(all[0].pending[0].box, Node("", 0, 1).box);
+  EXPECT_TRUE(all[0].pending[0].lp_start.empty());
 }
 
 }  // namespace
