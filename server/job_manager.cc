@@ -383,14 +383,17 @@ void JobManager::SeenLocked(const std::string& worker, uint32_t threads) {
   if (threads > 0) w.threads = threads;
 }
 
-uint32_t JobManager::HungryThreadsLocked(const std::string& except) const {
+uint32_t JobManager::HungryThreadsLocked(const std::string& except, uint32_t* live) const {
   // A live worker calls at least every lease_wait (1 s) or heartbeat (1 s); one silent for longer
   // is gone or stuck, and keeping boxes back for it would only slow the others.
   const auto recent = LeaseClock::now() - std::chrono::seconds(3);
   uint32_t hungry = 0;
+  if (live) *live = 0;
   for (const auto& [id, w] : workers_) {
-    if (id == except || w.last_seen < recent) continue;
+    if (w.last_seen < recent) continue;
     const uint32_t threads = std::max<uint32_t>(w.threads, 1);
+    if (live) *live += threads;
+    if (id == except) continue;
     if (w.held < threads) hungry += threads - w.held;
   }
   return hungry;
@@ -399,14 +402,23 @@ uint32_t JobManager::HungryThreadsLocked(const std::string& except) const {
 void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std::vector<v1::Task>* tasks) {
   // A task ends after task_boxes boxes; only then do its unfinished boxes reach the frontier for
   // others. While the frontier holds fewer boxes than there are threads waiting for one (at the
-  // start it holds the root alone), tasks get this share of the budget, so that they come back
-  // split soon instead of leaving the rest of the pool idle for a whole task.
+  // start it holds the root alone), tasks get this share of the budget, in boxes and in time (a
+  // box can take tens of milliseconds: stewart's first task ran 8 boxes in 111 ms while the second
+  // worker waited), so that they come back split soon instead of leaving the rest of the pool idle
+  // for a whole task.
   constexpr uint32_t kShortFrontierShare = 16;
+  // The same, when other workers share the job, while the frontier could not give every thread of
+  // the pool this many more tasks: a long task taken then leaves the others idle at the end,
+  // waiting for its unfinished boxes (stewart, 2 workers: busy 0.92-0.94 of the time before,
+  // 0.98 after).
+  constexpr uint32_t kShortFrontierPerThread = 2;
   const auto deadline = LeaseClock::now() + std::chrono::duration_cast<LeaseClock::duration>(
                                                 std::chrono::duration<double>(options_.lease_seconds));
   WorkerStats& me = workers_[worker];
   const uint32_t my_threads = std::max<uint32_t>(me.threads, 1);
-  const uint32_t hungry_others = HungryThreadsLocked(worker);
+  uint32_t live_threads = 0;
+  const uint32_t hungry_others = HungryThreadsLocked(worker, &live_threads);
+  live_threads = std::max(live_threads, my_threads);
   for (uint32_t n = 0; n < max_tasks; ++n) {
     Job* job = PickJobForLease();
     if (!job) break;
@@ -431,7 +443,8 @@ void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std:
     ++me.tasks_leased;
     me.last_seen = LeaseClock::now();
     const uint32_t hungry = hungry_others + (my_threads > me.held ? my_threads - me.held : 0);
-    const bool short_frontier = job->search->pending() < hungry;
+    const uint32_t pool_floor = live_threads > my_threads ? kShortFrontierPerThread * live_threads : 0;
+    const bool short_frontier = job->search->pending() < std::max(hungry, pool_floor);
     v1::Task& t = tasks->emplace_back();
     t.set_lease_id(lease_id);
     t.set_job_id(job->id);
@@ -439,7 +452,8 @@ void JobManager::LeaseLocked(const std::string& worker, uint32_t max_tasks, std:
     *t.mutable_root() = ToProto(lease->node);
     t.set_budget_boxes(short_frontier ? std::max<uint32_t>(1, options_.task_boxes / kShortFrontierShare)
                                       : options_.task_boxes);
-    t.set_budget_ms(options_.task_ms);
+    t.set_budget_ms(short_frontier ? std::max<uint32_t>(1, options_.task_ms / kShortFrontierShare)
+                                   : options_.task_ms);
     t.set_lease_seconds(options_.lease_seconds);
     t.set_packed_solutions(true);
     ++counters_.tasks_leased;

@@ -141,8 +141,9 @@ class JobManager {
   // Records that worker called now, with threads exploring threads (0: keep what is known).
   void SeenLocked(const std::string& worker, uint32_t threads);
   // Threads of the workers other than `except`, seen lately, that hold fewer leases than they
-  // have threads: those waiting (or about to wait) for a box.
-  uint32_t HungryThreadsLocked(const std::string& except) const;
+  // have threads: those waiting (or about to wait) for a box. In *live (when given): all threads
+  // of the workers seen lately, `except` included.
+  uint32_t HungryThreadsLocked(const std::string& except, uint32_t* live = nullptr) const;
   // Solutions of a job that are durable (the only ones watchers see).
   size_t VisibleSolutions(Job& job, uint64_t durable_ticket);
   // Completing solve tasks (job_manager_complete.cc): one result checked and applied, its store

@@ -39,6 +39,46 @@ TEST_F(LeasePolicyTest, FirstTaskIsSmallWhileAnotherWorkerWaits) {
   ASSERT_EQ(first.size(), 1u);
   EXPECT_LT(first[0].budget_boxes(), 512u) << "b waits with nothing: the root must come back soon";
   EXPECT_GE(first[0].budget_boxes(), 1u);
+  EXPECT_LT(first[0].budget_ms(), options_.task_ms) << "a box may take long: the time budget too";
+  EXPECT_GE(first[0].budget_ms(), 1u);
+}
+
+// With two workers each holding a task (nobody waits), a task leased while the frontier holds
+// fewer than two boxes per thread of the pool is short too: near the end of a job, a long one
+// would leave the other worker idle until it returns.
+TEST_F(LeasePolicyTest, TasksAreShortWhileTheFrontierCannotFeedThePool) {
+  options_.task_boxes = 512;
+  options_.lease_seconds = 30;
+  JobManager m(options_);
+  HandWorker hand(m);
+  const std::string id = SubmitWhileBWaits(m, "welding2D/welding2D");
+  std::map<std::string, std::vector<v1::Task>> held;
+  int short_checked = 0, full_checked = 0;
+  for (int turn = 0; m.Get(id, false).state() < v1::JOB_STATE_SUCCEEDED; ++turn) {
+    ASSERT_LT(turn, 20000);
+    const std::string w = turn % 2 ? "b" : "a";
+    const std::string other = turn % 2 ? "a" : "b";
+    std::vector<v1::Task>& mine = held[w];
+    if (!mine.empty()) {
+      EXPECT_TRUE(CompleteAs(m, w, hand.Explore(mine.front())));
+      mine.clear();
+    }
+    mine = m.Lease(w, 1, 0, 1);
+    if (mine.empty() || held[other].empty()) continue;  // only leases while the other one holds a task
+    const uint64_t pending = m.Get(id, false).statistics().pending_boxes();
+    if (pending < 4) {
+      EXPECT_LT(mine[0].budget_boxes(), 512u) << "pending " << pending;
+      EXPECT_LT(mine[0].budget_ms(), options_.task_ms) << "pending " << pending;
+      ++short_checked;
+    } else {
+      EXPECT_EQ(mine[0].budget_boxes(), 512u) << "pending " << pending;
+      ++full_checked;
+    }
+  }
+  EXPECT_GT(short_checked, 0);
+  EXPECT_GT(full_checked, 0);
+  const ReadyProblem ready = ReadyFromTexts(ExampleTexts("welding2D/welding2D"));
+  ExpectSameBoxes(FeedSolutions(m, id), LocalSolutions("welding2D/welding2D"), ready);
 }
 
 TEST_F(LeasePolicyTest, SoleWorkerKeepsTheFullBudget) {
