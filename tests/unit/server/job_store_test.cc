@@ -322,19 +322,20 @@ TEST(JobStore, NewStoresKeepRunsOutOfTheKeyBTree) {
   for (int i = 0; i < 600; ++i) ASSERT_EQ(all[0].solutions[i].path, "p" + std::to_string(i)) << i;
 }
 
+// Creates the store file of dir with one table as an earlier coordinator laid it out.
+void CreateEarlierTable(const std::string& dir, const char* create_sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((fs::path(dir) / "jobs.sqlite").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, create_sql, nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+}
+
 TEST(JobStore, RunsTableOfEarlierStoresKeepsWorking) {
   TempDir dir;
-  {
-    // The layout coordinators created before: solution_runs WITHOUT ROWID.
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open((fs::path(dir.path()) / "jobs.sqlite").c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db,
-                           "CREATE TABLE solution_runs(job TEXT, seq INTEGER, count INTEGER, data BLOB, "
-                           "PRIMARY KEY(job, seq)) WITHOUT ROWID",
-                           nullptr, nullptr, nullptr),
-              SQLITE_OK);
-    sqlite3_close(db);
-  }
+  // The layout coordinators created before: solution_runs WITHOUT ROWID.
+  CreateEarlierTable(dir.path(),
+                     "CREATE TABLE solution_runs(job TEXT, seq INTEGER, count INTEGER, data BLOB, "
+                     "PRIMARY KEY(job, seq)) WITHOUT ROWID");
   {
     JobStore store(dir.path());
     store.CreateJob(Job("j", 1), Node("", 0, 1));
@@ -355,16 +356,9 @@ TEST(JobStore, RunsTableOfEarlierStoresKeepsWorking) {
 // standard basis (an empty lp_start).
 TEST(JobStore, NodesOfEarlierStoresGainAnLpStartColumn) {
   TempDir dir;
-  {
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open((fs::path(dir.path()) / "jobs.sqlite").c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db,
-                           "CREATE TABLE nodes(job TEXT, path TEXT, bounds BLOB, PRIMARY KEY(job, path)) "
-                           "WITHOUT ROWID",
-                           nullptr, nullptr, nullptr),
-              SQLITE_OK);
-    sqlite3_close(db);
-  }
+  CreateEarlierTable(dir.path(),
+                     "CREATE TABLE nodes(job TEXT, path TEXT, bounds BLOB, PRIMARY KEY(job, path)) "
+                     "WITHOUT ROWID");
   {
     JobStore store(dir.path());
     store.CreateJob(Job("j", 1), Node("", 0, 1));
