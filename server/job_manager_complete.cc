@@ -14,10 +14,10 @@ namespace {
 
 // A box a worker returns for a lease must be a non-empty part of the leased box, reached by
 // bisections below it: anything else is a malformed (or hostile) result, refused whole.
-bool WithinLease(const SearchNode& node, const SearchNode& root) {
-  if (node.box.size() != root.box.size() || node.path.compare(0, root.path.size(), root.path) != 0) return false;
-  for (size_t i = 0; i < node.box.size(); ++i) {
-    const Interval& x = node.box[i];
+bool WithinLease(const Box& box, const std::string& path, const SearchNode& root) {
+  if (box.size() != root.box.size() || path.compare(0, root.path.size(), root.path) != 0) return false;
+  for (size_t i = 0; i < box.size(); ++i) {
+    const Interval& x = box[i];
     if (!(x.lo <= x.hi) || x.lo < root.box[i].lo || x.hi > root.box[i].hi) return false;
   }
   return true;
@@ -44,7 +44,7 @@ bool ResultSolutions(const v1::TaskResult& r, size_t n, const SearchNode& root, 
       if (!WithinLease(SolutionRun::Read(run.data(), &at), n, root)) return false;
     for (const v1::Solution& s : r.solutions()) {
       SolutionBox box;
-      if (!FromProto(s, &box) || box.box.size() != n || !WithinLease({box.box, box.path, {}}, root)) return false;
+      if (!FromProto(s, &box) || box.box.size() != n || !WithinLease(box.box, box.path, root)) return false;
       run.Append(box);
     }
     run.SetSeconds(seconds);
@@ -131,7 +131,7 @@ bool JobManager::CompleteSearchLocked(Job* job, const std::string& worker, const
   bool valid = true;
   for (const v1::BoxNode& b : r.unfinished()) {
     SearchNode node;
-    valid = valid && FromProto(b, &node) && node.box.size() == n && WithinLease(node, lease->node);
+    valid = valid && FromProto(b, &node) && node.box.size() == n && WithinLease(node.box, node.path, lease->node);
     o.unfinished.push_back(std::move(node));
   }
   valid = valid && ResultSolutions(r, n, lease->node, job->Wall(), &o.solutions);

@@ -377,7 +377,7 @@ bool LpRelaxationContractor::Propagate(Box& box) {
 
 // The next LP of the box: the wanted bound nearest (as a fraction of the variable's width) to the
 // last optimum. The primal simplex walks from that optimum, and a bound it nearly reaches is a
-// few pivots away: on planar_parallel_ws this order takes 28% fewer pivots than a fixed one
+// few pivots away: on planar_parallel_ws this order takes 29% fewer pivots than a fixed one
 // (examples/README.md). Before the box's first optimum (or after a failed LP, which resets the
 // basis): all minimisations in target order, then the maximisations in reverse order. Ties go to
 // the first in that order, so the choice depends on the box alone.

@@ -37,9 +37,10 @@ struct LpRelaxationOptions {
   std::vector<bool> optimise;  ///< which variables to minimise/maximise (empty = all non-dummy)
 };
 
-/// Contracts boxes with the LP relaxation. Owns one GLPK problem whose structure is fixed at
-/// construction; each box only changes coefficients and bounds, so the previous basis warm-starts
-/// the next solve. One instance per thread (GLPK problems and the scratch are not shared).
+/// Contracts boxes with the LP relaxation. Owns one GLPK problem, reloaded for each box with the
+/// rows that constrain it; a box's LPs warm-start from each other, and its first LP from the
+/// basis StartFrom gives (the parent's), never from whatever box came before. One instance per
+/// thread (GLPK problems and the scratch are not shared).
 class LpRelaxationContractor : public Contractor {
  public:
   /// Keeps a reference to system (which must outlive the contractor); uses equations of roles

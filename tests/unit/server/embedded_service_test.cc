@@ -88,6 +88,11 @@ void ExpectSolvesLikeLocally(EmbeddedService& service, const std::string& name, 
   EXPECT_EQ(watched.final_info.statistics().boxes_processed(), local.statistics.boxes_processed)
       << name;
   EXPECT_EQ(watched.final_info.statistics().solutions(), local.solutions.size()) << name;
+  // Every box starts its LPs from its parent's basis whichever thread solves it, so the LP work is
+  // the local run's to the pivot.
+  EXPECT_EQ(watched.final_info.statistics().lps_solved(), local.statistics.lps_solved) << name;
+  EXPECT_EQ(watched.final_info.statistics().simplex_pivots(), local.statistics.simplex_pivots) << name;
+  if (local.statistics.lps_solved > 0) EXPECT_GT(local.statistics.simplex_pivots, 0u) << name;
 
   // A second client re-attaching from solution k gets exactly solutions k.. of the first watch.
   const uint64_t k = watched.solutions.size() / 2;
