@@ -124,12 +124,12 @@ int WatchAndMaybeWrite(const RemoteOptions& o, bool write) {
   v1::JobInfo info;
   LoadedProblem p = ProblemOfJob(client, o.job_id, &info);
   ProgressLine progress(!o.quiet && StderrIsTerminal());
-  const WatchedJob watched =
+  WatchedJob watched =
       client.Watch(o.job_id, [&](const v1::JobStatistics& st) { progress.Update(ProgressOf(st)); }, nullptr);
   progress.Finish();
   if (info.kind() == v1::JOB_KIND_ATLAS) return FinishAtlasJob(client, o, p.base, watched, write);
   if (info.kind() == v1::JOB_KIND_PLAN) return FinishPlanJob(client, o, p, watched, write);
-  const SolveResult result = ResultOfJob(p.ready, watched);
+  const SolveResult result = ResultOfJob(p.ready, std::move(watched));
   const v1::JobInfo& fin = watched.final_info;
   std::cerr << fmt::format("job {} {}: {} solution boxes, {} boxes processed{}\n", o.job_id, StateName(fin.state()),
                            result.solutions.size(), fin.statistics().boxes_processed(),

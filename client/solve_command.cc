@@ -62,9 +62,9 @@ SolveResult SolveAsJob(const LoadedProblem& p, const SolveOptions& o, int thread
   JobClient client(channel, o.server.token);
   const v1::JobInfo job = client.Submit(p.texts, o.seed, o.priority);
   if (!o.server.server.empty() && !o.quiet) std::cerr << "job " << job.job_id() << " submitted to " << o.server.server << "\n";
-  const WatchedJob watched = client.Watch(job.job_id(), [&](const v1::JobStatistics& st) { progress.Update(ProgressOf(st)); },
+  WatchedJob watched = client.Watch(job.job_id(), [&](const v1::JobStatistics& st) { progress.Update(ProgressOf(st)); },
                                           nullptr);
-  return ResultOfJob(p.ready, watched);
+  return ResultOfJob(p.ready, std::move(watched));
 }
 
 int RunSolve(const SolveOptions& o) {

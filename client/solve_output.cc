@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <sstream>
 
 #include "client/json_report.h"
 #include "io/file_text.h"
@@ -26,9 +25,9 @@ SolveProgress ProgressOf(const v1::JobStatistics& st) {
   return p;
 }
 
-SolveResult ResultOfJob(const ReadyProblem& problem, const WatchedJob& job) {
+SolveResult ResultOfJob(const ReadyProblem& problem, WatchedJob&& job) {
   SolveResult r;
-  r.solutions = job.solutions;
+  r.solutions = std::move(job.solutions);
   r.statistics = FromProto(job.final_info.statistics());
   const System& system = problem.prepared.system;
   const std::vector<bool> mask = SizeMask(system);
@@ -52,9 +51,7 @@ SolveResult ResultOfJob(const ReadyProblem& problem, const WatchedJob& job) {
 void WriteSolOutput(const LoadedProblem& p, const SolveResult& result, uint64_t seed, const std::string& out_path,
                     bool json) {
   SolReport report{&p.ready.original, &p.ready.prepared, &p.ready.params, &result, seed, p.cuik_path()};
-  std::ostringstream sol;
-  WriteSolFile(report, sol);
-  WriteTextFileAtomically(out_path, sol.str());
+  WriteTextFileAtomically(out_path, SolFileText(report));
   if (json) std::cout << JsonReport(report).dump(2) << "\n";
 }
 

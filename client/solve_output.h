@@ -12,8 +12,9 @@ namespace cuik {
 
 /// Progress counters from the service's statistics message.
 SolveProgress ProgressOf(const v1::JobStatistics& st);
-/// The solutions (canonically ordered) and statistics of a watched job.
-SolveResult ResultOfJob(const ReadyProblem& problem, const WatchedJob& job);
+/// The solutions (canonically ordered) and statistics of a watched job. Moves job.solutions out;
+/// job.final_info stays.
+SolveResult ResultOfJob(const ReadyProblem& problem, WatchedJob&& job);
 /// Writes the `.sol` to out_path (atomically) and, when json, the JSON report to stdout.
 void WriteSolOutput(const LoadedProblem& p, const SolveResult& result, uint64_t seed, const std::string& out_path,
                     bool json);

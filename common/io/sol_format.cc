@@ -1,6 +1,7 @@
 #include "io/sol_format.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -51,10 +52,16 @@ double CriterionAt(const System& system, const std::vector<double>& point) {
 }  // namespace
 
 ReportedBox ReportBox(const System& original, const PreparedSystem& prepared, const SolutionBox& s) {
+  return ReportBox(original, ReportedVariables(original), prepared, s);
+}
+
+ReportedBox ReportBox(const System& original, const std::vector<int>& reported,
+                      const PreparedSystem& prepared, const SolutionBox& s) {
   ReportedBox out;
   const Box full = prepared.map.ToOriginal(s.box);
   const std::vector<double> centre = prepared.map.ToOriginal(Center(s.box));
-  for (int v : ReportedVariables(original)) out.box.push_back(full[v]);
+  out.box.reserve(reported.size());
+  for (int v : reported) out.box.push_back(full[v]);
   out.error = EqualityResidualNorm(original, centre);
   if (original.search == SearchOrder::kMinimize) out.criterion = CriterionAt(original, centre);
   out.verified = s.verified;
@@ -63,42 +70,78 @@ ReportedBox ReportBox(const System& original, const PreparedSystem& prepared, co
   return out;
 }
 
-std::string FormatBound(double x, bool lower) {
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+namespace {
+
+// printf's "%.<precision>g" without its locale and format-string costs (to_chars is specified to
+// print the same characters).
+void AppendGeneral(std::string* out, double x, int precision) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, precision);
+  out->append(buf, static_cast<size_t>(r.ptr - buf));
+}
+
+}  // namespace
+
+void AppendBound(std::string* out, double x, bool lower) {
+  if (std::isinf(x)) {
+    out->append(x > 0 ? "inf" : "-inf");
+    return;
+  }
   char buf[64];
   double shifted = x;
   for (int attempt = 0; attempt < 4; ++attempt) {
-    std::snprintf(buf, sizeof buf, "%.12g", shifted);
-    const double back = std::strtod(buf, nullptr);
-    if (lower ? back <= x : back >= x) return buf;
+    const char* end = std::to_chars(buf, buf + sizeof buf, shifted, std::chars_format::general, 12).ptr;
+    double back = 0;
+    std::from_chars(buf, end, back);
+    if (lower ? back <= x : back >= x) {
+      out->append(buf, static_cast<size_t>(end - buf));
+      return;
+    }
     // The 12-digit rounding went inwards: move one unit of the 12th digit outwards and retry.
     const double unit = std::max(std::fabs(x) * 1e-12, 1e-300);
     shifted = lower ? shifted - unit : shifted + unit;
   }
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
+  AppendGeneral(out, x, 17);
+}
+
+std::string FormatBound(double x, bool lower) {
+  std::string s;
+  AppendBound(&s, x, lower);
+  return s;
+}
+
+void AppendSolBoxLine(std::string* out, const System& original, const std::vector<int>& reported,
+                      const ReportedBox& box, int k) {
+  if (box.lp_error) out->append("E ");
+  out->append(std::to_string(k));
+  out->append(" (err:");
+  AppendGeneral(out, box.error, 6);
+  if (original.search == SearchOrder::kMinimize) {
+    out->append(" min:");
+    AppendGeneral(out, box.criterion, 6);
+  }
+  out->append(" tm:");
+  AppendGeneral(out, box.seconds, 6);
+  out->append("):");
+  if (box.verified) out->append("<S> ");
+  out->append("{ ");
+  out->append(std::to_string(reported.size()));
+  for (size_t i = 0; i < reported.size(); ++i) {
+    out->push_back(' ');
+    out->append(original.variables[reported[i]].name);
+    out->push_back('[');
+    AppendBound(out, box.box[i].lo, true);
+    out->push_back(',');
+    AppendBound(out, box.box[i].hi, false);
+    out->push_back(']');
+  }
+  out->append(" }");
 }
 
 std::string FormatSolBoxLine(const System& original, const ReportedBox& box, int k) {
-  std::ostringstream line;
-  if (box.lp_error) line << "E ";
-  char head[160];
-  if (original.search == SearchOrder::kMinimize) {
-    std::snprintf(head, sizeof head, "%d (err:%g min:%g tm:%g):", k, box.error, box.criterion,
-                  box.seconds);
-  } else {
-    std::snprintf(head, sizeof head, "%d (err:%g tm:%g):", k, box.error, box.seconds);
-  }
-  line << head;
-  if (box.verified) line << "<S> ";
-  const std::vector<int> vars = ReportedVariables(original);
-  line << "{ " << vars.size();
-  for (size_t i = 0; i < vars.size(); ++i) {
-    line << ' ' << original.variables[vars[i]].name << '[' << FormatBound(box.box[i].lo, true) << ','
-         << FormatBound(box.box[i].hi, false) << ']';
-  }
-  line << " }";
-  return line.str();
+  std::string line;
+  AppendSolBoxLine(&line, original, ReportedVariables(original), box, k);
+  return line;
 }
 
 namespace {
@@ -143,13 +186,25 @@ void WriteStatistics(const SolveStatistics& st, std::ostream& out) {
 
 }  // namespace
 
-void WriteSolFile(const SolReport& r, std::ostream& out) {
-  WriteHeader(r, out);
+std::string SolFileText(const SolReport& r) {
+  std::ostringstream head;
+  WriteHeader(r, head);
+  std::string text = std::move(head).str();
+  const std::vector<int> reported = ReportedVariables(*r.original);
+  // A box line holds two bounds of at most 18 characters and a name per variable.
+  text.reserve(text.size() + r.result->solutions.size() * (48 + 40 * reported.size()));
   int k = 0;
-  for (const SolutionBox& s : r.result->solutions)
-    out << FormatSolBoxLine(*r.original, ReportBox(*r.original, *r.prepared, s), ++k) << "\n";
-  WriteStatistics(r.result->statistics, out);
+  for (const SolutionBox& s : r.result->solutions) {
+    AppendSolBoxLine(&text, *r.original, reported, ReportBox(*r.original, reported, *r.prepared, s), ++k);
+    text.push_back('\n');
+  }
+  std::ostringstream tail;
+  WriteStatistics(r.result->statistics, tail);
+  text.append(std::move(tail).str());
+  return text;
 }
+
+void WriteSolFile(const SolReport& r, std::ostream& out) { out << SolFileText(r); }
 
 namespace {
 

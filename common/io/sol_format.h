@@ -40,14 +40,25 @@ struct ReportedBox {
 std::vector<int> ReportedVariables(const System& original);
 /// Maps a solution to the original variables and computes its residual and criterion.
 ReportedBox ReportBox(const System& original, const PreparedSystem& prepared, const SolutionBox& s);
+/// The same, with ReportedVariables(original) computed once by the caller.
+ReportedBox ReportBox(const System& original, const std::vector<int>& reported,
+                      const PreparedSystem& prepared, const SolutionBox& s);
 
-/// Writes the whole `.sol` text (banner, parameters, echoed input, simplified system, boxes,
+/// The whole `.sol` text (banner, parameters, echoed input, simplified system, boxes,
 /// statistics).
+std::string SolFileText(const SolReport& report);
+/// Writes SolFileText(report) to out.
 void WriteSolFile(const SolReport& report, std::ostream& out);
 /// The box line `[E ]k (err:e[ min:m] tm:t):[<S> ]{ n name[lo,hi] ... }` (k is 1-based).
 std::string FormatSolBoxLine(const System& original, const ReportedBox& box, int k);
-/// An interval bound printed with 12 significant digits, rounded outward (down for a lower bound).
+/// Appends that line to out; reported is ReportedVariables(original).
+void AppendSolBoxLine(std::string* out, const System& original, const std::vector<int>& reported,
+                      const ReportedBox& box, int k);
+/// An interval bound printed with 12 significant digits (printf's `%.12g`), rounded outward
+/// (down for a lower bound).
 std::string FormatBound(double x, bool lower);
+/// Appends FormatBound(x, lower) to out.
+void AppendBound(std::string* out, double x, bool lower);
 
 /// A box read from a box file.
 struct SolFileBox {

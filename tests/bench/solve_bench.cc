@@ -1,5 +1,6 @@
 // Runs branch-and-prune on the example problems and prints, per problem: boxes processed,
-// solutions, LPs solved, wall time, boxes per second and peak memory. Each problem runs in a
+// solutions, LPs solved, wall time, boxes per second, the time to write the `.sol` text and peak
+// memory. Each problem runs in a
 // child process so that its peak resident memory is its own.
 //
 //   cuik_solve_bench [--threads N] [--repeat R] [--set KEY=VALUE] [problem ...]
@@ -8,11 +9,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "expr/cuik_parser.h"
+#include "io/sol_format.h"
 #include "param/param_reader.h"
 #include "prepare/prepare.h"
 #include "solve/local_driver.h"
@@ -28,6 +31,7 @@ const std::vector<std::string> kDefaultProblems = {
 struct Figures {
   unsigned long long boxes = 0, solutions = 0, lps = 0;
   double seconds = 0;
+  double sol_seconds = 0;  // WriteSolFile into memory
 };
 
 std::vector<std::string> g_overrides;  // --set KEY=VALUE, applied after the problem's .param
@@ -45,8 +49,11 @@ Figures Solve(const std::string& base, int threads) {
   options.threads = threads;
   options.seed = 1;
   const cuik::SolveResult r = cuik::SolveLocally(prepared.system, params, options);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string sol = cuik::SolFileText({&original, &prepared, &params, &r, 1, base + ".cuik"});
+  const double sol_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {r.statistics.boxes_processed, r.statistics.solutions, r.statistics.lps_solved,
-          r.statistics.wall_seconds};
+          r.statistics.wall_seconds, sol_seconds};
 }
 
 // Runs one problem in a child; the child writes its figures to a pipe.
@@ -91,8 +98,8 @@ int main(int argc, char** argv) {
   if (problems.empty())
     for (const auto& p : kDefaultProblems) problems.push_back(std::string(CUIK_SOURCE_DIR) + "/" + p);
 
-  std::printf("%-28s %10s %9s %10s %10s %12s %10s\n", "problem", "boxes", "solutions", "LPs", "wall s",
-              "boxes/s", "peak MiB");
+  std::printf("%-28s %10s %9s %10s %10s %12s %9s %10s\n", "problem", "boxes", "solutions", "LPs", "wall s",
+              "boxes/s", "sol s", "peak MiB");
   for (const std::string& base : problems) {
     Figures best;
     long peak = 0;
@@ -109,8 +116,9 @@ int main(int argc, char** argv) {
       std::printf("%-28s failed\n", name.c_str());
       continue;
     }
-    std::printf("%-28s %10llu %9llu %10llu %10.3f %12.0f %10.1f\n", name.c_str(), best.boxes, best.solutions,
-                best.lps, best.seconds, best.seconds > 0 ? best.boxes / best.seconds : 0.0, peak / 1024.0);
+    std::printf("%-28s %10llu %9llu %10llu %10.3f %12.0f %9.4f %10.1f\n", name.c_str(), best.boxes, best.solutions,
+                best.lps, best.seconds, best.seconds > 0 ? best.boxes / best.seconds : 0.0, best.sol_seconds,
+                peak / 1024.0);
   }
   return 0;
 }

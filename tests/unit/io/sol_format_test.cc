@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 
@@ -20,6 +22,66 @@ TEST(SolFormatTest, BoundsAreRoundedOutwards) {
   }
   EXPECT_EQ(FormatBound(0.5, true), "0.5");
   EXPECT_EQ(FormatBound(INFINITY, false), "inf");
+}
+
+// The text the writer printed before it used to_chars: printf's %.12g, moved outwards while it
+// rounds inwards. Files must not change with the faster writer.
+std::string PrintfBound(double x, bool lower) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[64];
+  double shifted = x;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    std::snprintf(buf, sizeof buf, "%.12g", shifted);
+    const double back = std::strtod(buf, nullptr);
+    if (lower ? back <= x : back >= x) return buf;
+    const double unit = std::max(std::fabs(x) * 1e-12, 1e-300);
+    shifted = lower ? shifted - unit : shifted + unit;
+  }
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+TEST(SolFormatTest, BoundsAreTheCharactersPrintfPrinted) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-100, 100);
+  std::vector<double> xs = {0.0, -0.0, 1.0, -1.0, 0.1, 1e-300, -4.9e-324, 1e300, 123456789012.5,
+                            3.14159265358979, 1.0 / 3, 2.0 / 3, 9.999999999995, 99999999999.95};
+  for (int i = 0; i < 100000; ++i)
+    xs.push_back(u(rng) * std::pow(10.0, static_cast<int>(rng() % 40) - 20));
+  // Doubles one ulp from a 12-digit decimal, where the rounding direction decides the text.
+  for (int i = 0; i < 20000; ++i) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.11e", u(rng));
+    const double d = std::strtod(buf, nullptr);
+    xs.push_back(std::nextafter(d, INFINITY));
+    xs.push_back(std::nextafter(d, -INFINITY));
+  }
+  for (double x : xs) {
+    ASSERT_EQ(FormatBound(x, true), PrintfBound(x, true)) << x;
+    ASSERT_EQ(FormatBound(x, false), PrintfBound(x, false)) << x;
+  }
+}
+
+TEST(SolFormatTest, BoxLineHasTheOriginalsLayout) {
+  System s;
+  s.variables.resize(2);
+  s.variables[0].name = "x";
+  s.variables[0].kind = VariableKind::kSystem;
+  s.variables[1].name = "y";
+  s.variables[1].kind = VariableKind::kSecondary;
+  ReportedBox b;
+  b.box = {Interval(0.25, 0.5), Interval(-1.0 / 3, 2.0 / 3)};
+  b.error = 1.25e-7;
+  b.seconds = 0.123456789;
+  b.verified = true;
+  EXPECT_EQ(FormatSolBoxLine(s, b, 7),
+            "7 (err:1.25e-07 tm:0.123457):<S> { 2 x[0.25,0.5] y[-0.333333333334,0.666666666667] }");
+  b.verified = false;
+  b.lp_error = true;
+  s.search = SearchOrder::kMinimize;
+  b.criterion = 42;
+  EXPECT_EQ(FormatSolBoxLine(s, b, 1),
+            "E 1 (err:1.25e-07 min:42 tm:0.123457):{ 2 x[0.25,0.5] y[-0.333333333334,0.666666666667] }");
 }
 
 TEST(SolFormatTest, ParsesGroupsAndSkipsEverythingElse) {
