@@ -58,6 +58,11 @@ class SolutionRun {
   static std::vector<SolutionBox> Decode(const std::string& data, size_t count);
   /// The encoded solutions.
   const std::string& data() const { return data_; }
+  /// Moves the encoded solutions out, leaving the run empty.
+  std::string TakeData() && {
+    count_ = 0;
+    return std::move(data_);
+  }
   /// Number of solutions.
   uint32_t size() const { return count_; }
   /// True when it holds none.

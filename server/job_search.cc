@@ -30,7 +30,7 @@ bool JobSearch::Complete(uint64_t lease_id, TaskOutcome outcome) {
   leases_.erase(it);
   if (leases_.empty()) leased_fraction_ = 0;
   for (SearchNode& n : outcome.unfinished) frontier_.Push(std::move(n));
-  solutions_.Append(outcome.solutions);
+  solutions_.Append(std::move(outcome.solutions));
   Accumulate(outcome.counters);
   return true;
 }

@@ -5,20 +5,26 @@
 
 namespace cuik {
 
-void SolutionLog::Append(const SolutionRun& run) {
+void SolutionLog::Append(SolutionRun run) {
   if (run.empty()) return;
-  if (chunks_.empty() || chunks_.back().data.size() + run.data().size() > kChunkBytes)
+  const size_t bytes = run.data().size();
+  if (bytes > UINT32_MAX) throw std::length_error("solution run too large");
+  const bool adopt = bytes >= kAdoptBytes;
+  if (adopt || chunks_.empty() || chunks_.back().data.size() + bytes > kChunkBytes)
     chunks_.push_back(Chunk{size_, {}, {}});
   Chunk& c = chunks_.back();
   const size_t base = c.data.size();
-  if (base + run.data().size() > UINT32_MAX) throw std::length_error("solution log chunk too large");
+  c.offsets.reserve(c.offsets.size() + run.size());
   size_t at = 0;
   for (uint32_t i = 0; i < run.size(); ++i) {
     c.offsets.push_back(static_cast<uint32_t>(base + at));
     SolutionRun::Read(run.data(), &at);
   }
-  c.data.append(run.data());
   size_ += run.size();
+  if (adopt)
+    c.data = std::move(run).TakeData();
+  else
+    c.data.append(run.data());
 }
 
 const SolutionLog::Chunk& SolutionLog::ChunkOf(size_t i) const {

@@ -1,7 +1,8 @@
 // A job's committed solutions in the coordinator's memory, in sequence order, kept in the run
-// encoding they arrive in (proto/solution_run.h): adding a completion's solutions is a copy of its
-// bytes, and a packed watcher's batch is a copy of a byte range, where a `SolutionBox` each cost
-// two allocations to build and an encoding per watcher. Not thread-safe.
+// encoding they arrive in (proto/solution_run.h): adding a completion's solutions takes its bytes
+// (a large run becomes a chunk as it is; small ones are copied together), and a packed watcher's
+// batch is a copy of a byte range, where a `SolutionBox` each cost two allocations to build and an
+// encoding per watcher. Not thread-safe.
 #pragma once
 
 #include <cstddef>
@@ -16,8 +17,8 @@ namespace cuik {
 /// Solutions 0, 1, ... of one job, encoded.
 class SolutionLog {
  public:
-  /// Appends the solutions of run (sequence numbers size(), size() + 1, ...).
-  void Append(const SolutionRun& run);
+  /// Appends the solutions of run (sequence numbers size(), size() + 1, ...), taking its bytes.
+  void Append(SolutionRun run);
   /// Number of solutions.
   size_t size() const { return size_; }
   /// True when there are none.
@@ -28,8 +29,11 @@ class SolutionLog {
   void CopyEncoded(size_t from, size_t to, std::string* out) const;
 
  private:
-  // Runs are merged into chunks up to this size, so that one-solution tasks do not cost a chunk
-  // each, and a chunk's growth copies a bounded amount.
+  // Runs this large become chunks as they are: copying them into a growing chunk cost the
+  // coordinator of a solution-dense job a tenth of its time, mostly in page faults of the
+  // reallocated buffers. Smaller runs are merged into chunks up to kChunkBytes, so that
+  // one-solution tasks do not cost a chunk each, and a chunk's growth copies a bounded amount.
+  static constexpr size_t kAdoptBytes = 4096;
   static constexpr size_t kChunkBytes = 1 << 20;
   struct Chunk {
     size_t first = 0;               // sequence number of its first solution

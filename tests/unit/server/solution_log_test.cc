@@ -38,8 +38,9 @@ void ExpectSame(const SolutionBox& a, const SolutionBox& b) {
 
 TEST(SolutionLog, ReadsBackWhatWasAppendedAcrossChunks) {
   SolutionLog log;
-  // Runs of 1, then thousands: past the 1 MB chunk size twice.
-  const std::vector<size_t> ends = {1, 2, 9000, 9001, 30000, 45000};
+  // Runs of 1, then thousands (past the 1 MB chunk size twice), a run of 100 (about 6 KB: taken
+  // as a chunk of its own) and single solutions after it (appended to that chunk).
+  const std::vector<size_t> ends = {1, 2, 9000, 9001, 30000, 30100, 30101, 30102, 45000};
   size_t begin = 0;
   for (size_t end : ends) {
     log.Append(Solutions(begin, end));
@@ -47,9 +48,10 @@ TEST(SolutionLog, ReadsBackWhatWasAppendedAcrossChunks) {
   }
   log.Append(SolutionRun());  // an empty run changes nothing
   ASSERT_EQ(log.size(), ends.back());
-  for (size_t i : {0, 1, 2, 8999, 9000, 9001, 20000, 29999, 30000, 44999}) ExpectSame(log.at(i), Solution(i));
+  for (size_t i : {0, 1, 2, 8999, 9000, 9001, 20000, 29999, 30000, 30099, 30100, 30101, 30102, 44999})
+    ExpectSame(log.at(i), Solution(i));
   EXPECT_THROW(log.at(ends.back()), std::out_of_range);
-  for (auto [from, to] : std::vector<std::pair<size_t, size_t>>{{0, 0}, {0, 1}, {1, 9001}, {8000, 31000}, {0, 45000}, {44999, 45000}}) {
+  for (auto [from, to] : std::vector<std::pair<size_t, size_t>>{{0, 0}, {0, 1}, {1, 9001}, {8000, 31000}, {30050, 30102}, {30100, 30102}, {0, 45000}, {44999, 45000}}) {
     std::string bytes;
     log.CopyEncoded(from, to, &bytes);
     EXPECT_EQ(bytes, SolutionRun(Solutions(from, to)).data()) << from << " " << to;
