@@ -3,7 +3,9 @@
 //               service, and real cuik-coordinator + cuik-worker processes on 127.0.0.1
 //               (1, 2, 4 workers)
 //   pairs       (only when asked) rounds of SolveLocally, embedded, 1 and 2 worker processes back
-//               to back, with the ratios taken within each round (a shared machine's load drifts)
+//               to back, with the ratios taken within each round (a shared machine's load drifts);
+//               with --warm also 1 and 2 worker processes whose coordinator and workers have just
+//               run the same work under another content hash (a long-running service)
 //   overhead    coordinator cost per task with synthetic completions (each task returns two
 //               child boxes until a depth limit): JobManager in process (memory and disk store),
 //               gRPC over the in-process channel, and TCP loopback to a real coordinator process
@@ -12,7 +14,7 @@
 // Every process started is killed at the end, on failure, on SIGINT/SIGTERM, and (through
 // PR_SET_PDEATHSIG) when this program itself dies.
 //
-//   cuik_service_bench [--part all|throughput|pairs|overhead|scale] [--workers 1,2,4] [--rounds 5]
+//   cuik_service_bench [--part all|throughput|pairs|overhead|scale] [--workers 1,2,4] [--rounds 5] [--warm]
 //                      [--scale-n ...] [--bin-dir BUILD] [--problem STEM] [--set KEY=VALUE ...]
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -172,8 +174,17 @@ RunRow RunEmbedded(const cuik::ProblemTexts& texts, int threads, TaskSettings ta
   return row;
 }
 
+/// The same problem under another content hash (a comment added), so that nothing a warm-up
+/// job leaves in the coordinator's or the workers' caches serves the measured job.
+cuik::ProblemTexts WarmUpTexts(cuik::ProblemTexts texts) {
+  texts.cuik_text += "\n% warm-up job: the same work under another content hash\n";
+  return texts;
+}
+
+/// warm_up: a job run to the end first, unmeasured, on the same processes (the workers' busy
+/// share is then not measured: their drain logs count both jobs).
 RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings task,
-                    const std::string& dir) {
+                    const std::string& dir, const cuik::ProblemTexts* warm_up = nullptr) {
   Coordinator coordinator(dir, true, task);
   std::vector<std::unique_ptr<Child>> pool;
   for (int i = 0; i < workers; ++i)
@@ -184,6 +195,10 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
         dir + "/worker" + std::to_string(i) + ".log"));
   cuik::JobClient client(coordinator.Connect(), "");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the workers dial in
+  if (warm_up) {
+    const RunRow warm = Watched(client, *warm_up, "warm-up");
+    if (!warm.note.empty()) throw std::runtime_error("warm-up: " + warm.note);
+  }
   auto workers_cpu = [&pool] {
     double sum = 0;
     for (auto& w : pool) sum += ProcessCpuSeconds(w->pid());
@@ -206,6 +221,10 @@ RunRow RunProcesses(const cuik::ProblemTexts& texts, int workers, TaskSettings t
   row.explored = 0;
   for (int i = 0; i < workers; ++i) {
     if (!pool[i]->Terminate(10)) row.note += "a worker did not drain; ";
+    if (warm_up) {
+      row.explored = -1;
+      continue;
+    }
     const std::string log =
         cuik::ReadTextFile(dir + "/worker" + std::to_string(i) + ".log", 1 << 20);
     const size_t at = log.rfind("explored for ");
@@ -304,48 +323,71 @@ void PrintSpread(const char* what, const std::vector<double>& v) {
               v.size());
 }
 
+/// CPU of the 2-worker job's processes, submit to finished.
+struct CpuAccount {
+  std::vector<double> workers, coordinator, client, share;
+  void Add(const RunRow& row) {
+    workers.push_back(row.workers_cpu);
+    coordinator.push_back(row.coordinator_cpu);
+    client.push_back(row.client_cpu);
+    share.push_back((row.workers_cpu + row.coordinator_cpu + row.client_cpu) / (2 * row.wall));
+  }
+  void Print(const char* which) const;
+};
+
+void CpuAccount::Print(const char* which) const {
+  const std::string w = which;
+  PrintSpread(("2 workers" + w + ": CPU s of both worker processes").c_str(), workers);
+  PrintSpread(("2 workers" + w + ": CPU s of the coordinator").c_str(), coordinator);
+  PrintSpread(("2 workers" + w + ": CPU s of the watching client").c_str(), client);
+  PrintSpread(("2 workers" + w + ": all three / (2 cores x wall)").c_str(), share);
+}
+
 /// On a shared machine the load drifts between runs: each round runs every configuration back to
-/// back, and the ratios are taken within a round.
-void PartPairs(TaskSettings task, int rounds) {
+/// back, and the ratios are taken within a round. warm: also 1 and 2 worker processes that have
+/// just run a warm-up job.
+void PartPairs(TaskSettings task, int rounds, bool warm) {
   const cuik::ProblemTexts texts = LoadTexts(g_problem, g_overrides);
+  const cuik::ProblemTexts warm_up = WarmUpTexts(texts);
   const cuik::ReadyProblem ready = cuik::ReadyFromTexts(texts);
   std::printf(
       "\n== 1b. Paired rounds: %s; tasks of %u boxes / %u ms; wall s of "
-      "SolveLocally 1 thread, EmbeddedService 1 thread, 1 and 2 worker processes x 1 thread ==\n",
-      ProblemLabel().c_str(), task.boxes, task.ms);
+      "SolveLocally 1 thread, EmbeddedService 1 thread, 1 and 2 worker processes x 1 thread%s ==\n",
+      ProblemLabel().c_str(), task.boxes, task.ms,
+      warm ? ", and the same after a warm-up job on the same processes" : "");
   std::printf(
       "busy: the share of the job's wall time the worker threads spent exploring (1 - idle)\n");
-  std::printf("%5s %9s %9s %9s %9s %9s %9s %8s %8s  %s\n", "round", "local", "embedded", "1 worker",
-              "2 workers", "1w/emb", "2w/1w", "1w busy", "2w busy", "load");
-  std::vector<double> one_vs_embedded, two_vs_one, embedded_vs_local, walls[4], busy[2];
-  std::vector<double> cpu_workers, cpu_coordinator, cpu_client, cpu_share;
+  std::printf("%5s %9s %9s %9s %9s", "round", "local", "embedded", "1 worker", "2 workers");
+  if (warm) std::printf(" %9s %9s", "1w warm", "2w warm");
+  std::printf(" %9s %9s %8s %8s  %s\n", "1w/emb", "2w/1w", "1w busy", "2w busy", "load");
+  // walls: local, embedded, 1 and 2 workers, then 1 and 2 warm workers.
+  std::vector<double> one_vs_embedded, two_vs_one, embedded_vs_local, walls[6], busy[2];
+  CpuAccount fresh_cpu, warm_cpu;
   for (int r = 0; r < rounds; ++r) {
     double load[3] = {0, 0, 0};
     getloadavg(load, 3);
-    double w[4], b[2];
+    double w[6] = {0, 0, 0, 0, 0, 0}, b[2];
     w[0] = RunLocal(ready, 1).wall;
     w[1] = RunEmbedded(texts, 1, task).wall;
-    for (int k = 1; k <= 2; ++k) {
-      TempDir dir;
-      const RunRow row = RunProcesses(texts, k, task, dir.path);
-      if (!row.note.empty()) std::printf("      (%s)\n", row.note.c_str());
-      w[1 + k] = row.wall;
-      b[k - 1] = row.explored / (k * row.wall);
-      busy[k - 1].push_back(b[k - 1]);
-      if (k == 2) {
-        cpu_workers.push_back(row.workers_cpu);
-        cpu_coordinator.push_back(row.coordinator_cpu);
-        cpu_client.push_back(row.client_cpu);
-        cpu_share.push_back((row.workers_cpu + row.coordinator_cpu + row.client_cpu) /
-                            (2 * row.wall));
+    for (int pass = 0; pass < (warm ? 2 : 1); ++pass)
+      for (int k = 1; k <= 2; ++k) {
+        TempDir dir;
+        const RunRow row = RunProcesses(texts, k, task, dir.path, pass ? &warm_up : nullptr);
+        if (!row.note.empty()) std::printf("      (%s)\n", row.note.c_str());
+        w[1 + 2 * pass + k] = row.wall;
+        if (pass == 0) {
+          b[k - 1] = row.explored / (k * row.wall);
+          busy[k - 1].push_back(b[k - 1]);
+        }
+        if (k == 2) (pass ? warm_cpu : fresh_cpu).Add(row);
       }
-    }
-    for (int i = 0; i < 4; ++i) walls[i].push_back(w[i]);
+    for (int i = 0; i < (warm ? 6 : 4); ++i) walls[i].push_back(w[i]);
     one_vs_embedded.push_back(w[2] / w[1]);
     two_vs_one.push_back(w[3] / w[2]);
     embedded_vs_local.push_back(w[1] / w[0]);
-    std::printf("%5d %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f %8.3f  %.2f\n", r + 1, w[0], w[1],
-                w[2], w[3], w[2] / w[1], w[3] / w[2], b[0], b[1], load[0]);
+    std::printf("%5d %9.3f %9.3f %9.3f %9.3f", r + 1, w[0], w[1], w[2], w[3]);
+    if (warm) std::printf(" %9.3f %9.3f", w[4], w[5]);
+    std::printf(" %9.3f %9.3f %8.3f %8.3f  %.2f\n", w[2] / w[1], w[3] / w[2], b[0], b[1], load[0]);
     std::fflush(stdout);
   }
   PrintSpread("wall, SolveLocally 1 thread (s)", walls[0]);
@@ -356,20 +398,22 @@ void PartPairs(TaskSettings task, int rounds) {
   PrintSpread("2 workers / 1 worker (same round)", two_vs_one);
   PrintSpread("embedded / local (same round)", embedded_vs_local);
   // The targets: 1 worker within 10% of the local solve, N workers at least 0.9 N times.
-  std::vector<double> one_vs_local, speedup_two;
-  for (size_t r = 0; r < walls[0].size(); ++r) {
-    one_vs_local.push_back(walls[2][r] / walls[0][r]);
-    speedup_two.push_back(walls[0][r] / walls[3][r]);
+  auto ratio = [&](int num, int den) {
+    std::vector<double> v;
+    for (size_t r = 0; r < walls[0].size(); ++r) v.push_back(walls[num][r] / walls[den][r]);
+    return v;
+  };
+  PrintSpread("1 worker / local (same round; target <= 1.1)", ratio(2, 0));
+  PrintSpread("local / 2 workers (same round; target >= 1.8)", ratio(0, 3));
+  if (warm) {
+    PrintSpread("warm: 1 worker / local (target <= 1.1)", ratio(4, 0));
+    PrintSpread("warm: local / 2 workers (target >= 1.8)", ratio(0, 5));
   }
-  PrintSpread("1 worker / local (same round; target <= 1.1)", one_vs_local);
-  PrintSpread("local / 2 workers (same round; target >= 1.8)", speedup_two);
   PrintSpread("1 worker: busy share of the wall time", busy[0]);
   PrintSpread("2 workers: busy share of the wall time", busy[1]);
   // Where the two cores go during the 2-worker job: the processes' CPU from submit to finished.
-  PrintSpread("2 workers: CPU s of both worker processes", cpu_workers);
-  PrintSpread("2 workers: CPU s of the coordinator", cpu_coordinator);
-  PrintSpread("2 workers: CPU s of the watching client", cpu_client);
-  PrintSpread("2 workers: all three / (2 cores x wall)", cpu_share);
+  fresh_cpu.Print("");
+  if (warm) warm_cpu.Print(" warm");
 }
 
 // ---- part 2: overhead per task ------------------------------------------------------------------
@@ -738,6 +782,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--rounds", rounds, "Part pairs: rounds of local, embedded, 1 and 2 workers")
       ->capture_default_str();
+  bool warm = false;
+  app.add_flag("--warm", warm,
+               "Part pairs: also 1 and 2 workers whose processes have just run a warm-up job");
   app.add_option("--depth", depth, "Part 2: depth limit of the synthetic tree (2^(d+1)-1 tasks)")
       ->capture_default_str();
   app.add_option("--batches", batches, "Part 2: tasks per Lease/Complete call")
@@ -782,7 +829,7 @@ int main(int argc, char** argv) {
   int status = 0;
   try {
     if (part == "all" || part == "throughput") PartThroughput(workers, task, repeat);
-    if (part == "pairs") PartPairs(task, rounds);
+    if (part == "pairs") PartPairs(task, rounds, warm);
     if (part == "all" || part == "overhead") PartOverhead(depth, batches, finished_jobs);
     if (part == "all" || part == "scale")
       for (const std::string& mode : scale_modes)
