@@ -24,12 +24,13 @@ nlohmann::json JsonReport(const SolReport& r) {
   j["problem"] = r.input_name;
   j["seed"] = r.seed;
   nlohmann::json names = nlohmann::json::array();
-  for (int v : ReportedVariables(*r.original)) names.push_back(r.original->variables[v].name);
+  const std::vector<int> reported = ReportedVariables(*r.original);
+  for (int v : reported) names.push_back(r.original->variables[v].name);
   j["variables"] = names;
   nlohmann::json sols = nlohmann::json::array();
   int k = 0;
   for (const SolutionBox& s : r.result->solutions) {
-    const ReportedBox b = ReportBox(*r.original, *r.prepared, s);
+    const ReportedBox b = ReportBox(*r.original, reported, *r.prepared, s);
     nlohmann::json box = nlohmann::json::array();
     for (const Interval& x : b.box) box.push_back({x.lo, x.hi});
     nlohmann::json entry = {{"index", ++k},         {"box", box},

@@ -14,7 +14,9 @@ void SolutionLog::Append(SolutionRun run) {
     chunks_.push_back(Chunk{size_, {}, {}});
   Chunk& c = chunks_.back();
   const size_t base = c.data.size();
-  c.offsets.reserve(c.offsets.size() + run.size());
+  // Only a fresh chunk: an exact reserve on every small run appended would defeat the vector's
+  // geometric growth and copy its offsets once per run.
+  if (c.offsets.empty()) c.offsets.reserve(run.size());
   size_t at = 0;
   for (uint32_t i = 0; i < run.size(); ++i) {
     c.offsets.push_back(static_cast<uint32_t>(base + at));

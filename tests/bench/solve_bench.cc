@@ -1,7 +1,6 @@
 // Runs branch-and-prune on the example problems and prints, per problem: boxes processed,
 // solutions, LPs solved, wall time, boxes per second, the time to write the `.sol` text and peak
-// memory. Each problem runs in a
-// child process so that its peak resident memory is its own.
+// memory. Each problem runs in a child process so that its peak resident memory is its own.
 //
 //   cuik_solve_bench [--threads N] [--repeat R] [--set KEY=VALUE] [problem ...]
 #include <sys/resource.h>
@@ -31,7 +30,7 @@ const std::vector<std::string> kDefaultProblems = {
 struct Figures {
   unsigned long long boxes = 0, solutions = 0, lps = 0;
   double seconds = 0;
-  double sol_seconds = 0;  // WriteSolFile into memory
+  double sol_seconds = 0;  // SolFileText: the `.sol` text built in memory
 };
 
 std::vector<std::string> g_overrides;  // --set KEY=VALUE, applied after the problem's .param
